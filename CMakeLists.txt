@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(armlint VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(ARMLINT_WERROR "Treat compiler warnings as errors" OFF)
+option(ARMLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARMLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(RapidJSON REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Forge's arithmetic is float32 with round-to-nearest for every operation: no contraction into
+# FMA and no fast-math anywhere, or `armlint sample` stops matching Forge bit for bit.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+if(ARMLINT_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ARMLINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
+add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
+target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(armlint_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(armlint_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})
+target_compile_definitions(armlint_core PUBLIC ARMLINT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(armlint_core PUBLIC fmt::fmt)
+
+file(GLOB ARMLINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(armlint ${ARMLINT_CLI_SOURCES})
+target_include_directories(armlint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11)
+
+if(ARMLINT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

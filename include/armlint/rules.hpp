@@ -1,0 +1,101 @@
+// The rules armlint knows. Their codes, names, severities and documentation live in one table
+// (src/rules.cpp); everything that prints a rule (diagnostics, `armlint rules`, `explain`, SARIF,
+// the README's rule list) reads that table.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace armlint {
+
+enum class Severity : std::uint8_t { info, warning, error };
+std::string_view severity_name(Severity s);
+std::optional<Severity> severity_from_name(std::string_view name);
+
+// Syntax rules describe the bytes; the others describe values Forge binds. A value that a later
+// duplicate key discards is never bound, so only its syntax diagnostics stay.
+enum class RuleKind : std::uint8_t { syntax, value };
+
+enum class RuleId : std::uint16_t {
+    // S: syntax and encoding
+    not_json,
+    comment,
+    trailing_comma,
+    invalid_utf8,
+    empty_document,
+    comment_after_value,
+    top_level_not_object,
+    deep_nesting,
+    non_standard_literal,
+    byte_order_mark,
+    asm_file,
+    // K: keys and value kinds, at every level
+    duplicate_key,
+    unknown_key,
+    missing_key,
+    null_value,
+    wrong_kind,
+    pair_array_map,
+    duplicate_pair_key,
+    number_as_string,
+    invalid_number,
+    // J: joints and weights
+    invalid_element_index,
+    colliding_element_index,
+    unusual_element_index,
+    empty_weights,
+    extra_weights,
+    non_finite_weight,
+    weight_out_of_range,
+    zero_weight,
+    undeclared_joint,
+    unused_joint,
+    empty_joint,
+    // C: clips
+    missing_loop,
+    loop_as_string,
+    empty_clip,
+    non_looping_events_hang,
+    // V: variable clips (one entry of a joint's list)
+    unknown_variable,
+    type_not_uniform,
+    unknown_interpolation,
+    empty_samples,
+    non_finite_sample,
+    sample_out_of_range,
+    duplicate_variable,
+    single_sample_linear,
+    angle_without_axis,
+    axis_without_angle,
+    // E: events
+    invalid_event_time,
+    non_finite_event_time,
+    event_time_out_of_range,
+    unusual_event_time,
+    duplicate_event_time,
+    event_not_string,
+    unknown_special_event,
+};
+
+struct Rule {
+    RuleId id;
+    std::string_view code;  // stable: a letter and three digits
+    std::string_view name;  // stable kebab-case name
+    Severity severity;      // default severity
+    RuleKind kind;
+    std::string_view summary;      // one line
+    std::string_view description;  // what it checks and why it matters
+    std::string_view forge;        // what Forge 1.12.2 does with such a file
+    std::string_view fix;          // how to fix it, in general
+    std::string_view bad;          // a bad example (a JSON fragment)
+    std::string_view good;         // the same fragment, fixed
+};
+
+std::span<const Rule> all_rules();
+const Rule& rule_info(RuleId id);
+// Finds a rule by code (`A203`, case-insensitive) or name (`unknown-variable`).
+const Rule* find_rule(std::string_view code_or_name);
+
+}  // namespace armlint
