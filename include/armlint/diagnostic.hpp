@@ -1,0 +1,88 @@
+// A diagnostic is data: a rule, a byte span and words for a person. Turning byte offsets into
+// line:column and drawing the source line happen later (locate.hpp, report.hpp), as in clang.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "armlint/rules.hpp"
+
+namespace armlint {
+
+// How to find a token's first byte when only its end is known. The checker never scans backwards
+// on the hot path: a string or scalar token records where it ends, and locate.cpp reads the
+// source line to find where it starts, only for tokens that a diagnostic points at.
+enum class SpanStart : std::uint8_t {
+    exact,          // begin is the first byte
+    string_ending,  // end is one past a closing quote; begin is the matching opening quote
+    scalar_ending,  // end is one past a number or literal; begin is the first byte of it
+};
+
+struct Span {
+    std::size_t begin = 0;  // byte offset of the first byte (when start == exact)
+    std::size_t end = 0;    // byte offset one past the last byte
+    SpanStart start = SpanStart::exact;
+
+    static Span exact_range(std::size_t b, std::size_t e) { return {b, e, SpanStart::exact}; }
+    static Span string_token(std::size_t e) { return {e, e, SpanStart::string_ending}; }
+    static Span scalar_token(std::size_t e) { return {e, e, SpanStart::scalar_ending}; }
+};
+
+// 1-based; columns count characters (a tab is one); end_column is one past the last character.
+struct Position {
+    std::uint32_t line = 0;
+    std::uint32_t column = 0;
+};
+
+struct Location {
+    Position start;
+    Position end;
+    std::string line_text;          // the source line holding `start` (possibly shortened)
+    std::uint32_t text_column = 1;  // column in line_text that corresponds to line_text[0]
+};
+
+// A second place that belongs to the same problem ("first defined here").
+struct Related {
+    Span span;
+    std::string message;
+    Location location;
+};
+
+struct Diagnostic {
+    RuleId rule = RuleId::not_json;
+    Severity severity = Severity::error;
+    Span span;
+    std::string pointer;  // RFC 6901 JSON pointer of the value or key at fault
+    std::string message;
+    std::string help;  // how to fix it ("did you mean `offset_x`?"); may be empty
+    std::string note;  // what Forge does with it; defaults to the rule's Forge text
+    std::vector<Related> related;
+    Location location;  // filled by locate()
+    // Set when a later duplicate key discards the value this diagnostic is about (Forge
+    // never binds it), so the diagnostic is not reported.
+    bool discarded = false;
+};
+
+struct FileReport {
+    std::string path;  // as the user named it (or --stdin-filename)
+    std::vector<Diagnostic> diagnostics;
+    std::size_t dropped = 0;  // diagnostics beyond the per-file cap, counted but not kept
+    bool unreadable = false;  // the path could not be read (exit status 2)
+    std::string read_error;
+};
+
+struct Summary {
+    std::size_t files = 0;
+    std::size_t files_with_diagnostics = 0;
+    std::size_t errors = 0;
+    std::size_t warnings = 0;
+    std::size_t infos = 0;
+    std::size_t unreadable = 0;
+};
+
+Summary summarize(const std::vector<FileReport>& reports);
+
+}  // namespace armlint

@@ -1,0 +1,26 @@
+// Java's number parsing, as Forge meets it: Integer.parseInt for element index keys,
+// Double.parseDouble for quoted samples and weights, Float.parseFloat for event times, and the
+// double -> float cast Gson applies to every float.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace armlint {
+
+// Integer.parseInt(s, 10) for ASCII input: optional sign, one or more digits, int range.
+std::optional<std::int32_t> java_parse_int(std::string_view text);
+
+// Double.parseDouble: trims chars <= ' ', then [sign] (NaN | Infinity | decimal | hex float)
+// with an optional f/F/d/D suffix on decimal and hex forms. Correctly rounded.
+std::optional<double> java_parse_double(std::string_view text);
+
+// Float.parseFloat: the same grammar, rounded straight to float (not via double).
+std::optional<float> java_parse_float(std::string_view text);
+
+// Java's (float) cast of a double: round to nearest even, overflow to +-Infinity. (A plain C++
+// cast of an out-of-range double is undefined behaviour.)
+float java_double_to_float(double value);
+
+}  // namespace armlint

@@ -1,0 +1,62 @@
+// Where the bytes of one file come from. The checker reads a Source once, front to back, in
+// fixed-size chunks; the locator reads it again (random access) only when there are diagnostics
+// to place, so memory never grows with the file's size.
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace armlint {
+
+class Source {
+  public:
+    virtual ~Source() = default;
+    // The name used in messages: the path as given, or --stdin-filename.
+    const std::string& name() const { return name_; }
+    // Reads up to `size` bytes at `offset`; returns how many were read (0 at the end).
+    virtual std::size_t read_at(std::size_t offset, char* buffer, std::size_t size) = 0;
+
+  protected:
+    explicit Source(std::string name) : name_(std::move(name)) {}
+
+  private:
+    std::string name_;
+};
+
+// Bytes held in memory: standard input (it cannot be read twice) and tests.
+class MemorySource final : public Source {
+  public:
+    MemorySource(std::string name, std::string bytes)
+        : Source(std::move(name)), bytes_(std::move(bytes)) {}
+    std::size_t read_at(std::size_t offset, char* buffer, std::size_t size) override;
+    const std::string& bytes() const { return bytes_; }
+
+  private:
+    std::string bytes_;
+};
+
+// A file on disk, read with pread.
+class FileSource final : public Source {
+  public:
+    // Returns nullptr and sets `error` when the file cannot be opened.
+    static std::unique_ptr<FileSource> open(const std::string& path, std::string& error);
+    ~FileSource() override;
+    FileSource(const FileSource&) = delete;
+    FileSource& operator=(const FileSource&) = delete;
+    std::size_t read_at(std::size_t offset, char* buffer, std::size_t size) override;
+    bool failed() const { return failed_; }
+    const std::string& error() const { return error_; }
+
+  private:
+    FileSource(std::string name, int fd) : Source(std::move(name)), fd_(fd) {}
+    int fd_;
+    bool failed_ = false;
+    std::string error_;
+};
+
+// Reads all of a stdio stream (standard input) into memory.
+std::unique_ptr<MemorySource> read_stream(std::FILE* stream, std::string name);
+
+}  // namespace armlint

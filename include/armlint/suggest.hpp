@@ -1,0 +1,19 @@
+// "Did you mean ...?": the closest of a set of known names to what the user wrote.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace armlint {
+
+// Optimal-string-alignment distance (insertions, deletions, substitutions, transpositions).
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
+// The candidate closest to `written`: an exact case-insensitive match first, then a candidate
+// that `written` is a prefix of (at least 3 characters), then the smallest edit distance within
+// a limit that grows with the length (so `xyz` suggests nothing).
+std::optional<std::string_view> closest_name(std::string_view written,
+                                             std::span<const std::string_view> candidates);
+
+}  // namespace armlint

@@ -1,0 +1,56 @@
+#include "check/chunked_stream.hpp"
+
+#include <cstring>
+
+namespace armlint::detail {
+
+ChunkedStream::ChunkedStream(Source& source, std::size_t chunk_size)
+    : source_(source),
+      chunk_size_(chunk_size < 16 ? 16 : chunk_size),
+      storage_(new char[2 * (chunk_size_ + 1)]) {
+    fill(0, 0);
+    // Forge skips a UTF-8 byte order mark; so does the checker (it is reported separately).
+    const char* b = buffer(0);
+    if (data_size_[0] >= 3 && std::memcmp(b, "\xEF\xBB\xBF", 3) == 0) {
+        bom_ = true;
+        current_ += 3;
+    }
+}
+
+void ChunkedStream::fill(int which, std::size_t base) {
+    char* b = buffer(which);
+    std::size_t n = source_.read_at(base, b, chunk_size_);
+    base_[which] = base;
+    data_size_[which] = n;
+    valid_[which] = true;
+    active_ = which;
+    current_ = b;
+    if (n < chunk_size_) {
+        // RapidJSON treats '\0' as the end of input; the sentinel sits one past the data.
+        b[n] = '\0';
+        last_ = b + n;
+        eof_ = true;
+    } else {
+        last_ = b + n - 1;
+    }
+    for (const char* p = b; (p = static_cast<const char*>(std::memchr(p, '/', b + n - p))); ++p) {
+        slashes_.push_back(base + static_cast<std::size_t>(p - b));
+    }
+}
+
+void ChunkedStream::refill() {
+    if (eof_) return;
+    fill(1 - active_, base_[active_] + data_size_[active_]);
+}
+
+bool ChunkedStream::byte_at(std::size_t offset, char& out) const {
+    for (int i = 0; i < 2; ++i) {
+        if (valid_[i] && offset >= base_[i] && offset < base_[i] + data_size_[i]) {
+            out = buffer(i)[offset - base_[i]];
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace armlint::detail

@@ -1,0 +1,79 @@
+// A RapidJSON input stream over a Source, read in fixed-size chunks. It keeps the previous
+// chunk too, so the checker can look a little way back (to find a trailing comma or the start
+// of a string) without keeping the file in memory, and it notes every '/' it loads so comments
+// can be found without a per-byte lexer.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "armlint/source.hpp"
+
+namespace armlint::detail {
+
+class ChunkedStream {
+  public:
+    using Ch = char;
+
+    ChunkedStream(Source& source, std::size_t chunk_size);
+
+    Ch Peek() const { return *current_; }
+    Ch Take() {
+        Ch c = *current_;
+        advance();
+        return c;
+    }
+    std::size_t Tell() const {
+        return base_[active_] + static_cast<std::size_t>(current_ - buffer(active_));
+    }
+
+    // Output-stream half of RapidJSON's stream concept; never used for non-insitu parsing.
+    Ch* PutBegin() { return nullptr; }
+    void Put(Ch) {}
+    void Flush() {}
+    std::size_t PutEnd(Ch*) { return 0; }
+
+    // The byte at `offset` if it is still in one of the two chunks held.
+    bool byte_at(std::size_t offset, char& out) const;
+    // Bytes of the file read so far (the file's size once the end is reached).
+    std::size_t bytes_loaded() const { return base_[active_] + data_size_[active_]; }
+    bool at_end() const { return eof_ && current_ == last_; }
+    bool starts_with_bom() const { return bom_; }
+    // Offsets of the '/' bytes loaded so far that the checker has not looked at yet, in order.
+    bool has_pending_slashes() const { return slash_head_ < slashes_.size(); }
+    std::size_t next_slash() const { return slashes_[slash_head_]; }
+    void pop_slash() {
+        if (++slash_head_ == slashes_.size()) slashes_.clear(), slash_head_ = 0;
+    }
+
+  private:
+    char* buffer(int i) const {
+        return storage_.get() + static_cast<std::size_t>(i) * (chunk_size_ + 1);
+    }
+    void advance() {
+        if (current_ < last_) {
+            ++current_;
+        } else {
+            refill();
+        }
+    }
+    void refill();
+    void fill(int which, std::size_t base);
+
+    Source& source_;
+    std::size_t chunk_size_;
+    std::unique_ptr<char[]> storage_;
+    int active_ = 0;
+    std::size_t base_[2] = {0, 0};       // file offset of each buffer's first byte
+    std::size_t data_size_[2] = {0, 0};  // real bytes in each buffer (without the sentinel)
+    bool valid_[2] = {false, false};
+    char* current_ = nullptr;
+    char* last_ = nullptr;
+    bool eof_ = false;
+    bool bom_ = false;
+    std::vector<std::size_t> slashes_;
+    std::size_t slash_head_ = 0;
+};
+
+}  // namespace armlint::detail

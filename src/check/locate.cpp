@@ -1,0 +1,153 @@
+// Turns byte spans into line:column and source excerpts, reading the source a second time. Only
+// files with diagnostics pay for this; the check itself never counts lines.
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <tuple>
+
+#include "armlint/check.hpp"
+
+namespace armlint {
+
+namespace {
+
+constexpr std::size_t kLookback = 4096;    // longest token start we search back for
+constexpr std::size_t kWindowBefore = 60;  // bytes shown before the token on long lines
+constexpr std::size_t kWindowBytes = 200;  // bytes of a line shown at most
+
+bool is_scalar_byte(char c) {
+    return c != '\0' && std::strchr(" \t\r\n,:[]{}\"/", c) == nullptr;
+}
+bool is_continuation(char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+std::string read_range(Source& source, std::size_t begin, std::size_t end) {
+    std::string bytes(end - begin, '\0');
+    bytes.resize(source.read_at(begin, bytes.data(), bytes.size()));
+    return bytes;
+}
+
+void resolve_begin(Source& source, Span& span) {
+    if (span.start == SpanStart::exact) return;
+    const std::size_t from = span.end > kLookback ? span.end - kLookback : 0;
+    const std::string before = read_range(source, from, span.end);
+    std::size_t i = before.size();
+    if (span.start == SpanStart::string_ending && i > 0) {
+        --i;  // the closing quote
+        while (i > 0) {
+            --i;
+            if (before[i] != '"') continue;
+            std::size_t backslashes = 0;
+            while (i > backslashes && before[i - backslashes - 1] == '\\')
+                ++backslashes;
+            if (backslashes % 2 == 0) break;
+        }
+    } else {
+        while (i > 0 && is_scalar_byte(before[i - 1]))
+            --i;
+    }
+    span.begin = from + i;
+    span.start = SpanStart::exact;
+}
+
+struct Placed {
+    Position position;
+    std::size_t line_start = 0;
+};
+
+// One pass over the source: the line, column and line start of every offset in `targets`.
+std::map<std::size_t, Placed> place_offsets(Source& source, std::vector<std::size_t> targets) {
+    std::sort(targets.begin(), targets.end());
+    targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+    std::map<std::size_t, Placed> placed;
+    char bom[3];
+    std::size_t offset = 0;
+    if (source.read_at(0, bom, 3) == 3 && std::memcmp(bom, "\xEF\xBB\xBF", 3) == 0) offset = 3;
+    std::uint32_t line = 1, column = 1;
+    std::size_t line_start = offset;
+    auto next = targets.begin();
+    while (next != targets.end() && *next < offset)
+        placed[*next++] = {{1, 1}, offset};
+    std::vector<char> chunk(1 << 16);
+    while (next != targets.end()) {
+        const std::size_t n = source.read_at(offset, chunk.data(), chunk.size());
+        for (std::size_t i = 0; i < n && next != targets.end(); ++i, ++offset) {
+            while (next != targets.end() && *next == offset) {
+                placed[*next++] = {{line, column}, line_start};
+            }
+            const char c = chunk[i];
+            if (c == '\n') {
+                ++line, column = 1, line_start = offset + 1;
+            } else if (!is_continuation(c)) {
+                ++column;
+            }
+        }
+        if (n == 0) break;
+    }
+    for (; next != targets.end(); ++next)
+        placed[*next] = {{line, column}, line_start};
+    return placed;
+}
+
+// The source line around `begin`, shortened on long lines, and the column of its first byte.
+void fill_excerpt(Source& source, std::size_t begin, const Placed& at, Location& location) {
+    std::size_t from = at.line_start;
+    if (begin > from && begin - from > kWindowBefore * 2) from = begin - kWindowBefore;
+    std::string text = read_range(source, from, from + kWindowBytes + 4);
+    std::size_t skip = 0;
+    while (skip < text.size() && is_continuation(text[skip]))
+        ++skip;
+    text.erase(0, skip);
+    from += skip;
+    if (auto nl = text.find('\n'); nl != std::string::npos) text.resize(nl);
+    if (text.size() > kWindowBytes) {
+        text.resize(kWindowBytes);
+        while (!text.empty() && is_continuation(text.back()))
+            text.pop_back();
+        if (!text.empty() && static_cast<unsigned char>(text.back()) >= 0xC0) text.pop_back();
+    }
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    // Columns of the shown part: count the characters between its start and `begin`.
+    std::uint32_t chars_before = 0;
+    for (std::size_t i = 0; begin > from && i < begin - from && i < text.size(); ++i) {
+        if (!is_continuation(text[i])) ++chars_before;
+    }
+    location.line_text = std::move(text);
+    location.text_column = at.position.column - chars_before;
+}
+
+}  // namespace
+
+void locate(Source& source, std::vector<Diagnostic>& diagnostics) {
+    std::vector<std::size_t> targets;
+    for (Diagnostic& d : diagnostics) {
+        resolve_begin(source, d.span);
+        targets.push_back(d.span.begin);
+        targets.push_back(d.span.end);
+        for (Related& r : d.related) {
+            resolve_begin(source, r.span);
+            targets.push_back(r.span.begin);
+            targets.push_back(r.span.end);
+        }
+    }
+    const auto placed = place_offsets(source, std::move(targets));
+    auto place = [&](const Span& span, Location& location, bool excerpt) {
+        const Placed& start = placed.at(span.begin);
+        location.start = start.position;
+        location.end = placed.at(span.end).position;
+        if (excerpt) fill_excerpt(source, span.begin, start, location);
+    };
+    for (Diagnostic& d : diagnostics) {
+        place(d.span, d.location, true);
+        for (Related& r : d.related)
+            place(r.span, r.location, false);
+    }
+    std::stable_sort(diagnostics.begin(), diagnostics.end(),
+                     [](const Diagnostic& a, const Diagnostic& b) {
+                         return std::tie(a.location.start.line, a.location.start.column) <
+                                std::tie(b.location.start.line, b.location.start.column);
+                     });
+}
+
+}  // namespace armlint

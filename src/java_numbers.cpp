@@ -1,0 +1,121 @@
+#include "armlint/java_numbers.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+namespace armlint {
+
+namespace {
+
+bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
+bool is_hex_digit(char c) {
+    return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+}
+
+std::string_view java_trim(std::string_view s) {
+    while (!s.empty() && static_cast<unsigned char>(s.front()) <= ' ')
+        s.remove_prefix(1);
+    while (!s.empty() && static_cast<unsigned char>(s.back()) <= ' ')
+        s.remove_suffix(1);
+    return s;
+}
+
+// Counts digits accepted by `pred` starting at `i`.
+template <typename Pred>
+std::size_t digits(std::string_view s, std::size_t i, Pred pred) {
+    std::size_t n = 0;
+    while (i + n < s.size() && pred(s[i + n]))
+        ++n;
+    return n;
+}
+
+// Checks that `body` (no sign, no suffix) is a Java decimal or hex floating literal.
+bool valid_unsigned_literal(std::string_view body) {
+    std::size_t i = 0;
+    if (body.size() > 1 && body[0] == '0' && (body[1] == 'x' || body[1] == 'X')) {
+        i = 2;
+        std::size_t whole = digits(body, i, is_hex_digit);
+        i += whole;
+        std::size_t frac = 0;
+        if (i < body.size() && body[i] == '.') frac = digits(body, ++i, is_hex_digit), i += frac;
+        if (whole + frac == 0) return false;
+        if (i >= body.size() || (body[i] != 'p' && body[i] != 'P')) return false;  // p required
+        ++i;
+    } else {
+        std::size_t whole = digits(body, i, is_digit);
+        i += whole;
+        std::size_t frac = 0;
+        if (i < body.size() && body[i] == '.') frac = digits(body, ++i, is_digit), i += frac;
+        if (whole + frac == 0) return false;
+        if (i == body.size()) return true;
+        if (body[i] != 'e' && body[i] != 'E') return false;
+        ++i;
+    }
+    if (i < body.size() && (body[i] == '+' || body[i] == '-')) ++i;
+    std::size_t exp = digits(body, i, is_digit);
+    return exp > 0 && i + exp == body.size();
+}
+
+// Validates Java's grammar and returns the text C's strtod/strtof understand, or nullopt.
+std::optional<std::string> java_literal(std::string_view text) {
+    std::string_view s = java_trim(text);
+    std::string sign;
+    if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+        if (s[0] == '-') sign = "-";
+        s.remove_prefix(1);
+    }
+    if (s == "NaN" || s == "Infinity") return sign + std::string(s == "NaN" ? "nan" : "inf");
+    if (!s.empty() && (s.back() == 'f' || s.back() == 'F' || s.back() == 'd' || s.back() == 'D') &&
+        !(s.size() > 1 && (s[1] == 'x' || s[1] == 'X') && s.find_first_of("pP") == s.npos)) {
+        s.remove_suffix(1);
+    }
+    if (!valid_unsigned_literal(s)) return std::nullopt;
+    return sign + std::string(s);
+}
+
+}  // namespace
+
+std::optional<std::int32_t> java_parse_int(std::string_view text) {
+    std::size_t i = 0;
+    bool negative = false;
+    if (!text.empty() && (text[0] == '+' || text[0] == '-')) negative = text[0] == '-', i = 1;
+    if (i == text.size()) return std::nullopt;
+    std::int64_t value = 0;
+    for (; i < text.size(); ++i) {
+        if (!is_digit(text[i])) return std::nullopt;
+        value = value * 10 + (text[i] - '0');
+        if (value > 2147483648LL) return std::nullopt;
+    }
+    if (negative) value = -value;
+    if (value > std::numeric_limits<std::int32_t>::max()) return std::nullopt;
+    return static_cast<std::int32_t>(value);
+}
+
+std::optional<double> java_parse_double(std::string_view text) {
+    auto literal = java_literal(text);
+    if (!literal) return std::nullopt;
+    if (*literal == "nan" || *literal == "-nan") return std::numeric_limits<double>::quiet_NaN();
+    return std::strtod(literal->c_str(), nullptr);
+}
+
+std::optional<float> java_parse_float(std::string_view text) {
+    auto literal = java_literal(text);
+    if (!literal) return std::nullopt;
+    if (*literal == "nan" || *literal == "-nan") return std::numeric_limits<float>::quiet_NaN();
+    return std::strtof(literal->c_str(), nullptr);
+}
+
+float java_double_to_float(double value) {
+    // Doubles at or above FLT_MAX + half an ulp round to infinity (the tie goes to the even
+    // neighbour, which is infinity because FLT_MAX has an odd significand).
+    constexpr double kOverflow = 0x1.ffffffp+127;
+    if (value >= kOverflow) return std::numeric_limits<float>::infinity();
+    if (value <= -kOverflow) return -std::numeric_limits<float>::infinity();
+    return static_cast<float>(value);
+}
+
+}  // namespace armlint

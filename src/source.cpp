@@ -1,0 +1,56 @@
+#include "armlint/source.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace armlint {
+
+std::size_t MemorySource::read_at(std::size_t offset, char* buffer, std::size_t size) {
+    if (offset >= bytes_.size()) return 0;
+    std::size_t n = std::min(size, bytes_.size() - offset);
+    std::memcpy(buffer, bytes_.data() + offset, n);
+    return n;
+}
+
+std::unique_ptr<FileSource> FileSource::open(const std::string& path, std::string& error) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        error = std::strerror(errno);
+        return nullptr;
+    }
+    return std::unique_ptr<FileSource>(new FileSource(path, fd));
+}
+
+FileSource::~FileSource() {
+    ::close(fd_);
+}
+
+std::size_t FileSource::read_at(std::size_t offset, char* buffer, std::size_t size) {
+    std::size_t done = 0;
+    while (done < size) {
+        ssize_t n = ::pread(fd_, buffer + done, size - done, static_cast<off_t>(offset + done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            failed_ = true;
+            error_ = std::strerror(errno);
+            break;
+        }
+        if (n == 0) break;
+        done += static_cast<std::size_t>(n);
+    }
+    return done;
+}
+
+std::unique_ptr<MemorySource> read_stream(std::FILE* stream, std::string name) {
+    std::string bytes;
+    char chunk[65536];
+    std::size_t n;
+    while ((n = std::fread(chunk, 1, sizeof chunk, stream)) > 0)
+        bytes.append(chunk, n);
+    return std::make_unique<MemorySource>(std::move(name), std::move(bytes));
+}
+
+}  // namespace armlint
