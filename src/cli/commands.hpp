@@ -1,0 +1,25 @@
+// The subcommands of the armlint binary. Each registers its options on the CLI11 app and returns
+// the function that runs it; only this layer knows about argv, files, the environment and exit
+// codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace armlint::cli {
+
+// Exit statuses, a contract with users' scripts.
+inline constexpr int kExitClean = 0;   // no errors (warnings allowed)
+inline constexpr int kExitErrors = 1;  // at least one error
+inline constexpr int kExitUsage = 2;   // usage error, or a path that cannot be read
+
+using Runner = std::function<int()>;
+
+Runner add_check_command(CLI::App& app);
+Runner add_rules_command(CLI::App& app);
+Runner add_explain_command(CLI::App& app);
+
+// Writes all of `text` to standard output.
+void write_stdout(const std::string& text);
+
+}  // namespace armlint::cli

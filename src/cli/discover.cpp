@@ -1,0 +1,70 @@
+#include "cli/discover.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+namespace armlint::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// True when a folder named `armatures` contains the file (the layout Forge reads:
+// assets/<modid>/armatures/**.json).
+bool below_armatures_folder(const fs::path& file) {
+    std::error_code ec;
+    fs::path absolute = fs::absolute(file, ec);
+    if (ec) absolute = file;
+    const fs::path folder = absolute.parent_path();
+    return std::any_of(folder.begin(), folder.end(),
+                       [](const fs::path& part) { return part == "armatures"; });
+}
+
+std::string display_name(const fs::path& path) {
+    std::string s = path.lexically_normal().generic_string();
+    return s.starts_with("./") ? s.substr(2) : s;
+}
+
+void walk_directory(const fs::path& root, Discovery& out) {
+    std::error_code ec;
+    auto options = fs::directory_options::skip_permission_denied;
+    for (fs::recursive_directory_iterator it(root, options, ec), end; !ec && it != end;
+         it.increment(ec)) {
+        std::error_code type_ec;
+        if (!it->is_regular_file(type_ec) || it->path().extension() != ".json") continue;
+        if (below_armatures_folder(it->path())) out.inputs.push_back({display_name(it->path())});
+    }
+    if (ec) out.unreadable.push_back({display_name(root), ec.message()});
+}
+
+}  // namespace
+
+Discovery discover(const std::vector<std::string>& paths, const std::string& stdin_name) {
+    Discovery out;
+    for (const std::string& path : paths) {
+        if (path == "-") {
+            out.inputs.push_back({stdin_name, true});
+            continue;
+        }
+        std::error_code ec;
+        const fs::file_status status = fs::status(path, ec);
+        if (ec || !fs::exists(status)) {
+            out.unreadable.push_back({path, ec ? ec.message() : "No such file or directory"});
+        } else if (fs::is_directory(status)) {
+            walk_directory(path, out);
+        } else {
+            out.inputs.push_back({display_name(path)});
+        }
+    }
+    std::stable_sort(out.inputs.begin(), out.inputs.end(),
+                     [](const Input& a, const Input& b) { return a.display < b.display; });
+    out.inputs.erase(std::unique(out.inputs.begin(), out.inputs.end(),
+                                 [](const Input& a, const Input& b) {
+                                     return a.display == b.display && a.is_stdin == b.is_stdin;
+                                 }),
+                     out.inputs.end());
+    return out;
+}
+
+}  // namespace armlint::cli

@@ -1,0 +1,102 @@
+// The text reporter: what a person reads in a terminal, an editor's build log or CI.
+#include <fmt/format.h>
+
+#include "armlint/report.hpp"
+
+namespace armlint {
+
+namespace {
+
+struct Palette {
+    std::string_view bold, red, yellow, cyan, blue, reset;
+};
+constexpr Palette kColor{"\x1b[1m",    "\x1b[1;31m", "\x1b[1;33m",
+                         "\x1b[1;36m", "\x1b[1;34m", "\x1b[0m"};
+constexpr Palette kPlain{"", "", "", "", "", ""};
+
+std::string_view severity_color(const Palette& p, Severity s) {
+    return s == Severity::error ? p.red : s == Severity::warning ? p.yellow : p.cyan;
+}
+
+bool is_continuation(char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+// The caret line under the excerpt: the same whitespace as the source (tabs stay tabs so the
+// caret lines up), then one '^' per character of the token on this line.
+std::string caret_line(const Location& loc) {
+    std::string out;
+    std::uint32_t column = loc.text_column;
+    std::size_t i = 0;
+    for (; i < loc.line_text.size() && column < loc.start.column; ++i) {
+        const char c = loc.line_text[i];
+        if (is_continuation(c)) continue;
+        out.push_back(c == '\t' ? '\t' : ' ');
+        ++column;
+    }
+    std::uint32_t width = 1;
+    if (loc.end.line == loc.start.line && loc.end.column > loc.start.column) {
+        width = loc.end.column - loc.start.column;
+    } else if (loc.end.line != loc.start.line) {
+        std::uint32_t rest = 0;
+        for (; i < loc.line_text.size(); ++i)
+            rest += is_continuation(loc.line_text[i]) ? 0 : 1;
+        width = std::max<std::uint32_t>(1, rest);
+    }
+    out.append(std::min<std::uint32_t>(width, 200), '^');
+    return out;
+}
+
+void render_diagnostic(std::string& out, const std::string& path, const Diagnostic& d,
+                       const Palette& p) {
+    const Rule& rule = rule_info(d.rule);
+    const Location& loc = d.location;
+    const std::string_view color = severity_color(p, d.severity);
+    out += fmt::format("{}{}:{}:{}:{} {}{}[{}]{}: {}{}{}\n", p.bold, path, loc.start.line,
+                       loc.start.column, p.reset, color, severity_name(d.severity), rule.code,
+                       p.reset, p.bold, valid_utf8(d.message), p.reset);
+    const std::string gutter(std::to_string(loc.start.line).size(), ' ');
+    if (!loc.line_text.empty()) {
+        out += fmt::format("{}{} |{}\n", p.blue, gutter, p.reset);
+        out += fmt::format("{}{} |{} {}\n", p.blue, loc.start.line, p.reset,
+                           valid_utf8(loc.line_text));
+        out += fmt::format("{}{} |{} {}{}{} {}\n", p.blue, gutter, p.reset, color, caret_line(loc),
+                           p.reset, rule.name);
+    }
+    for (const Related& r : d.related) {
+        out += fmt::format("{}{} = {}{}:{}:{}: {}\n", p.blue, gutter, p.reset, path,
+                           r.location.start.line, r.location.start.column, r.message);
+    }
+    if (!d.help.empty()) {
+        out += fmt::format("{}{} = {}help{}: {}\n", p.blue, gutter, p.bold, p.reset,
+                           valid_utf8(d.help));
+    }
+    if (!d.note.empty()) {
+        out += fmt::format("{}{} = {}note{}: {}\n", p.blue, gutter, p.bold, p.reset, d.note);
+    }
+    out += '\n';
+}
+
+}  // namespace
+
+std::string render_text(const std::vector<FileReport>& reports, const TextOptions& options) {
+    const Palette& p = options.color ? kColor : kPlain;
+    std::string out;
+    for (const FileReport& report : reports) {
+        if (report.unreadable) {
+            out += fmt::format("{}{}:{} {}error{}: cannot read the file: {}\n\n", p.bold,
+                               report.path, p.reset, p.red, p.reset, report.read_error);
+            continue;
+        }
+        for (const Diagnostic& d : report.diagnostics)
+            render_diagnostic(out, report.path, d, p);
+        if (report.dropped > 0) {
+            out += fmt::format("{}: {} more diagnostics not shown (at most {} per file)\n\n",
+                               report.path, report.dropped, report.diagnostics.size());
+        }
+    }
+    if (!options.quiet) out += summary_line(summarize(reports)) + "\n";
+    return out;
+}
+
+}  // namespace armlint
