@@ -1,0 +1,84 @@
+#include "text_table.hpp"
+
+#include <algorithm>
+
+namespace armlint {
+
+namespace {
+
+constexpr std::size_t kGap = 2;
+
+std::vector<std::size_t> column_widths(const TextTable& table) {
+    std::vector<std::size_t> widths;
+    for (const TextColumn& column : table.columns)
+        widths.push_back(column.header.size());
+    for (const auto& row : table.rows) {
+        for (std::size_t i = 0; i < row.size() && i < widths.size(); ++i) {
+            widths[i] = std::max(widths[i], row[i].size());
+        }
+    }
+    return widths;
+}
+
+std::string render_line(const TextTable& table, const std::vector<std::size_t>& widths,
+                        const std::vector<std::size_t>& shown,
+                        const std::vector<std::string>& cells) {
+    std::string line;
+    for (std::size_t n = 0; n < shown.size(); ++n) {
+        std::size_t column = shown[n];
+        const std::string& cell = column < cells.size() ? cells[column] : std::string();
+        std::string padding(widths[column] - std::min(widths[column], cell.size()), ' ');
+        if (n > 0) line += std::string(kGap, ' ');
+        line += table.columns[column].right_aligned ? padding + cell : cell + padding;
+    }
+    line.erase(line.find_last_not_of(' ') + 1);
+    return line + "\n";
+}
+
+// Greedy split of the non-key columns into groups that fit the width with the key columns.
+std::vector<std::vector<std::size_t>> split_columns(const std::vector<std::size_t>& widths,
+                                                    std::size_t key_columns,
+                                                    std::size_t max_width) {
+    std::vector<std::size_t> keys;
+    std::size_t key_width = 0;
+    for (std::size_t i = 0; i < key_columns && i < widths.size(); ++i) {
+        keys.push_back(i);
+        key_width += (i > 0 ? kGap : 0) + widths[i];
+    }
+    std::vector<std::vector<std::size_t>> groups;
+    std::vector<std::size_t> group = keys;
+    std::size_t group_width = key_width;
+    for (std::size_t i = keys.size(); i < widths.size(); ++i) {
+        std::size_t added = (group.empty() ? 0 : kGap) + widths[i];
+        if (group.size() > keys.size() && group_width + added > max_width) {
+            groups.push_back(group);
+            group = keys;
+            group_width = key_width;
+            added = (group.empty() ? 0 : kGap) + widths[i];
+        }
+        group.push_back(i);
+        group_width += added;
+    }
+    groups.push_back(group);
+    return groups;
+}
+
+}  // namespace
+
+std::string render_text_table(const TextTable& table, std::size_t key_columns,
+                              std::size_t max_width) {
+    std::vector<std::size_t> widths = column_widths(table);
+    std::vector<std::string> headers;
+    for (const TextColumn& column : table.columns)
+        headers.push_back(column.header);
+    std::string out;
+    for (const auto& shown : split_columns(widths, key_columns, max_width)) {
+        if (!out.empty()) out += "\n";
+        out += render_line(table, widths, shown, headers);
+        for (const auto& row : table.rows)
+            out += render_line(table, widths, shown, row);
+    }
+    return out;
+}
+
+}  // namespace armlint
