@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     add(add_check_command);
     add(add_rules_command);
     add(add_explain_command);
+    add(add_sample_command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
