@@ -1,0 +1,137 @@
+// End-to-end tests of `armlint sample` through the real binary.
+#include <gtest/gtest.h>
+#include <rapidjson/document.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "support/checking.hpp"
+#include "support/process.hpp"
+
+namespace armlint {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_armlint;
+using testing::source_dir;
+
+void expect_golden(const std::string& name, const std::string& actual) {
+    const std::string path = source_dir() + "/tests/golden/" + name;
+    if (const char* update = std::getenv("ARMLINT_UPDATE_GOLDEN"); update && *update == '1') {
+        std::ofstream(path, std::ios::binary) << actual;
+        return;
+    }
+    ASSERT_TRUE(fs::exists(path)) << "missing golden file " << path;
+    EXPECT_EQ(testing::read_file(path), actual) << "golden " << name << " differs";
+}
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+    fs::path path = fs::temp_directory_path() / ("armlint-" + std::to_string(::getpid()) + "-" + name);
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+const std::vector<std::string> kPiston = {"sample", "samples/good/piston.json", "--steps", "4",
+                                          "--matrix", "--elements", "--poll", "0.9:0.99,0.99:0.5"};
+
+std::vector<std::string> with_format(std::vector<std::string> args, const char* format) {
+    args.push_back("--format");
+    args.push_back(format);
+    return args;
+}
+
+TEST(SampleCli, GoldenTable) {
+    const auto run = run_armlint(with_format(kPiston, "table"));
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    expect_golden("sample-piston.txt", run.out);
+}
+
+TEST(SampleCli, GoldenCsv) {
+    const auto run = run_armlint(with_format(kPiston, "csv"));
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.out.rfind("clip,t,joint,variable,value\n", 0), 0u);
+    expect_golden("sample-piston.csv", run.out);
+}
+
+TEST(SampleCli, GoldenJson) {
+    const auto run = run_armlint(with_format(kPiston, "json"));
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    expect_golden("sample-piston.json", run.out);
+}
+
+TEST(SampleCli, JsonHasTheDocumentedShape) {
+    const auto run = run_armlint(with_format(kPiston, "json"));
+    rapidjson::Document doc;
+    ASSERT_FALSE(doc.Parse(run.out.c_str()).HasParseError()) << run.out;
+    EXPECT_STREQ(doc["file"].GetString(), "samples/good/piston.json");
+    const auto& clip = doc["clips"][0];
+    EXPECT_STREQ(clip["name"].GetString(), "extend");
+    EXPECT_FALSE(clip["loop"].GetBool());
+    const auto& sample = clip["samples"][2];
+    EXPECT_EQ(sample["t"].GetDouble(), 0.5);
+    const auto& joint = sample["joints"][0];
+    EXPECT_STREQ(joint["joint"].GetString(), "head");
+    EXPECT_EQ(joint["variables"]["offset_y"].GetDouble(), 0.5);  // samples [0, 0.5, 1] at 0.5
+    EXPECT_EQ(joint["matrix"].Size(), 16u);
+    EXPECT_EQ(sample["elements"][0]["index"].GetInt(), 0);
+    EXPECT_EQ(sample["elements"][0]["matrix"].Size(), 16u);
+    EXPECT_TRUE(clip["samples"][0]["elements"][0]["matrix"].IsNull());  // identity at t=0
+    const auto& poll = clip["events"][0];
+    EXPECT_EQ(static_cast<float>(poll["from"].GetDouble()), 0.9f);  // shortest float32 text
+    ASSERT_EQ(poll["fired"].Size(), 1u);
+    EXPECT_STREQ(poll["fired"][0]["text"].GetString(), "extended");
+    // Non-looping clips store +Infinity offsets; the first event carries the time since it fired.
+    EXPECT_TRUE(poll["fired"][0]["offset"].IsNumber());
+}
+
+TEST(SampleCli, DefaultStepsAreEightAndTimesAreFloat32) {
+    const auto run = run_armlint({"sample", "samples/good/piston.json", "--clip", "extend",
+                                  "--format", "json"});
+    rapidjson::Document doc;
+    ASSERT_FALSE(doc.Parse(run.out.c_str()).HasParseError());
+    ASSERT_EQ(doc["clips"].Size(), 1u);
+    const auto& samples = doc["clips"][0]["samples"];
+    ASSERT_EQ(samples.Size(), 8u);
+    EXPECT_EQ(samples[7]["t"].GetDouble(), 0.875);
+    const auto at = run_armlint({"sample", "samples/good/piston.json", "--at", "0.1",
+                                 "--format", "json"});
+    EXPECT_NE(at.out.find("\"t\":0.1,"), std::string::npos) << at.out;  // shortest float32 form
+}
+
+TEST(SampleCli, FileWithErrorsIsNotSampled) {
+    const auto run = run_armlint({"sample", "samples/bad/single-sample-linear.json"});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_TRUE(run.out.empty());
+    EXPECT_NE(run.err.find("error[V408]"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("it is not sampled"), std::string::npos);
+}
+
+TEST(SampleCli, UnknownNamesListTheExistingOnes) {
+    const auto clip = run_armlint({"sample", "samples/good/piston.json", "--clip", "extnd"});
+    EXPECT_EQ(clip.exit_code, 2);
+    EXPECT_NE(clip.err.find("no clip `extnd`"), std::string::npos) << clip.err;
+    EXPECT_NE(clip.err.find("extend, retract"), std::string::npos) << clip.err;
+    const auto joint = run_armlint({"sample", "samples/good/piston.json", "--joint", "shaft"});
+    EXPECT_EQ(joint.exit_code, 2);
+    EXPECT_NE(joint.err.find("head, rod"), std::string::npos) << joint.err;
+    EXPECT_EQ(run_armlint({"sample", "samples/good/piston.json", "--at", "half"}).exit_code, 2);
+    EXPECT_EQ(run_armlint({"sample", "samples/good/missing.json"}).exit_code, 2);
+}
+
+TEST(SampleCli, APollThatWouldHangForgeIsAnErrorNotAHang) {
+    // A looping clip with an event far outside [0, 1] is only a warning for the checker, but
+    // Forge's stop-time loop counts a float up to 1e30 one by one: it never finishes.
+    const auto path = write_temp("far-event.json", R"({"joints": {"lid": {"0": [1]}},
+      "clips": {"spin": {"loop": true, "joint_clips": {"lid": [{"variable": "offset_x",
+      "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]},
+      "events": {"0.5": "a", "1e30": "b"}}}})");
+    const auto run = run_armlint({"sample", path.string(), "--poll", "0.4:0.6", "--format",
+                                  "json"});
+    fs::remove(path);
+    EXPECT_EQ(run.exit_code, 1) << run.out;
+    EXPECT_NE(run.err.find("clip 'spin'"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace armlint

@@ -1,0 +1,102 @@
+// armlint over the real files in ../shared/corpus (skipped when that folder is absent): it never
+// crashes, exits 0 or 1, and reports exactly the real bugs found there (see the README).
+#include <gtest/gtest.h>
+#include <rapidjson/document.h>
+
+#include <filesystem>
+#include <map>
+
+#include "support/process.hpp"
+
+namespace armlint {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_armlint;
+
+std::string corpus_dir() {
+    return std::string(ARMLINT_SHARED_DIR) + "/corpus";
+}
+
+struct Finding {
+    std::string code;
+    int line;
+    int column;
+    std::string pointer;
+};
+
+class Corpus : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!fs::is_directory(corpus_dir())) GTEST_SKIP() << "no " << corpus_dir();
+    }
+    // path suffix -> findings, from one run over the whole corpus
+    std::map<std::string, std::vector<Finding>> findings(int& exit_code) {
+        const auto run = run_armlint({"check", "--format", "json", corpus_dir()});
+        exit_code = run.exit_code;
+        rapidjson::Document doc;
+        doc.Parse(run.out.c_str());
+        std::map<std::string, std::vector<Finding>> out;
+        if (doc.HasParseError()) return out;
+        for (const auto& file : doc["files"].GetArray()) {
+            std::string path = file["path"].GetString();
+            path = path.substr(path.find("corpus/") + 7);
+            for (const auto& d : file["diagnostics"].GetArray()) {
+                out[path].push_back({d["code"].GetString(), d["line"].GetInt(),
+                                     d["column"].GetInt(), d["pointer"].GetString()});
+            }
+        }
+        return out;
+    }
+};
+
+TEST_F(Corpus, EveryFileAloneExitsZeroOrOne) {
+    std::size_t files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(corpus_dir())) {
+        if (entry.path().extension() != ".json") continue;
+        ++files;
+        const auto run = run_armlint({"check", "-q", entry.path().string()});
+        EXPECT_EQ(run.signal, 0) << entry.path();
+        EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1) << entry.path() << run.err;
+    }
+    EXPECT_GT(files, 200u);
+}
+
+TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
+    int exit_code = -1;
+    const auto all = findings(exit_code);
+    EXPECT_EQ(exit_code, 1);
+    std::map<std::string, int> counts;
+    std::vector<std::string> problems;  // everything but infos, "path code line:col"
+    for (const auto& [path, list] : all) {
+        for (const Finding& f : list) {
+            ++counts[f.code];
+            if (f.code[0] == 'C' && f.code == "C303") continue;
+            if (f.code == "J210" || f.code == "J211" || f.code == "S011") continue;
+            problems.push_back(path.substr(path.rfind('/') + 1) + " " + f.code + " " +
+                               std::to_string(f.line) + ":" + std::to_string(f.column) + " " +
+                               f.pointer);
+        }
+    }
+    // The one error: a single-sample linear axis in a clip that does not loop.
+    EXPECT_EQ(counts["V408"], 1);
+    // Warnings: a clip without `loop`, two zero weights, 17 `!action:` events that the state
+    // machine swallows.
+    EXPECT_EQ(counts["C301"], 1);
+    EXPECT_EQ(counts["J208"], 2);
+    EXPECT_EQ(counts["E507"], 17);
+    EXPECT_EQ(problems.size(), 21u) << ::testing::PrintToString(problems);
+    EXPECT_NE(std::find(problems.begin(), problems.end(),
+                        "simple_chest.json V408 19:18 /clips/moving/joint_clips/lit/0/samples"),
+              problems.end());
+    EXPECT_NE(std::find(problems.begin(), problems.end(), "bellows.json C301 7:16 /clips/blowing"),
+              problems.end());
+    EXPECT_NE(std::find(problems.begin(), problems.end(),
+                        "piston_extension.json J208 3:42 /joints/piston_arm/1/0"),
+              problems.end());
+    // The two state machines kept under armatures/ are recognised, not misreported.
+    EXPECT_EQ(counts["S011"], 2);
+}
+
+}  // namespace
+}  // namespace armlint

@@ -1,0 +1,67 @@
+#include "support/checking.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace armlint::testing {
+
+std::vector<const Diagnostic*> Checked::with_code(std::string_view code) const {
+    std::vector<const Diagnostic*> out;
+    for (const Diagnostic& d : diagnostics) {
+        if (rule_info(d.rule).code == code) out.push_back(&d);
+    }
+    return out;
+}
+
+std::size_t Checked::count(Severity severity) const {
+    return static_cast<std::size_t>(
+        std::count_if(diagnostics.begin(), diagnostics.end(),
+                      [&](const Diagnostic& d) { return d.severity == severity; }));
+}
+
+std::string Checked::describe() const {
+    std::string out;
+    for (const Diagnostic& d : diagnostics) {
+        out += std::to_string(d.location.start.line) + ":" +
+               std::to_string(d.location.start.column) + " " + std::string(rule_info(d.rule).code) +
+               " " + d.pointer + " " + d.message + "\n";
+    }
+    return out;
+}
+
+Checked check_text(const std::string& json, CheckOptions options) {
+    MemorySource source("test.json", json);
+    Checked checked;
+    checked.result = check_source(source, options);
+    locate(source, checked.result.diagnostics);
+    checked.diagnostics = std::move(checked.result.diagnostics);
+    return checked;
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+Checked check_file(const std::string& path, CheckOptions options) {
+    return check_text(read_file(path), options);
+}
+
+std::string source_dir() {
+    return ARMLINT_SOURCE_DIR;
+}
+
+std::vector<std::string> json_files_in(const std::string& dir) {
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+}  // namespace armlint::testing

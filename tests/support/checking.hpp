@@ -1,0 +1,26 @@
+// Helpers shared by the tests: check a JSON text or a file and get located diagnostics.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "armlint/check.hpp"
+
+namespace armlint::testing {
+
+struct Checked {
+    std::vector<Diagnostic> diagnostics;
+    CheckResult result;  // diagnostics moved out into `diagnostics`, located
+    // The diagnostics with the given rule code.
+    std::vector<const Diagnostic*> with_code(std::string_view code) const;
+    std::size_t count(Severity severity) const;
+    std::string describe() const;  // one line per diagnostic, for failure messages
+};
+
+Checked check_text(const std::string& json, CheckOptions options = {});
+Checked check_file(const std::string& path, CheckOptions options = {});
+std::string read_file(const std::string& path);
+std::string source_dir();                                        // the project's root
+std::vector<std::string> json_files_in(const std::string& dir);  // sorted
+
+}  // namespace armlint::testing

@@ -1,0 +1,23 @@
+// Runs the real armlint binary for end-to-end tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace armlint::testing {
+
+struct ProcessResult {
+    int exit_code = -1;  // -1 when killed by a signal
+    int signal = 0;
+    std::string out;       // standard output
+    std::string err;       // standard error
+    long max_rss_kib = 0;  // peak resident memory of the child
+};
+
+// Runs ARMLINT_BINARY with `args` in `cwd` (default: the project root), feeding `input` on
+// standard input. `env` entries NAME=VALUE are set in the child's environment; a bare NAME is
+// removed from it.
+ProcessResult run_armlint(const std::vector<std::string>& args, const std::string& input = "",
+                          const std::vector<std::string>& env = {}, const std::string& cwd = "");
+
+}  // namespace armlint::testing
