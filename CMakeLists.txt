@@ -12,10 +12,13 @@ endif()
 option(ARMLINT_WERROR "Treat compiler warnings as errors" OFF)
 option(ARMLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ARMLINT_BUILD_BENCH "Build the benchmark in bench/ (not run by ctest)" ON)
 
 find_package(RapidJSON REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(Threads REQUIRED)
 
 # Forge's arithmetic is float32 with round-to-nearest for every operation: no contraction into
 # FMA and no fast-math anywhere, or `armlint sample` stops matching Forge bit for bit.
@@ -43,7 +46,12 @@ target_link_libraries(armlint_core PUBLIC fmt::fmt)
 file(GLOB ARMLINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(armlint ${ARMLINT_CLI_SOURCES})
 target_include_directories(armlint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11)
+target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11 Threads::Threads
+  tomlplusplus::tomlplusplus)
+
+if(ARMLINT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
 
 if(ARMLINT_BUILD_TESTS)
   enable_testing()

@@ -13,3 +13,17 @@ target_compile_definitions(armlint_tests PRIVATE
   ARMLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_dependencies(armlint_tests armlint)
 gtest_discover_tests(armlint_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# SARIF output against the official schema (needs ../shared/schemas; skipped without it).
+add_test(NAME SarifValidatesAgainstTheOfficialSchema
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/sarif_validate.py $<TARGET_FILE:armlint>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared/schemas/sarif-schema-2.1.0.json)
+set_tests_properties(SarifValidatesAgainstTheOfficialSchema PROPERTIES SKIP_RETURN_CODE 77)
+
+# The pre-commit hook, run for real by pre-commit in a temporary repository.
+add_test(NAME PreCommitHookFailsOnBadAndPassesOnFixed
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/precommit_test.sh ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE_DIR:armlint>)
+set_tests_properties(PreCommitHookFailsOnBadAndPassesOnFixed PROPERTIES SKIP_RETURN_CODE 77
+  TIMEOUT 300)
+

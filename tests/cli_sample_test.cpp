@@ -27,13 +27,15 @@ void expect_golden(const std::string& name, const std::string& actual) {
 }
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-    fs::path path = fs::temp_directory_path() / ("armlint-" + std::to_string(::getpid()) + "-" + name);
+    fs::path path =
+        fs::temp_directory_path() / ("armlint-" + std::to_string(::getpid()) + "-" + name);
     std::ofstream(path, std::ios::binary) << text;
     return path;
 }
 
-const std::vector<std::string> kPiston = {"sample", "samples/good/piston.json", "--steps", "4",
-                                          "--matrix", "--elements", "--poll", "0.9:0.99,0.99:0.5"};
+const std::vector<std::string> kPiston = {
+    "sample", "samples/good/piston.json", "--steps", "4", "--matrix", "--elements",
+    "--poll", "0.9:0.99,0.99:0.5"};
 
 std::vector<std::string> with_format(std::vector<std::string> args, const char* format) {
     args.push_back("--format");
@@ -86,16 +88,16 @@ TEST(SampleCli, JsonHasTheDocumentedShape) {
 }
 
 TEST(SampleCli, DefaultStepsAreEightAndTimesAreFloat32) {
-    const auto run = run_armlint({"sample", "samples/good/piston.json", "--clip", "extend",
-                                  "--format", "json"});
+    const auto run =
+        run_armlint({"sample", "samples/good/piston.json", "--clip", "extend", "--format", "json"});
     rapidjson::Document doc;
     ASSERT_FALSE(doc.Parse(run.out.c_str()).HasParseError());
     ASSERT_EQ(doc["clips"].Size(), 1u);
     const auto& samples = doc["clips"][0]["samples"];
     ASSERT_EQ(samples.Size(), 8u);
     EXPECT_EQ(samples[7]["t"].GetDouble(), 0.875);
-    const auto at = run_armlint({"sample", "samples/good/piston.json", "--at", "0.1",
-                                 "--format", "json"});
+    const auto at =
+        run_armlint({"sample", "samples/good/piston.json", "--at", "0.1", "--format", "json"});
     EXPECT_NE(at.out.find("\"t\":0.1,"), std::string::npos) << at.out;  // shortest float32 form
 }
 
@@ -126,8 +128,8 @@ TEST(SampleCli, APollThatWouldHangForgeIsAnErrorNotAHang) {
       "clips": {"spin": {"loop": true, "joint_clips": {"lid": [{"variable": "offset_x",
       "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]},
       "events": {"0.5": "a", "1e30": "b"}}}})");
-    const auto run = run_armlint({"sample", path.string(), "--poll", "0.4:0.6", "--format",
-                                  "json"});
+    const auto run =
+        run_armlint({"sample", path.string(), "--poll", "0.4:0.6", "--format", "json"});
     fs::remove(path);
     EXPECT_EQ(run.exit_code, 1) << run.out;
     EXPECT_NE(run.err.find("clip 'spin'"), std::string::npos) << run.err;

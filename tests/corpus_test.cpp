@@ -4,6 +4,7 @@
 #include <rapidjson/document.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "support/process.hpp"
@@ -96,6 +97,31 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
               problems.end());
     // The two state machines kept under armatures/ are recognised, not misreported.
     EXPECT_EQ(counts["S011"], 2);
+}
+
+}  // namespace
+}  // namespace armlint
+
+namespace armlint {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_armlint;
+
+// The example on the Forge documentation page must pass without errors or warnings.
+TEST(DocumentationExample, HasNoErrorsOrWarnings) {
+    const std::string page_path = std::string(ARMLINT_SHARED_DIR) + "/spec/armature-files.txt";
+    if (!fs::exists(page_path)) GTEST_SKIP() << "no " << page_path;
+    std::ifstream in(page_path);
+    const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto begin = page.find("{\n  \"joints\"");
+    const auto end = page.find("\n}\n", begin);
+    ASSERT_NE(begin, std::string::npos);
+    ASSERT_NE(end, std::string::npos);
+    const std::string example = page.substr(begin, end + 2 - begin);
+    const auto run = run_armlint({"check", "--format", "json", "-"}, example);
+    EXPECT_EQ(run.exit_code, 0) << run.out;
+    EXPECT_NE(run.out.find("\"errors\": 0,\n    \"warnings\": 0"), std::string::npos) << run.out;
 }
 
 }  // namespace

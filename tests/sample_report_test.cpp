@@ -201,8 +201,8 @@ TEST(SampleCsv, GoldenElementsAndErrors) {
               "open,0,lid,offset_y,0\n"
               "open,0,element[0],untransformed,\n"
               "bad,0,lid,error,\"" +
-                  kBadMessage + "\"\n" + "bad,0,element[0],error,\"" +
-                  kBadMessage.substr(0, 39) + ", element 0" + kBadMessage.substr(39) + "\"\n");
+                  kBadMessage + "\"\n" + "bad,0,element[0],error,\"" + kBadMessage.substr(0, 39) +
+                  ", element 0" + kBadMessage.substr(39) + "\"\n");
 }
 
 // ---- table ----

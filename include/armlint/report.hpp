@@ -25,6 +25,24 @@ std::string render_text(const std::vector<FileReport>& reports, const TextOption
 //  "warnings","infos"}}
 std::string render_json(const std::vector<FileReport>& reports);
 
+// One line per diagnostic: `path:line:col: severity[CODE]: message`, then the summary line.
+std::string render_concise(const std::vector<FileReport>& reports, bool quiet);
+
+// SARIF 2.1.0 for GitHub code scanning and other SARIF consumers: one run, every rule in
+// tool.driver.rules, one result per diagnostic with a relative URI and a region.
+std::string render_sarif(const std::vector<FileReport>& reports);
+
+// GitHub Actions workflow commands: `::error file=…,line=…,col=…,endLine=…,endColumn=…,
+// title=CODE::message` (warning, notice), escaped as GitHub requires.
+std::string render_github(const std::vector<FileReport>& reports);
+
+// JUnit XML (GitLab, Jenkins): one testsuite, one testcase per file, a failure per diagnostic
+// at or above `fail_on`; the others are listed in the testcase's system-out.
+std::string render_junit(const std::vector<FileReport>& reports, Severity fail_on);
+
+// Counts per rule, most frequent first: `  12  C303  empty-clip`.
+std::string render_statistics(const std::vector<FileReport>& reports);
+
 // The summary line of the text format: `3 errors, 1 warning in 2 of 7 files`.
 std::string summary_line(const Summary& summary);
 

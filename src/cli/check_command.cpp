@@ -1,14 +1,17 @@
-// `armlint check [PATH...]`: check files and directories, print diagnostics, gate with the exit
-// status.
+// `armlint check [PATH...]`: check files and directories, print diagnostics in the chosen
+// format, and gate with the exit status.
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
-#include "armlint/check.hpp"
+#include "armlint/policy.hpp"
 #include "armlint/report.hpp"
+#include "cli/check_files.hpp"
 #include "cli/commands.hpp"
+#include "cli/config.hpp"
 #include "cli/discover.hpp"
 
 namespace armlint::cli {
@@ -21,6 +24,14 @@ struct CheckSettings {
     std::string color = "auto";
     std::string stdin_filename = "<stdin>";
     bool quiet = false;
+    unsigned jobs = 0;  // 0: one per core
+    std::string config_path;
+    bool no_config = false;
+    std::vector<std::string> select;
+    std::vector<std::string> ignore;
+    std::string fail_on;
+    std::optional<std::size_t> max_warnings;
+    bool statistics = false;
 };
 
 bool use_color(const std::string& choice) {
@@ -30,37 +41,89 @@ bool use_color(const std::string& choice) {
     return isatty(STDOUT_FILENO) && (no_color == nullptr || *no_color == '\0');
 }
 
-FileReport check_input(const Input& input) {
-    FileReport report;
-    report.path = input.display;
-    std::unique_ptr<Source> source;
-    if (input.is_stdin) {
-        source = read_stream(stdin, input.display);
-    } else {
-        std::string error;
-        source = FileSource::open(input.display, error);
-        if (!source) {
-            report.unreadable = true;
-            report.read_error = error;
-            return report;
+// Reads the configuration the settings ask for (or the nearest one). False: it has mistakes,
+// which are printed.
+bool read_config(const CheckSettings& settings, Config& config) {
+    if (settings.no_config) return true;
+    std::optional<std::string> path = settings.config_path;
+    if (settings.config_path.empty()) path = find_config(".");
+    if (!path) return true;
+    if (!std::filesystem::is_regular_file(*path)) {
+        std::fprintf(stderr, "armlint: cannot read the configuration %s\n", path->c_str());
+        return false;
+    }
+    std::vector<ConfigError> errors;
+    if (load_config(*path, config, errors)) return true;
+    for (const ConfigError& e : errors)
+        std::fprintf(stderr, "%s\n", e.format().c_str());
+    return false;
+}
+
+// Command-line selectors; false (and a message) if one names no rule.
+bool parse_selectors(const std::vector<std::string>& selectors, std::vector<RuleId>& out) {
+    for (const std::string& s : selectors) {
+        std::vector<RuleId> rules = rules_matching(s);
+        if (rules.empty()) {
+            std::fprintf(stderr, "armlint: unknown rule `%s`; `armlint rules` lists them\n",
+                         s.c_str());
+            return false;
         }
+        out.insert(out.end(), rules.begin(), rules.end());
     }
-    CheckResult result = check_source(*source, CheckOptions{});
-    if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
-        report.unreadable = true;
-        report.read_error = file->error();
-        return report;
+    return true;
+}
+
+// The configuration first, then the command line, which wins.
+bool build_policy(const CheckSettings& settings, const Config& config, Policy& policy) {
+    for (const RuleSetting& r : config.rules) {
+        if (r.severity) policy.set_severity(r.rule, *r.severity);
     }
-    locate(*source, result.diagnostics);
-    report.diagnostics = std::move(result.diagnostics);
-    report.dropped = result.dropped;
-    return report;
+    std::vector<RuleId> select, ignore;
+    if (!parse_selectors(settings.select, select) || !parse_selectors(settings.ignore, ignore)) {
+        return false;
+    }
+    if (!settings.select.empty()) {
+        policy.select_only(select);
+    } else if (config.select) {
+        policy.select_only(*config.select);
+    }
+    policy.turn_off(settings.ignore.empty() ? config.ignore : ignore);
+    for (const RuleSetting& r : config.rules) {
+        if (!r.severity) policy.turn_off({r.rule});
+    }
+    policy.per_file_ignores = config.per_file_ignores;
+    return true;
+}
+
+std::string render(const CheckSettings& settings, const std::vector<FileReport>& reports,
+                   Severity fail_on) {
+    const std::string& f = settings.format;
+    if (f == "json") return render_json(reports);
+    if (f == "concise") return render_concise(reports, settings.quiet);
+    if (f == "sarif") return render_sarif(reports);
+    if (f == "github") return render_github(reports);
+    if (f == "junit") return render_junit(reports, fail_on);
+    return render_text(reports, {use_color(settings.color), settings.quiet});
+}
+
+int exit_status(const Summary& summary, Severity fail_on, std::optional<std::size_t> max_warnings) {
+    if (summary.unreadable > 0) return kExitUsage;
+    if (summary.errors > 0) return kExitErrors;
+    if (fail_on == Severity::warning && summary.warnings > 0) return kExitErrors;
+    if (max_warnings && summary.warnings > *max_warnings) return kExitErrors;
+    return kExitClean;
 }
 
 int run_check(const CheckSettings& settings) {
+    Config config;
+    Policy policy;
+    if (!read_config(settings, config) || !build_policy(settings, config, policy)) {
+        return kExitUsage;
+    }
     std::vector<std::string> paths = settings.paths;
     if (paths.empty()) paths.push_back(".");
-    const Discovery found = discover(paths, settings.stdin_filename);
+    const Discovery found =
+        discover(paths, settings.stdin_filename, {config.base_dir, config.include, config.exclude});
     std::vector<FileReport> reports;
     for (const Unreadable& u : found.unreadable) {
         FileReport r;
@@ -69,16 +132,20 @@ int run_check(const CheckSettings& settings) {
         r.read_error = u.reason;
         reports.push_back(std::move(r));
     }
-    for (const Input& input : found.inputs)
-        reports.push_back(check_input(input));
-    if (settings.format == "json") {
-        write_stdout(render_json(reports));
-    } else {
-        write_stdout(render_text(reports, {use_color(settings.color), settings.quiet}));
+    for (FileReport& report : check_in_parallel(found.inputs, settings.jobs)) {
+        apply_policy(policy, relative_to(report.path, config.base_dir), report);
+        reports.push_back(std::move(report));
     }
-    const Summary summary = summarize(reports);
-    if (summary.unreadable > 0) return kExitUsage;
-    return summary.errors > 0 ? kExitErrors : kExitClean;
+    Severity fail_on = config.fail_on.value_or(Severity::error);
+    if (!settings.fail_on.empty()) fail_on = *severity_from_name(settings.fail_on);
+    write_stdout(render(settings, reports, fail_on));
+    if (settings.statistics) {
+        const std::string table = render_statistics(reports);
+        const bool for_people = settings.format == "text" || settings.format == "concise";
+        std::fputs(table.c_str(), for_people ? stdout : stderr);
+    }
+    return exit_status(summarize(reports), fail_on,
+                       settings.max_warnings ? settings.max_warnings : config.max_warnings);
 }
 
 }  // namespace
@@ -89,23 +156,38 @@ void write_stdout(const std::string& text) {
 }
 
 Runner add_check_command(CLI::App& app) {
-    auto settings = std::make_shared<CheckSettings>();
+    auto s = std::make_shared<CheckSettings>();
     CLI::App* cmd = app.add_subcommand("check",
                                        "Check armature files against the grammar and "
                                        "what Forge 1.12.2 does with them");
-    cmd->add_option("paths", settings->paths,
+    cmd->add_option("paths", s->paths,
                     "Files, directories (every *.json below an `armatures` folder) or - for "
                     "standard input; default: the current directory");
-    cmd->add_option("--format", settings->format, "Output format")
-        ->check(CLI::IsMember({"text", "json"}))
+    cmd->add_option("--format", s->format, "Output format")
+        ->check(CLI::IsMember({"text", "concise", "json", "sarif", "github", "junit"}))
         ->capture_default_str();
-    cmd->add_option("--color", settings->color, "Colour the text output")
+    cmd->add_option("--color", s->color, "Colour the text output")
         ->check(CLI::IsMember({"auto", "always", "never"}))
         ->capture_default_str();
-    cmd->add_option("--stdin-filename", settings->stdin_filename,
+    cmd->add_option("--stdin-filename", s->stdin_filename,
                     "The name to use for standard input in messages");
-    cmd->add_flag("-q,--quiet", settings->quiet, "Print only the diagnostics, no summary");
-    return [settings] { return run_check(*settings); };
+    cmd->add_flag("-q,--quiet", s->quiet, "Print only the diagnostics, no summary");
+    cmd->add_option("-j,--jobs", s->jobs,
+                    "Files checked in parallel (default: one per core); output order is the same")
+        ->check(CLI::Range(0u, 1024u));
+    cmd->add_option("--config", s->config_path, "Read this armlint.toml instead of the nearest");
+    cmd->add_flag("--no-config", s->no_config, "Read no configuration file");
+    cmd->add_option("--select", s->select, "Only these rules (codes, names or prefixes)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    cmd->add_option("--ignore", s->ignore, "Not these rules (codes, names or prefixes)")
+        ->delimiter(',')
+        ->allow_extra_args(false);
+    cmd->add_option("--fail-on", s->fail_on, "Exit 1 on errors (default) or also on warnings")
+        ->check(CLI::IsMember({"error", "warning"}));
+    cmd->add_option("--max-warnings", s->max_warnings, "Exit 1 when there are more warnings");
+    cmd->add_flag("--statistics", s->statistics, "Print the number of diagnostics per rule");
+    return [s] { return run_check(*s); };
 }
 
 }  // namespace armlint::cli

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "armlint/glob.hpp"
+
 namespace armlint::cli {
 
 namespace fs = std::filesystem;
@@ -26,21 +28,39 @@ std::string display_name(const fs::path& path) {
     return s.starts_with("./") ? s.substr(2) : s;
 }
 
-void walk_directory(const fs::path& root, Discovery& out) {
+bool matches_any(const std::vector<std::string>& globs, const std::string& relative) {
+    return std::any_of(globs.begin(), globs.end(),
+                       [&](const std::string& g) { return glob_match(g, relative); });
+}
+
+void walk_directory(const fs::path& root, const WalkFilter& filter, Discovery& out) {
     std::error_code ec;
     auto options = fs::directory_options::skip_permission_denied;
     for (fs::recursive_directory_iterator it(root, options, ec), end; !ec && it != end;
          it.increment(ec)) {
         std::error_code type_ec;
         if (!it->is_regular_file(type_ec) || it->path().extension() != ".json") continue;
-        if (below_armatures_folder(it->path())) out.inputs.push_back({display_name(it->path())});
+        const std::string relative = relative_to(it->path().string(), filter.base_dir);
+        if (matches_any(filter.exclude, relative)) continue;
+        if (below_armatures_folder(it->path()) || matches_any(filter.include, relative)) {
+            out.inputs.push_back({display_name(it->path())});
+        }
     }
     if (ec) out.unreadable.push_back({display_name(root), ec.message()});
 }
 
 }  // namespace
 
-Discovery discover(const std::vector<std::string>& paths, const std::string& stdin_name) {
+std::string relative_to(const std::string& path, const std::string& base_dir) {
+    std::error_code ec;
+    const fs::path base = base_dir.empty() ? fs::current_path(ec) : fs::path(base_dir);
+    const fs::path absolute = fs::absolute(path, ec).lexically_normal();
+    const fs::path relative = absolute.lexically_relative(base);
+    return relative.empty() ? absolute.generic_string() : relative.generic_string();
+}
+
+Discovery discover(const std::vector<std::string>& paths, const std::string& stdin_name,
+                   const WalkFilter& filter) {
     Discovery out;
     for (const std::string& path : paths) {
         if (path == "-") {
@@ -52,7 +72,7 @@ Discovery discover(const std::vector<std::string>& paths, const std::string& std
         if (ec || !fs::exists(status)) {
             out.unreadable.push_back({path, ec ? ec.message() : "No such file or directory"});
         } else if (fs::is_directory(status)) {
-            walk_directory(path, out);
+            walk_directory(path, filter, out);
         } else {
             out.inputs.push_back({display_name(path)});
         }

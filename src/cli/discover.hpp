@@ -22,6 +22,17 @@ struct Discovery {
     std::vector<Unreadable> unreadable;
 };
 
-Discovery discover(const std::vector<std::string>& paths, const std::string& stdin_name);
+// Extra globs for the directory walk (from the configuration), relative to `base_dir`.
+struct WalkFilter {
+    std::string base_dir;              // absolute; empty: the current directory
+    std::vector<std::string> include;  // also check these *.json files
+    std::vector<std::string> exclude;  // never check these
+};
+
+Discovery discover(const std::vector<std::string>& paths, const std::string& stdin_name,
+                   const WalkFilter& filter = {});
+
+// `path` relative to `base_dir` ('/'-separated), for matching configuration globs.
+std::string relative_to(const std::string& path, const std::string& base_dir);
 
 }  // namespace armlint::cli

@@ -42,7 +42,8 @@ std::optional<float> parse_time(const std::string& text) {
 
 std::string list_names(const std::set<std::string>& names) {
     std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    for (const std::string& n : names)
+        out += (out.empty() ? "" : ", ") + n;
     return out.empty() ? "(none)" : out;
 }
 
@@ -51,20 +52,22 @@ bool names_exist(const Armature& armature, const SampleSettings& s) {
     std::set<std::string> clips, joints;
     for (const Clip& clip : armature.clips) {
         clips.insert(clip.name);
-        for (const JointClip& jc : clip.joint_clips) joints.insert(jc.joint);
+        for (const JointClip& jc : clip.joint_clips)
+            joints.insert(jc.joint);
     }
-    for (const Joint& joint : armature.joints) joints.insert(joint.name);
+    for (const Joint& joint : armature.joints)
+        joints.insert(joint.name);
     for (const std::string& c : s.clips) {
         if (clips.count(c) == 0) {
-            print_error("no clip `" + c + "` in " + s.file + "; its clips are: " +
-                        list_names(clips));
+            print_error("no clip `" + c + "` in " + s.file +
+                        "; its clips are: " + list_names(clips));
             return false;
         }
     }
     for (const std::string& j : s.joints) {
         if (joints.count(j) == 0) {
-            print_error("no joint `" + j + "` in " + s.file + "; its joints are: " +
-                        list_names(joints));
+            print_error("no joint `" + j + "` in " + s.file +
+                        "; its joints are: " + list_names(joints));
             return false;
         }
     }
@@ -114,7 +117,8 @@ std::size_t report_eval_errors(const SampleReport& report) {
             if (p.error) messages.insert(p.error->message());
         }
     }
-    for (const std::string& m : messages) std::fprintf(stderr, "error: %s\n", m.c_str());
+    for (const std::string& m : messages)
+        std::fprintf(stderr, "error: %s\n", m.c_str());
     return messages.size();
 }
 
@@ -151,14 +155,20 @@ Runner add_sample_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "sample", "Evaluate clips at chosen times exactly as Forge 1.12.2 does (float32)");
     cmd->add_option("file", s->file, "The armature file")->required();
-    cmd->add_option("--clip", s->clips, "A clip to sample (repeatable); default: every clip");
-    cmd->add_option("--at", s->times, "Times to sample, e.g. 0,0.25,0.5")->delimiter(',');
+    cmd->add_option("--clip", s->clips, "A clip to sample (repeatable); default: every clip")
+        ->allow_extra_args(false);
+    cmd->add_option("--at", s->times, "Times to sample, e.g. 0,0.25,0.5")
+        ->delimiter(',')
+        ->allow_extra_args(false);
     cmd->add_option("--steps", s->steps, "Without --at: sample t = 0, 1/N, ..., (N-1)/N")
         ->capture_default_str();
-    cmd->add_option("--joint", s->joints, "A joint to show (repeatable); default: every joint");
+    cmd->add_option("--joint", s->joints, "A joint to show (repeatable); default: every joint")
+        ->allow_extra_args(false);
     cmd->add_flag("--matrix", s->matrix, "Show each joint's 4x4 transform");
     cmd->add_flag("--elements", s->elements, "Show each model element's blended transform");
-    cmd->add_option("--poll", s->polls, "Event polls FROM:TO, e.g. 0:0.5,0.5:1")->delimiter(',');
+    cmd->add_option("--poll", s->polls, "Event polls FROM:TO, e.g. 0:0.5,0.5:1")
+        ->delimiter(',')
+        ->allow_extra_args(false);
     cmd->add_option("--format", s->format, "Output format")
         ->check(CLI::IsMember({"table", "csv", "json"}))
         ->capture_default_str();

@@ -1,0 +1,18 @@
+// Checking the files `armlint check` found, on several threads.
+#pragma once
+
+#include <vector>
+
+#include "armlint/diagnostic.hpp"
+#include "cli/discover.hpp"
+
+namespace armlint::cli {
+
+// Reads, checks and locates one input.
+FileReport check_input(const Input& input);
+
+// Checks every input on `jobs` threads (0: one per core). The reports come back in input
+// order whatever the threads' timing, so the output is the same as with one job.
+std::vector<FileReport> check_in_parallel(const std::vector<Input>& inputs, unsigned jobs);
+
+}  // namespace armlint::cli

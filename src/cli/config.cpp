@@ -1,0 +1,177 @@
+#include "cli/config.hpp"
+
+#include <fmt/format.h>
+
+#include <toml++/toml.h>
+#include <filesystem>
+
+#include "armlint/suggest.hpp"
+
+namespace armlint::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::string_view kTopLevelKeys[] = {"select",  "ignore",  "fail-on", "max-warnings",
+                                              "include", "exclude", "rules",   "per-file-ignores"};
+
+class Reader {
+  public:
+    Reader(std::string path, Config& config, std::vector<ConfigError>& errors)
+        : path_(std::move(path)), config_(config), errors_(errors) {}
+
+    void read(const toml::table& root) {
+        for (auto&& [key, node] : root)
+            read_top_level(key, node);
+    }
+
+    void error(const toml::source_region& at, std::string message) {
+        errors_.push_back({path_, at.begin.line, at.begin.column, std::move(message)});
+    }
+
+  private:
+    void read_top_level(const toml::key& key, const toml::node& node) {
+        const std::string_view name = key.str();
+        if (name == "select") {
+            config_.select = selectors(node, "select");
+        } else if (name == "ignore") {
+            config_.ignore = selectors(node, "ignore");
+        } else if (name == "include" || name == "exclude") {
+            (name == "include" ? config_.include : config_.exclude) = strings(node, name);
+        } else if (name == "fail-on") {
+            auto value = node.value<std::string>();
+            if (value == "error" || value == "warning") {
+                config_.fail_on = *value == "error" ? Severity::error : Severity::warning;
+            } else {
+                error(node.source(), "`fail-on` must be \"error\" or \"warning\"");
+            }
+        } else if (name == "max-warnings") {
+            auto value = node.value<std::int64_t>();
+            if (value && *value >= 0) {
+                config_.max_warnings = static_cast<std::size_t>(*value);
+            } else {
+                error(node.source(), "`max-warnings` must be a non-negative integer");
+            }
+        } else if (name == "rules") {
+            read_rules(node);
+        } else if (name == "per-file-ignores") {
+            read_per_file_ignores(node);
+        } else {
+            std::string message = fmt::format("unknown key `{}` in the configuration", name);
+            if (auto best = closest_name(name, kTopLevelKeys)) {
+                message += fmt::format(" (did you mean `{}`?)", *best);
+            }
+            error(key.source(), message);
+        }
+    }
+
+    std::vector<std::string> strings(const toml::node& node, std::string_view what) {
+        std::vector<std::string> out;
+        const toml::array* array = node.as_array();
+        if (array == nullptr) {
+            error(node.source(), fmt::format("`{}` must be an array of strings", what));
+            return out;
+        }
+        for (const toml::node& element : *array) {
+            if (auto s = element.value<std::string>()) {
+                out.push_back(*s);
+            } else {
+                error(element.source(), fmt::format("`{}` must be an array of strings", what));
+            }
+        }
+        return out;
+    }
+
+    std::vector<RuleId> selectors(const toml::node& node, std::string_view what) {
+        std::vector<RuleId> out;
+        const toml::array* array = node.as_array();
+        if (array == nullptr) {
+            error(node.source(), fmt::format("`{}` must be an array of rule codes", what));
+            return out;
+        }
+        for (const toml::node& element : *array) {
+            auto selector = element.value<std::string>();
+            std::vector<RuleId> rules =
+                selector ? rules_matching(*selector) : std::vector<RuleId>{};
+            if (rules.empty()) {
+                error(element.source(), selector ? fmt::format("unknown rule `{}`", *selector)
+                                                 : "rule codes must be strings");
+            }
+            out.insert(out.end(), rules.begin(), rules.end());
+        }
+        return out;
+    }
+
+    void read_rules(const toml::node& node) {
+        const toml::table* table = node.as_table();
+        if (table == nullptr) return error(node.source(), "`rules` must be a table");
+        for (auto&& [key, value] : *table) {
+            const Rule* rule = find_rule(key.str());
+            if (rule == nullptr) {
+                error(key.source(), fmt::format("unknown rule `{}`", key.str()));
+                continue;
+            }
+            auto level = value.value<std::string>();
+            if (level == "off") {
+                config_.rules.push_back({rule->id, std::nullopt});
+            } else if (auto severity = level ? severity_from_name(*level) : std::nullopt) {
+                config_.rules.push_back({rule->id, severity});
+            } else {
+                error(value.source(),
+                      "a rule's level is \"error\", \"warning\", \"info\" or \"off\"");
+            }
+        }
+    }
+
+    void read_per_file_ignores(const toml::node& node) {
+        const toml::table* table = node.as_table();
+        if (table == nullptr) return error(node.source(), "`per-file-ignores` must be a table");
+        for (auto&& [key, value] : *table) {
+            config_.per_file_ignores.push_back(
+                {std::string(key.str()), selectors(value, "per-file-ignores")});
+        }
+    }
+
+    std::string path_;
+    Config& config_;
+    std::vector<ConfigError>& errors_;
+};
+
+}  // namespace
+
+std::string ConfigError::format() const {
+    return fmt::format("{}:{}:{}: error: {}", path, line, column, message);
+}
+
+std::optional<std::string> find_config(const std::string& start) {
+    std::error_code ec;
+    fs::path dir = fs::absolute(start, ec);
+    while (!ec) {
+        for (const char* name : {"armlint.toml", ".armlint.toml"}) {
+            if (fs::is_regular_file(dir / name, ec)) return (dir / name).string();
+        }
+        if (fs::exists(dir / ".git", ec) || !dir.has_parent_path() || dir.parent_path() == dir) {
+            break;
+        }
+        dir = dir.parent_path();
+    }
+    return std::nullopt;
+}
+
+bool load_config(const std::string& path, Config& config, std::vector<ConfigError>& errors) {
+    config.path = path;
+    std::error_code ec;
+    config.base_dir = fs::absolute(path, ec).parent_path().string();
+    const std::size_t errors_before = errors.size();
+    try {
+        const toml::table root = toml::parse_file(path);
+        Reader(path, config, errors).read(root);
+    } catch (const toml::parse_error& e) {
+        errors.push_back(
+            {path, e.source().begin.line, e.source().begin.column, std::string(e.description())});
+    }
+    return errors.size() == errors_before;
+}
+
+}  // namespace armlint::cli

@@ -1,0 +1,84 @@
+#include "armlint/glob.hpp"
+
+namespace armlint {
+
+namespace {
+
+// Matches `[...]` at pattern[p] against c; sets p past the class. False if malformed.
+bool match_class(std::string_view pattern, std::size_t& p, char c, bool& matched) {
+    std::size_t i = p + 1;
+    bool negate = i < pattern.size() && (pattern[i] == '!' || pattern[i] == '^');
+    if (negate) ++i;
+    bool hit = false;
+    bool first = true;
+    for (; i < pattern.size() && (first || pattern[i] != ']'); first = false) {
+        char lo = pattern[i], hi = lo;
+        if (i + 2 < pattern.size() && pattern[i + 1] == '-' && pattern[i + 2] != ']') {
+            hi = pattern[i + 2];
+            i += 3;
+        } else {
+            ++i;
+        }
+        if (c >= lo && c <= hi) hit = true;
+    }
+    if (i >= pattern.size()) return false;
+    p = i + 1;
+    matched = hit != negate;
+    return true;
+}
+
+bool match_here(std::string_view pattern, std::size_t p, std::string_view path, std::size_t s) {
+    while (p < pattern.size()) {
+        const char pc = pattern[p];
+        if (pc == '*' && p + 1 < pattern.size() && pattern[p + 1] == '*') {
+            // `**/` may match nothing; `**` otherwise matches anything, slashes included.
+            std::size_t rest = p + 2;
+            if (rest < pattern.size() && pattern[rest] == '/') {
+                if (match_here(pattern, rest + 1, path, s)) return true;
+            }
+            for (std::size_t k = s; k <= path.size(); ++k) {
+                if (match_here(pattern, rest, path, k)) return true;
+            }
+            return false;
+        }
+        if (pc == '*') {
+            for (std::size_t k = s; k <= path.size(); ++k) {
+                if (match_here(pattern, p + 1, path, k)) return true;
+                if (k < path.size() && path[k] == '/') break;
+            }
+            return false;
+        }
+        if (s >= path.size()) return false;
+        if (pc == '?') {
+            if (path[s] == '/') return false;
+            ++p, ++s;
+            continue;
+        }
+        if (pc == '[') {
+            bool matched = false;
+            std::size_t q = p;
+            if (match_class(pattern, q, path[s], matched)) {
+                if (!matched || path[s] == '/') return false;
+                p = q, ++s;
+                continue;
+            }
+        }
+        if (pc != path[s]) return false;
+        ++p, ++s;
+    }
+    return s == path.size();
+}
+
+}  // namespace
+
+bool glob_match(std::string_view pattern, std::string_view path) {
+    if (pattern.starts_with("./")) pattern.remove_prefix(2);
+    if (path.starts_with("./")) path.remove_prefix(2);
+    if (pattern.find('/') == std::string_view::npos) {
+        const auto slash = path.rfind('/');
+        if (slash != std::string_view::npos) path.remove_prefix(slash + 1);
+    }
+    return match_here(pattern, 0, path, 0);
+}
+
+}  // namespace armlint

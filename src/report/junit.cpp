@@ -1,0 +1,94 @@
+// `--format junit`: JUnit XML for GitLab and Jenkins test reports.
+#include <fmt/format.h>
+
+#include "armlint/report.hpp"
+
+namespace armlint {
+
+namespace {
+
+// XML text and attribute escaping; characters XML 1.0 cannot hold become U+FFFD.
+std::string xml(std::string_view text) {
+    std::string out;
+    for (char c : valid_utf8(text)) {
+        switch (c) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            case '\'':
+                out += "&apos;";
+                break;
+            default:
+                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+                    out += "\xEF\xBF\xBD";
+                } else {
+                    out += c;
+                }
+        }
+    }
+    return out;
+}
+
+std::string headline(const std::string& path, const Diagnostic& d) {
+    return fmt::format("{}:{}:{}: {}[{}]: {}", path, d.location.start.line, d.location.start.column,
+                       severity_name(d.severity), rule_info(d.rule).code, d.message);
+}
+
+std::string details(const std::string& path, const Diagnostic& d) {
+    std::string text = headline(path, d);
+    if (!d.help.empty()) text += "\nhelp: " + d.help;
+    if (!d.note.empty()) text += "\nnote: " + d.note;
+    return text;
+}
+
+std::string testcase(const FileReport& report, Severity fail_on, std::size_t& failures) {
+    std::string body;
+    std::string other;
+    if (report.unreadable) {
+        body += fmt::format("      <error message=\"{}\"/>\n",
+                            xml("cannot read the file: " + report.read_error));
+    }
+    for (const Diagnostic& d : report.diagnostics) {
+        if (d.severity >= fail_on) {
+            ++failures;
+            body += fmt::format("      <failure type=\"{}\" message=\"{}\">{}</failure>\n",
+                                rule_info(d.rule).code, xml(headline(report.path, d)),
+                                xml(details(report.path, d)));
+        } else {
+            other += details(report.path, d) + "\n";
+        }
+    }
+    if (!other.empty()) body += fmt::format("      <system-out>{}</system-out>\n", xml(other));
+    std::string open = fmt::format("    <testcase classname=\"armlint\" name=\"{}\" file=\"{}\"",
+                                   xml(report.path), xml(report.path));
+    if (body.empty()) return open + "/>\n";
+    return open + ">\n" + body + "    </testcase>\n";
+}
+
+}  // namespace
+
+std::string render_junit(const std::vector<FileReport>& reports, Severity fail_on) {
+    std::size_t failures = 0, errors = 0;
+    std::string cases;
+    for (const FileReport& report : reports) {
+        if (report.unreadable) ++errors;
+        cases += testcase(report, fail_on, failures);
+    }
+    const std::string counts =
+        fmt::format("tests=\"{}\" failures=\"{}\" errors=\"{}\"", reports.size(), failures, errors);
+    return fmt::format(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"armlint\" {0}>\n"
+        "  <testsuite name=\"armlint\" {0} skipped=\"0\">\n{1}  </testsuite>\n</testsuites>\n",
+        counts, cases);
+}
+
+}  // namespace armlint

@@ -1,0 +1,190 @@
+// `--format sarif`: SARIF 2.1.0, as GitHub code scanning accepts it.
+#include <fmt/format.h>
+#include <rapidjson/prettywriter.h>
+#include <rapidjson/stringbuffer.h>
+
+#include "armlint/report.hpp"
+
+namespace armlint {
+
+namespace {
+
+using Writer = rapidjson::PrettyWriter<rapidjson::StringBuffer>;
+
+constexpr std::string_view kInformationUri = "https://armlint.dev";
+
+void key(Writer& w, std::string_view k) {
+    w.Key(k.data(), static_cast<rapidjson::SizeType>(k.size()));
+}
+
+void string(Writer& w, std::string_view k, std::string_view value) {
+    key(w, k);
+    const std::string text = valid_utf8(value);
+    w.String(text.data(), static_cast<rapidjson::SizeType>(text.size()));
+}
+
+void text_object(Writer& w, std::string_view k, std::string_view text) {
+    key(w, k);
+    w.StartObject();
+    string(w, "text", text);
+    w.EndObject();
+}
+
+std::string_view level(Severity s) {
+    return s == Severity::error ? "error" : s == Severity::warning ? "warning" : "note";
+}
+
+// A relative reference (RFC 3986) for a path as the user named it; absolute paths become
+// file:// URIs.
+std::string path_uri(std::string_view path) {
+    std::string out = path.starts_with('/') ? "file://" : "";
+    for (unsigned char c : path) {
+        const bool plain =
+            std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~';
+        out += plain ? std::string(1, static_cast<char>(c)) : fmt::format("%{:02X}", c);
+    }
+    return out;
+}
+
+// Stable across edits that move a problem to another line: rule, file, pointer and message.
+std::string fingerprint(const std::string& path, const Diagnostic& d) {
+    std::uint64_t hash = 1469598103934665603ull;
+    for (std::string_view part : {rule_info(d.rule).code, std::string_view(path),
+                                  std::string_view(d.pointer), std::string_view(d.message)}) {
+        for (unsigned char c : part)
+            hash = (hash ^ c) * 1099511628211ull;
+        hash = (hash ^ 0xFF) * 1099511628211ull;
+    }
+    return fmt::format("{:016x}", hash);
+}
+
+void write_rule(Writer& w, const Rule& r) {
+    w.StartObject();
+    string(w, "id", r.code);
+    string(w, "name", r.name);
+    text_object(w, "shortDescription", r.summary);
+    text_object(w, "fullDescription", r.description);
+    key(w, "help");
+    w.StartObject();
+    string(w, "text", fmt::format("{} What Forge does: {}", r.fix, r.forge));
+    string(w, "markdown",
+           fmt::format("{}\n\n**What Forge does:** {}\n\n**Bad:** `{}`\n\n"
+                       "**Good:** `{}`",
+                       r.fix, r.forge, r.bad, r.good));
+    w.EndObject();
+    key(w, "defaultConfiguration");
+    w.StartObject();
+    string(w, "level", level(r.severity));
+    w.EndObject();
+    w.EndObject();
+}
+
+void write_region(Writer& w, const Location& at) {
+    key(w, "region");
+    w.StartObject();
+    key(w, "startLine");
+    w.Uint(at.start.line);
+    key(w, "startColumn");
+    w.Uint(at.start.column);
+    key(w, "endLine");
+    w.Uint(std::max(at.end.line, at.start.line));
+    key(w, "endColumn");
+    w.Uint(at.end.line > at.start.line ? at.end.column : std::max(at.end.column, at.start.column));
+    w.EndObject();
+}
+
+void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
+    const Rule& r = rule_info(d.rule);
+    w.StartObject();
+    string(w, "ruleId", r.code);
+    key(w, "ruleIndex");
+    w.Uint(static_cast<unsigned>(d.rule));
+    string(w, "level", level(d.severity));
+    std::string message = d.message;
+    if (!d.help.empty()) message += fmt::format(" (help: {})", d.help);
+    text_object(w, "message", message);
+    key(w, "locations");
+    w.StartArray();
+    w.StartObject();
+    key(w, "physicalLocation");
+    w.StartObject();
+    key(w, "artifactLocation");
+    w.StartObject();
+    string(w, "uri", path_uri(path));
+    w.EndObject();
+    write_region(w, d.location);
+    w.EndObject();
+    w.EndObject();
+    w.EndArray();
+    key(w, "partialFingerprints");
+    w.StartObject();
+    string(w, "armlint/v1", fingerprint(path, d));
+    w.EndObject();
+    w.EndObject();
+}
+
+void write_invocation(Writer& w, const std::vector<FileReport>& reports) {
+    key(w, "invocations");
+    w.StartArray();
+    w.StartObject();
+    bool ok = true;
+    key(w, "toolExecutionNotifications");
+    w.StartArray();
+    for (const FileReport& report : reports) {
+        if (!report.unreadable) continue;
+        ok = false;
+        w.StartObject();
+        string(w, "level", "error");
+        text_object(w, "message",
+                    fmt::format("cannot read {}: {}", report.path, report.read_error));
+        w.EndObject();
+    }
+    w.EndArray();
+    key(w, "executionSuccessful");
+    w.Bool(ok);
+    w.EndObject();
+    w.EndArray();
+}
+
+}  // namespace
+
+std::string render_sarif(const std::vector<FileReport>& reports) {
+    rapidjson::StringBuffer buffer;
+    Writer w(buffer);
+    w.SetIndent(' ', 2);
+    w.StartObject();
+    string(w, "$schema", "https://json.schemastore.org/sarif-2.1.0.json");
+    string(w, "version", "2.1.0");
+    key(w, "runs");
+    w.StartArray();
+    w.StartObject();
+    key(w, "tool");
+    w.StartObject();
+    key(w, "driver");
+    w.StartObject();
+    string(w, "name", "armlint");
+    string(w, "version", ARMLINT_VERSION);
+    string(w, "informationUri", kInformationUri);
+    key(w, "rules");
+    w.StartArray();
+    for (const Rule& r : all_rules())
+        write_rule(w, r);
+    w.EndArray();
+    w.EndObject();
+    w.EndObject();
+    string(w, "columnKind", "unicodeCodePoints");
+    write_invocation(w, reports);
+    key(w, "results");
+    w.StartArray();
+    for (const FileReport& report : reports) {
+        for (const Diagnostic& d : report.diagnostics)
+            write_result(w, report.path, d);
+    }
+    w.EndArray();
+    w.EndObject();
+    w.EndArray();
+    w.EndObject();
+    return std::string(buffer.GetString(), buffer.GetSize()) + "\n";
+}
+
+}  // namespace armlint
