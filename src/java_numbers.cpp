@@ -109,13 +109,4 @@ std::optional<float> java_parse_float(std::string_view text) {
     return std::strtof(literal->c_str(), nullptr);
 }
 
-float java_double_to_float(double value) {
-    // Doubles at or above FLT_MAX + half an ulp round to infinity (the tie goes to the even
-    // neighbour, which is infinity because FLT_MAX has an odd significand).
-    constexpr double kOverflow = 0x1.ffffffp+127;
-    if (value >= kOverflow) return std::numeric_limits<float>::infinity();
-    if (value <= -kOverflow) return -std::numeric_limits<float>::infinity();
-    return static_cast<float>(value);
-}
-
 }  // namespace armlint

@@ -286,3 +286,29 @@ TEST(Check, EventTextsAreCoercedLikeGson) {
 
 }  // namespace
 }  // namespace armlint
+
+namespace armlint {
+namespace {
+
+// forge-behaviour.md: equal-float event times collapse and the later key wins; a raw key
+// repeated verbatim keeps its first position (with its last value), so it only wins when no
+// other raw key took the float over after its first occurrence.
+TEST(Check, CollapsedEventTextsFollowForgesKeyOrder) {
+    CheckOptions build;
+    build.build_armature = true;
+    const auto text_of = [&](const std::string& events) {
+        const auto checked = testing::check_text(
+            R"({"joints": {"lid": {"0": [1]}}, "clips": {"c": {"loop": true, "joint_clips": {"lid": [{"variable": "offset_x", "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]}, "events": )" +
+                events + "}}}",
+            build);
+        const auto& clip_events = checked.result.armature->clips[0].events;
+        return clip_events.size() == 1 ? clip_events[0].text : std::string("?");
+    };
+    EXPECT_EQ(text_of(R"({"0.5": "A", "0.50": "B"})"), "B");
+    EXPECT_EQ(text_of(R"({"0.5": "A", "0.50": "B", "0.5": "C"})"), "B");
+    EXPECT_EQ(text_of(R"({"0.50": "B", "0.5": "A", "0.50": "C"})"), "A");
+    EXPECT_EQ(text_of(R"({"0.5": "A", "0.5": "C", "0.50": "B", "0.50": "D"})"), "D");
+}
+
+}  // namespace
+}  // namespace armlint

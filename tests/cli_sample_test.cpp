@@ -99,6 +99,13 @@ TEST(SampleCli, DefaultStepsAreEightAndTimesAreFloat32) {
     const auto at =
         run_armlint({"sample", "samples/good/piston.json", "--at", "0.1", "--format", "json"});
     EXPECT_NE(at.out.find("\"t\":0.1,"), std::string::npos) << at.out;  // shortest float32 form
+    // Times are read like Float.parseFloat reads them, Java's forms included.
+    const auto java = run_armlint({"sample", "samples/good/piston.json", "--clip", "extend", "--at",
+                                   "+0.5,0x1p-2,1e-50", "--format", "json"});
+    EXPECT_EQ(java.exit_code, 0) << java.err;
+    EXPECT_NE(java.out.find("{\"t\":0.5,"), std::string::npos) << java.out;
+    EXPECT_NE(java.out.find("{\"t\":0.25,"), std::string::npos) << java.out;
+    EXPECT_NE(java.out.find("{\"t\":0,"), std::string::npos) << java.out;
 }
 
 TEST(SampleCli, FileWithErrorsIsNotSampled) {

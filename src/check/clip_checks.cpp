@@ -61,6 +61,7 @@ void Walker::start_clip() {
     clip_.event_times.clear();
     clip_.event_key_ends.clear();
     clip_.event_model_index.clear();
+    clip_.event_owner.clear();
     clip_.events_begin = clip_.events_end = 0;
     clip_.events_pointer.clear();
     clip_.pending_single_sample_linear.clear();
@@ -115,6 +116,7 @@ void Walker::start_events() {
     clip_.event_times.clear();
     clip_.event_key_ends.clear();
     clip_.event_model_index.clear();
+    clip_.event_owner.clear();
     clip_.event_entries = 0;
     clip_.events_begin = frames_.back().begin;
     clip_.events_pointer = container_pointer();
@@ -125,9 +127,20 @@ void Walker::end_events(const Frame&) {
     clip_.events_end = bracket_end();
 }
 
+// Forge builds the event map from the raw keys in first-occurrence order (each with its last
+// value), and a raw key that parses to an earlier key's float replaces it. So the text of an
+// event is the last value of the latest raw key, by first occurrence, with that float: a raw key
+// repeated verbatim changes the text only if no other raw key took its float over since.
 void Walker::on_event_time(std::string_view key, KeySeen& seen, bool duplicate) {
-    current_event_ = duplicate ? seen.model_index : SIZE_MAX;
-    if (duplicate) return;
+    current_event_ = SIZE_MAX;
+    if (duplicate) {
+        const std::size_t i = seen.model_index;  // index into clip_.event_times
+        if (i < clip_.event_owner.size() && clip_.event_owner[i] == &seen) {
+            current_event_ = clip_.event_model_index[i];
+        }
+        return;
+    }
+    seen.model_index = SIZE_MAX;
     ++clip_.event_entries;
     const Span span = Span::string_token(stream_.Tell());
     std::optional<float> time = java_parse_float(key);
@@ -158,17 +171,19 @@ void Walker::on_event_time(std::string_view key, KeySeen& seen, bool duplicate) 
                 {Span::string_token(clip_.event_key_ends[i]), "the earlier event time", {}});
         }
         current_event_ = clip_.event_model_index[i];
-        seen.model_index = current_event_;
+        clip_.event_owner[i] = &seen;
+        seen.model_index = i;
         return;
     }
+    seen.model_index = clip_.event_times.size();
     clip_.event_times.push_back(*time);
     clip_.event_key_ends.push_back(span.end);
+    clip_.event_owner.push_back(&seen);
     if (current_clip_) {
         current_event_ = current_clip_->events.size();
         current_clip_->events.push_back(Event{*time, {}});
     }
     clip_.event_model_index.push_back(current_event_);
-    seen.model_index = current_event_;
 }
 
 void Walker::on_event_text(JsonKind kind, std::string_view text, Span span) {

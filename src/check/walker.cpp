@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "armlint/java_numbers.hpp"
 #include "armlint/suggest.hpp"
 #include "check/walker.hpp"
 
@@ -46,6 +47,20 @@ bool Walker::Bool(bool b) {
 
 bool Walker::number(double value, bool is_double) {
     begin_token();
+    // The hot path: most of a big file is sample values. A finite number in `samples` needs
+    // nothing but counting (and keeping, for `sample`); everything else takes the general path.
+    if (!frames_.empty()) [[likely]] {
+        Frame& frame = frames_.back();
+        const float sample = java_double_to_float(value);
+        if (frame.node == Node::samples && frame.mode == FrameMode::list && std::isfinite(sample))
+            [[likely]] {
+            ++frame.count;
+            ++track_.sample_count;
+            if (options_.build_armature) track_.samples.push_back(sample);
+            end_token();
+            return true;
+        }
+    }
     Span span = Span::scalar_token(stream_.Tell());
     auto slot = next_slot(JsonKind::number, span);
     // RapidJSON only hands out non-finite doubles for the bare NaN/Infinity literals.

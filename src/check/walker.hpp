@@ -87,6 +87,7 @@ struct ClipContext {
     std::vector<float> event_times;  // distinct times (Float.compareTo equality)
     std::vector<std::size_t> event_key_ends;
     std::vector<std::size_t> event_model_index;
+    std::vector<const KeySeen*> event_owner;  // the raw key whose value is each event's text
     std::size_t events_begin = 0;
     std::size_t events_end = 0;  // offset one past the events map
     std::string events_pointer;

@@ -1,12 +1,12 @@
 // `armlint sample FILE`: dry-run clips exactly as Forge evaluates them.
 #include <unistd.h>
 
-#include <charconv>
 #include <cstdio>
 #include <memory>
 #include <set>
 
 #include "armlint/check.hpp"
+#include "armlint/java_numbers.hpp"
 #include "armlint/report.hpp"
 #include "armlint/sample_report.hpp"
 #include "cli/commands.hpp"
@@ -31,13 +31,9 @@ void print_error(const std::string& message) {
     std::fprintf(stderr, "armlint: %s\n", message.c_str());
 }
 
-// Times are float32, read the way Float.parseFloat reads a plain decimal.
+// Times are float32, read the way Java's Float.parseFloat reads them.
 std::optional<float> parse_time(const std::string& text) {
-    float value = 0;
-    const char* end = text.data() + text.size();
-    auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (ec != std::errc() || ptr != end) return std::nullopt;
-    return value;
+    return java_parse_float(text);
 }
 
 std::string list_names(const std::set<std::string>& names) {
