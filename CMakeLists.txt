@@ -41,13 +41,16 @@ target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_include_directories(armlint_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(armlint_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})
 target_compile_definitions(armlint_core PUBLIC ARMLINT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(armlint_core PUBLIC fmt::fmt)
+# Header-only fmt and toml++, and the C++ runtime linked in: a pre-commit run on one file is
+# mostly process start-up, and every shared library costs part of the 5 ms budget.
+target_link_libraries(armlint_core PUBLIC fmt::fmt-header-only)
 
 file(GLOB ARMLINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(armlint ${ARMLINT_CLI_SOURCES})
 target_include_directories(armlint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11 Threads::Threads
-  tomlplusplus::tomlplusplus)
+target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11 Threads::Threads)
+target_compile_definitions(armlint PRIVATE TOML_HEADER_ONLY=1)
+target_link_options(armlint PRIVATE -static-libstdc++ -static-libgcc)
 
 if(ARMLINT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
