@@ -4,10 +4,31 @@
 
 namespace armlint::detail {
 
+namespace {
+// Each thread keeps its chunk memory from file to file: a fresh 128 KiB block per file is an
+// mmap/munmap pair, which dominates checking a pack of small files.
+struct ThreadStorage {
+    std::unique_ptr<char[]> bytes;
+    std::size_t size = 0;
+    bool in_use = false;
+};
+thread_local ThreadStorage tls_storage;
+}  // namespace
+
 ChunkedStream::ChunkedStream(Source& source, std::size_t chunk_size)
-    : source_(source),
-      chunk_size_(chunk_size < 16 ? 16 : chunk_size),
-      storage_(new char[2 * (chunk_size_ + 1)]) {
+    : source_(source), chunk_size_(chunk_size < 16 ? 16 : chunk_size) {
+    const std::size_t needed = 2 * (chunk_size_ + 1);
+    if (!tls_storage.in_use) {
+        if (tls_storage.size < needed) {
+            tls_storage.bytes.reset(new char[needed]);
+            tls_storage.size = needed;
+        }
+        tls_storage.in_use = borrowed_ = true;
+        storage_ = tls_storage.bytes.get();
+    } else {  // a second stream on this thread at the same time
+        own_storage_.reset(new char[needed]);
+        storage_ = own_storage_.get();
+    }
     fill(0, 0);
     // Forge skips a UTF-8 byte order mark; so does the checker (it is reported separately).
     const char* b = buffer(0);
@@ -15,6 +36,10 @@ ChunkedStream::ChunkedStream(Source& source, std::size_t chunk_size)
         bom_ = true;
         current_ += 3;
     }
+}
+
+ChunkedStream::~ChunkedStream() {
+    if (borrowed_) tls_storage.in_use = false;
 }
 
 void ChunkedStream::fill(int which, std::size_t base) {

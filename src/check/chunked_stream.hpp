@@ -17,6 +17,9 @@ class ChunkedStream {
     using Ch = char;
 
     ChunkedStream(Source& source, std::size_t chunk_size);
+    ~ChunkedStream();
+    ChunkedStream(const ChunkedStream&) = delete;
+    ChunkedStream& operator=(const ChunkedStream&) = delete;
 
     Ch Peek() const { return *current_; }
     Ch Take() {
@@ -49,7 +52,7 @@ class ChunkedStream {
 
   private:
     char* buffer(int i) const {
-        return storage_.get() + static_cast<std::size_t>(i) * (chunk_size_ + 1);
+        return storage_ + static_cast<std::size_t>(i) * (chunk_size_ + 1);
     }
     void advance() {
         if (current_ < last_) {
@@ -63,7 +66,9 @@ class ChunkedStream {
 
     Source& source_;
     std::size_t chunk_size_;
-    std::unique_ptr<char[]> storage_;
+    char* storage_ = nullptr;  // two chunks (and their sentinels), see chunk_storage()
+    std::unique_ptr<char[]> own_storage_;
+    bool borrowed_ = false;
     int active_ = 0;
     std::size_t base_[2] = {0, 0};       // file offset of each buffer's first byte
     std::size_t data_size_[2] = {0, 0};  // real bytes in each buffer (without the sentinel)
