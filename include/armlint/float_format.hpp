@@ -14,4 +14,7 @@ std::string format_float(float value);
 // ("\"NaN\"", "\"Infinity\"", "\"-Infinity\""), because JSON has no literal for them.
 std::string format_float_json(float value);
 
+// format_float_json appended to `out` without a temporary (the JSON renderer's hot path).
+void append_float_json(std::string& out, float value);
+
 }  // namespace armlint

@@ -82,6 +82,17 @@ SampleReport sample_armature(const Armature& armature, std::string_view file,
 enum class SampleFormat : std::uint8_t { table, csv, json };
 
 std::string render_sample(const SampleReport& report, SampleFormat format);
+
+// The document in pieces, so that `armlint sample` can evaluate and print one clip at a time in
+// bounded memory: the begin piece (needs only `file` and the flags of the report), the clips of
+// the report (`first_clip`: no separator before them), and the end piece.
+enum class SamplePiece : std::uint8_t { begin, clips, end };
+void render_sample_piece(std::string& out, const SampleReport& report, SampleFormat format,
+                         SamplePiece piece, bool first_clip);
+void render_sample_json_piece(std::string& out, const SampleReport& report, SamplePiece piece,
+                              bool first_clip);
+void render_sample_csv_piece(std::string& out, const SampleReport& report, SamplePiece piece);
+void render_sample_table_piece(std::string& out, const SampleReport& report, SamplePiece piece);
 std::string render_sample_table(const SampleReport& report);
 std::string render_sample_csv(const SampleReport& report);
 std::string render_sample_json(const SampleReport& report);

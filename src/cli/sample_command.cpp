@@ -1,9 +1,11 @@
 // `armlint sample FILE`: dry-run clips exactly as Forge evaluates them.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <set>
+#include <thread>
 
 #include "armlint/check.hpp"
 #include "armlint/java_numbers.hpp"
@@ -25,6 +27,7 @@ struct SampleSettings {
     bool elements = false;
     std::vector<std::string> polls;  // "FROM:TO" pieces
     std::string format = "table";
+    unsigned jobs = 0;  // 0: one per core
 };
 
 void print_error(const std::string& message) {
@@ -96,9 +99,8 @@ bool build_request(const SampleSettings& s, SampleRequest& request) {
     return true;
 }
 
-// Every evaluation that would throw (or hang) in Forge, one line each, on standard error.
-std::size_t report_eval_errors(const SampleReport& report) {
-    std::set<std::string> messages;
+// Every evaluation that would throw (or hang) in Forge in `report`, as messages.
+void collect_eval_errors(const SampleReport& report, std::set<std::string>& messages) {
     for (const ClipSample& clip : report.clips) {
         if (clip.error) messages.insert(clip.error->message());
         for (const TimeSample& t : clip.samples) {
@@ -113,9 +115,58 @@ std::size_t report_eval_errors(const SampleReport& report) {
             if (p.error) messages.insert(p.error->message());
         }
     }
-    for (const std::string& m : messages)
-        std::fprintf(stderr, "error: %s\n", m.c_str());
-    return messages.size();
+}
+
+// Evaluates and prints one clip at a time, so memory stays bounded however many clips, joints
+// and times are asked for. Returns the evaluation errors met.
+std::set<std::string> stream_report(const Armature& armature, const std::string& file,
+                                    const SampleRequest& request, SampleFormat format,
+                                    unsigned jobs) {
+    std::vector<std::string> clips = request.clips;
+    if (clips.empty()) {
+        for (const Clip& clip : armature.clips)
+            clips.push_back(clip.name);
+    }
+    SampleReport header;
+    header.file = file;
+    header.with_matrix = request.with_matrix;
+    header.with_elements = request.with_elements;
+    header.with_events = !request.poll_windows.empty();
+    std::string out;
+    render_sample_piece(out, header, format, SamplePiece::begin, true);
+    std::set<std::string> errors;
+    // Clips are independent: evaluate and render `jobs` of them at a time on threads, then
+    // print them in order.
+    const std::size_t batch = std::max(1u, jobs == 0 ? std::thread::hardware_concurrency() : jobs);
+    std::vector<std::string> pieces(batch);
+    std::vector<std::set<std::string>> batch_errors(batch);
+    for (std::size_t first = 0; first < clips.size(); first += batch) {
+        const std::size_t count = std::min(batch, clips.size() - first);
+        auto work = [&](std::size_t k) {
+            SampleRequest one = request;
+            one.clips.assign(1, clips[first + k]);
+            const SampleReport report = sample_armature(armature, file, one);
+            pieces[k].clear();
+            render_sample_piece(pieces[k], report, format, SamplePiece::clips, first + k == 0);
+            collect_eval_errors(report, batch_errors[k]);
+        };
+        std::vector<std::thread> threads;
+        for (std::size_t k = 1; k < count; ++k)
+            threads.emplace_back(work, k);
+        work(0);
+        for (std::thread& t : threads)
+            t.join();
+        write_stdout(out);
+        out.clear();
+        for (std::size_t k = 0; k < count; ++k) {
+            write_stdout(pieces[k]);
+            errors.merge(batch_errors[k]);
+            batch_errors[k].clear();
+        }
+    }
+    render_sample_piece(out, SampleReport{}, format, SamplePiece::end, false);
+    write_stdout(out);
+    return errors;
 }
 
 int run_sample(const SampleSettings& s) {
@@ -136,12 +187,13 @@ int run_sample(const SampleSettings& s) {
     }
     SampleRequest request;
     if (!build_request(s, request) || !names_exist(*checked.armature, s)) return kExitUsage;
-    const SampleReport report = sample_armature(*checked.armature, s.file, request);
     const SampleFormat format = s.format == "json"  ? SampleFormat::json
                                 : s.format == "csv" ? SampleFormat::csv
                                                     : SampleFormat::table;
-    write_stdout(render_sample(report, format));
-    return report_eval_errors(report) > 0 ? kExitErrors : kExitClean;
+    const auto errors = stream_report(*checked.armature, s.file, request, format, s.jobs);
+    for (const std::string& m : errors)
+        std::fprintf(stderr, "error: %s\n", m.c_str());
+    return errors.empty() ? kExitClean : kExitErrors;
 }
 
 }  // namespace
@@ -168,6 +220,8 @@ Runner add_sample_command(CLI::App& app) {
     cmd->add_option("--format", s->format, "Output format")
         ->check(CLI::IsMember({"table", "csv", "json"}))
         ->capture_default_str();
+    cmd->add_option("-j,--jobs", s->jobs, "Clips evaluated in parallel (default: one per core)")
+        ->check(CLI::Range(0u, 1024u));
     return [s] { return run_sample(*s); };
 }
 

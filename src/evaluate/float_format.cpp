@@ -24,4 +24,16 @@ std::string format_float_json(float value) {
     return quoted;
 }
 
+void append_float_json(std::string& out, float value) {
+    if (!std::isfinite(value)) {
+        out += '"';
+        out += std::isnan(value) ? "NaN" : value > 0 ? "Infinity" : "-Infinity";
+        out += '"';
+        return;
+    }
+    std::array<char, 32> buffer{};
+    auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    out.append(buffer.data(), error == std::errc{} ? end : buffer.data());
+}
+
 }  // namespace armlint

@@ -34,8 +34,8 @@ std::string csv_field(std::string_view text) {
     return out + "\"";
 }
 
-void add_row(std::string& out, std::string_view clip, std::string_view t,
-             std::string_view subject, std::string_view field, std::string_view value) {
+void add_row(std::string& out, std::string_view clip, std::string_view t, std::string_view subject,
+             std::string_view field, std::string_view value) {
     out += csv_field(clip) + "," + csv_field(t) + "," + csv_field(subject) + "," +
            csv_field(field) + "," + csv_field(value) + "\n";
 }
@@ -92,14 +92,22 @@ void add_poll(std::string& out, const std::string& clip, const PollSample& poll)
 
 }  // namespace
 
-std::string render_sample_csv(const SampleReport& report) {
-    std::string out = "clip,t,joint,variable,value\n";
+void render_sample_csv_piece(std::string& out, const SampleReport& report, SamplePiece piece) {
+    if (piece == SamplePiece::begin) out += "clip,t,joint,variable,value\n";
+    if (piece != SamplePiece::clips) return;
     for (const ClipSample& clip : report.clips) {
         if (clip.error) add_error(out, clip.name, "", "", *clip.error);
         for (const TimeSample& sample : clip.samples)
             add_sample(out, clip.name, sample);
         for (const PollSample& poll : clip.polls)
             add_poll(out, clip.name, poll);
+    }
+}
+
+std::string render_sample_csv(const SampleReport& report) {
+    std::string out;
+    for (SamplePiece piece : {SamplePiece::begin, SamplePiece::clips, SamplePiece::end}) {
+        render_sample_csv_piece(out, report, piece);
     }
     return out;
 }

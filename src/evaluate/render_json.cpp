@@ -17,8 +17,8 @@ namespace armlint {
 
 namespace {
 
-std::string json_string(std::string_view text) {
-    std::string out = "\"";
+void json_string(std::string& out, std::string_view text) {
+    out += '"';
     for (char c : text) {
         switch (c) {
             case '"':
@@ -52,103 +52,158 @@ std::string json_string(std::string_view text) {
                 }
         }
     }
-    return out + "\"";
+    out += '"';
 }
 
-std::string json_matrix(const Matrix4& m) {
-    std::string out = "[";
+void json_float(std::string& out, float value) {
+    append_float_json(out, value);
+}
+
+void json_matrix(std::string& out, const Matrix4& m) {
+    out += '[';
     for (std::size_t i = 0; i < m.size(); ++i) {
-        if (i > 0) out += ",";
-        out += format_float_json(m[i]);
+        if (i > 0) out += ',';
+        json_float(out, m[i]);
     }
-    return out + "]";
+    out += ']';
 }
 
-std::string json_error(const EvalError& error) {
-    return ",\"error\":{\"kind\":" + json_string(eval_error_kind_name(error.kind)) +
-           ",\"message\":" + json_string(error.message()) + "}";
+void json_error(std::string& out, const EvalError& error) {
+    out += ",\"error\":{\"kind\":";
+    json_string(out, eval_error_kind_name(error.kind));
+    out += ",\"message\":";
+    json_string(out, error.message());
+    out += '}';
 }
 
-std::string json_joint(const JointSample& joint, bool with_matrix) {
-    std::string out = "{\"joint\":" + json_string(joint.joint) + ",\"variables\":{";
+void json_joint(std::string& out, const JointSample& joint, bool with_matrix) {
+    out += "{\"joint\":";
+    json_string(out, joint.joint);
+    out += ",\"variables\":{";
     for (std::size_t i = 0; i < joint.variables.size(); ++i) {
-        if (i > 0) out += ",";
-        out += json_string(variable_name(joint.variables[i].variable)) + ":" +
-               format_float_json(joint.variables[i].value);
+        if (i > 0) out += ',';
+        out += '"';
+        out += variable_name(joint.variables[i].variable);
+        out += "\":";
+        json_float(out, joint.variables[i].value);
     }
-    out += "}";
-    if (with_matrix) out += ",\"matrix\":" + (joint.matrix ? json_matrix(*joint.matrix) : "null");
-    if (joint.error) out += json_error(*joint.error);
-    return out + "}";
+    out += '}';
+    if (with_matrix) {
+        out += ",\"matrix\":";
+        if (joint.matrix) {
+            json_matrix(out, *joint.matrix);
+        } else {
+            out += "null";
+        }
+    }
+    if (joint.error) json_error(out, *joint.error);
+    out += '}';
 }
 
-std::string json_element(const ElementSample& element) {
-    std::string out = "{\"index\":" + std::to_string(element.index) +
-                      ",\"matrix\":" + (element.matrix ? json_matrix(*element.matrix) : "null");
-    if (element.error) out += json_error(*element.error);
-    return out + "}";
+void json_element(std::string& out, const ElementSample& element) {
+    out += "{\"index\":";
+    out += std::to_string(element.index);
+    out += ",\"matrix\":";
+    if (element.matrix) {
+        json_matrix(out, *element.matrix);
+    } else {
+        out += "null";
+    }
+    if (element.error) json_error(out, *element.error);
+    out += '}';
 }
 
-std::string json_sample(const TimeSample& sample, const SampleReport& report) {
-    std::string out = "{\"t\":" + format_float_json(sample.t) + ",\"joints\":[";
+void json_sample(std::string& out, const TimeSample& sample, const SampleReport& report) {
+    out += "{\"t\":";
+    json_float(out, sample.t);
+    out += ",\"joints\":[";
     for (std::size_t i = 0; i < sample.joints.size(); ++i) {
-        if (i > 0) out += ",";
-        out += json_joint(sample.joints[i], report.with_matrix);
+        if (i > 0) out += ',';
+        json_joint(out, sample.joints[i], report.with_matrix);
     }
-    out += "]";
+    out += ']';
     if (report.with_elements) {
         out += ",\"elements\":[";
         for (std::size_t i = 0; i < sample.elements.size(); ++i) {
-            if (i > 0) out += ",";
-            out += json_element(sample.elements[i]);
+            if (i > 0) out += ',';
+            json_element(out, sample.elements[i]);
         }
-        out += "]";
+        out += ']';
     }
-    return out + "}";
+    out += '}';
 }
 
-std::string json_poll(const PollSample& poll) {
-    std::string out = "{\"from\":" + format_float_json(poll.window.from) +
-                      ",\"to\":" + format_float_json(poll.window.to) + ",\"fired\":[";
+void json_poll(std::string& out, const PollSample& poll) {
+    out += "{\"from\":";
+    json_float(out, poll.window.from);
+    out += ",\"to\":";
+    json_float(out, poll.window.to);
+    out += ",\"fired\":[";
     for (std::size_t i = 0; i < poll.fired.size(); ++i) {
-        if (i > 0) out += ",";
-        out += "{\"text\":" + json_string(poll.fired[i].text) +
-               ",\"offset\":" + format_float_json(poll.fired[i].offset) + "}";
+        if (i > 0) out += ',';
+        out += "{\"text\":";
+        json_string(out, poll.fired[i].text);
+        out += ",\"offset\":";
+        json_float(out, poll.fired[i].offset);
+        out += '}';
     }
-    out += "]";
-    if (poll.error) out += json_error(*poll.error);
-    return out + "}";
+    out += ']';
+    if (poll.error) json_error(out, *poll.error);
+    out += '}';
 }
 
-std::string json_clip(const ClipSample& clip, const SampleReport& report) {
-    std::string out = "{\"name\":" + json_string(clip.name) +
-                      ",\"loop\":" + (clip.loop ? "true" : "false") + ",\"samples\":[";
+void json_clip(std::string& out, const ClipSample& clip, const SampleReport& report) {
+    out += "{\"name\":";
+    json_string(out, clip.name);
+    out += ",\"loop\":";
+    out += clip.loop ? "true" : "false";
+    out += ",\"samples\":[";
     for (std::size_t i = 0; i < clip.samples.size(); ++i) {
-        if (i > 0) out += ",";
-        out += json_sample(clip.samples[i], report);
+        if (i > 0) out += ',';
+        json_sample(out, clip.samples[i], report);
     }
-    out += "]";
+    out += ']';
     if (report.with_events) {
         out += ",\"events\":[";
         for (std::size_t i = 0; i < clip.polls.size(); ++i) {
-            if (i > 0) out += ",";
-            out += json_poll(clip.polls[i]);
+            if (i > 0) out += ',';
+            json_poll(out, clip.polls[i]);
         }
-        out += "]";
+        out += ']';
     }
-    if (clip.error) out += json_error(*clip.error);
-    return out + "}";
+    if (clip.error) json_error(out, *clip.error);
+    out += '}';
 }
 
 }  // namespace
 
-std::string render_sample_json(const SampleReport& report) {
-    std::string out = "{\"file\":" + json_string(report.file) + ",\"clips\":[";
-    for (std::size_t i = 0; i < report.clips.size(); ++i) {
-        if (i > 0) out += ",";
-        out += json_clip(report.clips[i], report);
+void render_sample_json_piece(std::string& out, const SampleReport& report, SamplePiece piece,
+                              bool first_clip) {
+    switch (piece) {
+        case SamplePiece::begin:
+            out += "{\"file\":";
+            json_string(out, report.file);
+            out += ",\"clips\":[";
+            return;
+        case SamplePiece::clips:
+            for (const ClipSample& clip : report.clips) {
+                if (!first_clip) out += ',';
+                first_clip = false;
+                json_clip(out, clip, report);
+            }
+            return;
+        case SamplePiece::end:
+            out += "]}\n";
+            return;
     }
-    return out + "]}\n";
+}
+
+std::string render_sample_json(const SampleReport& report) {
+    std::string out;
+    for (SamplePiece piece : {SamplePiece::begin, SamplePiece::clips, SamplePiece::end}) {
+        render_sample_json_piece(out, report, piece, true);
+    }
+    return out;
 }
 
 }  // namespace armlint

@@ -192,11 +192,19 @@ std::string render_clip(const ClipSample& clip, const SampleReport& report) {
 
 }  // namespace
 
-std::string render_sample_table(const SampleReport& report) {
-    std::string out = "file: " + report.file + "\n";
+void render_sample_table_piece(std::string& out, const SampleReport& report, SamplePiece piece) {
+    if (piece == SamplePiece::begin) out += "file: " + report.file + "\n";
+    if (piece != SamplePiece::clips) return;
     for (const ClipSample& clip : report.clips) {
         out += '\n';
         out += render_clip(clip, report);
+    }
+}
+
+std::string render_sample_table(const SampleReport& report) {
+    std::string out;
+    for (SamplePiece piece : {SamplePiece::begin, SamplePiece::clips, SamplePiece::end}) {
+        render_sample_table_piece(out, report, piece);
     }
     return out;
 }

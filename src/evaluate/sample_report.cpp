@@ -119,6 +119,18 @@ SampleReport sample_armature(const Armature& armature, std::string_view file,
     return report;
 }
 
+void render_sample_piece(std::string& out, const SampleReport& report, SampleFormat format,
+                         SamplePiece piece, bool first_clip) {
+    switch (format) {
+        case SampleFormat::table:
+            return render_sample_table_piece(out, report, piece);
+        case SampleFormat::csv:
+            return render_sample_csv_piece(out, report, piece);
+        case SampleFormat::json:
+            return render_sample_json_piece(out, report, piece, first_clip);
+    }
+}
+
 std::string render_sample(const SampleReport& report, SampleFormat format) {
     switch (format) {
         case SampleFormat::table:
