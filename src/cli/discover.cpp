@@ -12,13 +12,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The current directory, asked for once: a pack has thousands of files.
+const fs::path& working_directory() {
+    static const fs::path cwd = [] {
+        std::error_code ec;
+        fs::path p = fs::current_path(ec);
+        return ec ? fs::path("/") : p;
+    }();
+    return cwd;
+}
+
+fs::path absolute_path(const fs::path& path) {
+    return (path.is_absolute() ? path : working_directory() / path).lexically_normal();
+}
+
 // True when a folder named `armatures` contains the file (the layout Forge reads:
 // assets/<modid>/armatures/**.json).
 bool below_armatures_folder(const fs::path& file) {
-    std::error_code ec;
-    fs::path absolute = fs::absolute(file, ec);
-    if (ec) absolute = file;
-    const fs::path folder = absolute.parent_path();
+    const fs::path folder = absolute_path(file).parent_path();
     return std::any_of(folder.begin(), folder.end(),
                        [](const fs::path& part) { return part == "armatures"; });
 }
@@ -52,9 +63,8 @@ void walk_directory(const fs::path& root, const WalkFilter& filter, Discovery& o
 }  // namespace
 
 std::string relative_to(const std::string& path, const std::string& base_dir) {
-    std::error_code ec;
-    const fs::path base = base_dir.empty() ? fs::current_path(ec) : fs::path(base_dir);
-    const fs::path absolute = fs::absolute(path, ec).lexically_normal();
+    const fs::path base = base_dir.empty() ? working_directory() : absolute_path(base_dir);
+    const fs::path absolute = absolute_path(path);
     const fs::path relative = absolute.lexically_relative(base);
     return relative.empty() ? absolute.generic_string() : relative.generic_string();
 }
