@@ -1,8 +1,11 @@
 // THE grammar table. Facts from ../shared/spec/armature-files.txt (with the scale_x/y/z typo
-// fixed) and ../shared/forge-behaviour.md.
+// fixed) and ../shared/forge-behaviour.md. The checker reads the structure (shape, fields,
+// element, key kind, values); `armlint schema` reads everything, so each node's editor
+// documentation, bounds and examples sit next to its structure and cannot drift from it.
 #include "armlint/grammar.hpp"
 
 #include "armlint/armature.hpp"
+#include "armlint/java_numbers.hpp"
 
 namespace armlint {
 
@@ -29,94 +32,282 @@ constexpr Field kTrackFields[] = {
 };
 constexpr std::string_view kTypeValues[] = {"uniform"};
 
+// One line per value, in the order of kVariableNames / kInterpolationNames / kTypeValues.
+constexpr std::string_view kVariableDocs[] = {
+    "Translation along X, in blocks (1/16 is one pixel).",
+    "Translation along Y, in blocks (1/16 is one pixel).",
+    "Translation along Z, in blocks (1/16 is one pixel).",
+    "Scale on all three axes (1 is unchanged); a later scale_x/y/z overrides its axis.",
+    "Scale along X (1 is unchanged), about the origin.",
+    "Scale along Y (1 is unchanged), about the origin.",
+    "Scale along Z (1 is unchanged), about the origin.",
+    "X component of the rotation axis; Forge normalises (axis_x, axis_y, axis_z).",
+    "Y component of the rotation axis; Forge normalises (axis_x, axis_y, axis_z).",
+    "Z component of the rotation axis; Forge normalises (axis_x, axis_y, axis_z).",
+    "Rotation about the axis, in degrees; ignored without an axis variable.",
+    "X of the pivot for rotation and scale, in blocks (default 0.5, the block centre).",
+    "Y of the pivot for rotation and scale, in blocks (default 0.5, the block centre).",
+    "Z of the pivot for rotation and scale, in blocks (default 0.5, the block centre).",
+};
+static_assert(std::size(kVariableDocs) == kVariableCount);
+constexpr std::string_view kInterpolationDocs[] = {
+    "Steps: each sample holds until halfway to the next. The usual choice for a constant.",
+    "Straight lines between samples; angles take the shortest way round. Needs two samples "
+    "unless the clip loops.",
+};
+static_assert(std::size(kInterpolationDocs) == std::size(kInterpolationNames));
+constexpr std::string_view kTypeDocs[] = {
+    "The only documented type: the samples are spaced evenly over the clip.",
+};
+static_assert(std::size(kTypeDocs) == std::size(kTypeValues));
+
+// The weights whose float is above 0 and at most 1: up to 2^-150 rounds to 0.0f and 1 + 2^-24
+// still rounds to 1.0f (both ties go to the even neighbour).
+constexpr NumberRange kWeightRange = {0x1p-150, true, 0x1.000001p+0, false};
+// Any number that stays finite as a float.
+constexpr NumberRange kFloatRange = {-kFloatOverflow, true, kFloatOverflow, true};
+
+constexpr Snippet kArmatureSnippets[] = {
+    {"New armature", "An armature with one joint and one looping clip.",
+     R"({"joints": {"${1:joint}": {"${2:0}": [1.0]}}, "clips": {"${3:clip}": {"loop": true,
+        "joint_clips": {"${1:joint}": []}, "events": {}}}})"},
+};
+constexpr Snippet kJointSnippets[] = {
+    {"New joint", "A joint that fully moves one model element.", R"({"${1:0}": ["^${2:1.0}"]})"},
+};
+constexpr Snippet kClipSnippets[] = {
+    {"New clip", "A clip animating one joint, without events.",
+     R"({"loop": "^${1|true,false|}", "joint_clips": {"${2:joint}": []}, "events": {}})"},
+};
+constexpr Snippet kTrackSnippets[] = {
+    {"New variable clip", "One animated variable with two samples.",
+     R"({"variable": "${1:angle}", "type": "uniform", "interpolation": "${2|linear,nearest|}",
+        "samples": ["^${3:0}", "^${4:90}"]})"},
+};
+
 constexpr NodeSpec kNodes[] = {
-    {root, Shape::object, "armature", "An armature file: joints and clips.", kRootFields},
-    {schema_ref, Shape::text, "$schema",
-     "The JSON Schema editors use for this file; Forge ignores it."},
-    {joint_map,
-     Shape::map,
-     "joints map",
-     "The joints: joint name -> the model elements it moves.",
-     {},
-     joint,
-     KeyKind::joint_name},
-    {joint,
-     Shape::map,
-     "joint",
-     "Model element index (0-based, as a string) -> weight array.",
-     {},
-     weights,
-     KeyKind::element_index},
-    {weights,
-     Shape::list,
-     "weight array",
-     "Exactly one weight (0-1): how much the joint contributes to the element.",
-     {},
-     weight},
-    {weight, Shape::number, "weight", "How much this joint contributes to the element (0-1)."},
-    {clip_map,
-     Shape::map,
-     "clips map",
-     "The clips: clip name -> clip.",
-     {},
-     clip,
-     KeyKind::clip_name},
-    {clip, Shape::object, "clip", "A clip: whether it loops, what it animates, its events.",
-     kClipFields},
-    {loop, Shape::boolean, "loop",
-     "Whether the clip wraps around past 1 (true) or clamps (false)."},
-    {joint_clip_map,
-     Shape::map,
-     "joint_clips map",
-     "Joint name -> the list of variable clips animating that joint.",
-     {},
-     track_list,
-     KeyKind::joint_name},
-    {track_list, Shape::list, "variable clip list", "The variable clips of one joint.", {}, track},
-    {track, Shape::object, "variable clip", "One animated variable of a joint.", kTrackFields},
-    {variable,
-     Shape::enumeration,
-     "variable",
-     "The variable this clip animates.",
-     {},
-     ignored,
-     KeyKind::none,
-     kVariableNames},
-    {type,
-     Shape::enumeration,
-     "type",
-     "Ignored by Forge, but must be \"uniform\".",
-     {},
-     ignored,
-     KeyKind::none,
-     kTypeValues},
-    {interpolation,
-     Shape::enumeration,
-     "interpolation",
-     "How samples become a continuous value: linear or nearest.",
-     {},
-     ignored,
-     KeyKind::none,
-     kInterpolationNames},
-    {samples,
-     Shape::list,
-     "samples",
-     "The keyframe values, evenly spaced over the clip.",
-     {},
-     sample},
-    {sample, Shape::number, "sample", "A keyframe value."},
-    {event_map,
-     Shape::map,
-     "events map",
-     "Event time (a number as a string) -> event text.",
-     {},
-     event_text,
-     KeyKind::event_time},
-    {event_text, Shape::text, "event text", "The text of the event, handed to the state machine."},
-    {ignored, Shape::any, "unknown value", "A value Forge never reads."},
+    {.node = root,
+     .shape = Shape::object,
+     .label = "armature",
+     .description = "An armature file: joints and clips.",
+     .fields = kRootFields,
+     .markdown = "A Forge 1.12.2 **armature file** (`assets/<modid>/armatures/<model>.json`): "
+                 "the `joints` of a model and the `clips` that animate them. Forge reads it "
+                 "with Gson when the model of the same name loads, and ignores unknown keys.",
+     .snippets = kArmatureSnippets},
+    {.node = schema_ref,
+     .shape = Shape::any,
+     .label = "$schema",
+     .description = "The JSON Schema editors use for this file; Forge ignores it.",
+     .markdown = "Tells editors which schema describes the file. Gson never reads it, and "
+                 "armlint accepts it without a warning.",
+     .examples_json = R"(["https://armlint.dev/schemas/armature.schema.json"])"},
+    {.node = joint_map,
+     .shape = Shape::map,
+     .label = "joints map",
+     .description = "The joints: joint name -> the model elements it moves.",
+     .element = joint,
+     .key_kind = KeyKind::joint_name,
+     .markdown = "Each **joint** is a group of model elements that move together; `joint_clips` "
+                 "animate joints by name. Without `joints` Forge throws NullPointerException "
+                 "when it bakes the model. Gson also reads `[[name, joint], ...]` pairs; "
+                 "armlint warns about that form (K106) and this schema rejects it.",
+     .examples_json = R"([{"lid": {"0": [1.0]}}])"},
+    {.node = joint,
+     .shape = Shape::map,
+     .label = "joint",
+     .description = "Model element index (0-based, as a string) -> weight array.",
+     .element = weights,
+     .key_kind = KeyKind::element_index,
+     .markdown = "The model elements this joint moves. Each key is the 0-based index of an "
+                 "element in the model's `elements`, as a string. Forge reads it with "
+                 "Integer.parseInt when it bakes the model: a key that is not an integer, or "
+                 "two keys naming one element (`\"1\"` and `\"01\"`), make the model fail to "
+                 "bake and Forge draws the missing model instead.",
+     .examples_json = R"([{"0": [1.0]}, {"0": [1.0], "1": [0.5]}])",
+     .snippets = kJointSnippets},
+    {.node = weights,
+     .shape = Shape::list,
+     .label = "weight array",
+     .description = "Exactly one weight (0-1): how much the joint contributes to the element.",
+     .element = weight,
+     .markdown = "`[weight]`, one number. Forge only reads the first: an empty array throws "
+                 "ArrayIndexOutOfBoundsException as soon as the joint moves, and further weights "
+                 "are ignored.",
+     .min_items = 1,
+     .max_items = 1,
+     .default_json = "[1.0]",
+     .examples_json = "[[1.0], [0.5]]"},
+    {.node = weight,
+     .shape = Shape::number,
+     .label = "weight",
+     .description = "How much this joint contributes to the element (0-1).",
+     .markdown = "When several joints move one element, Forge averages their transforms "
+                 "weighted by this number (joints at rest do not count). Use `1.0` unless the "
+                 "element is shared. A weight of 0 or less leaves the element untransformed. "
+                 "Forge stores it as a float, so the bounds are exactly where that float "
+                 "becomes 0 and where it exceeds 1.",
+     .range = kWeightRange,
+     .default_json = "1.0",
+     .examples_json = "[1.0, 0.5, 0.25]"},
+    {.node = clip_map,
+     .shape = Shape::map,
+     .label = "clips map",
+     .description = "The clips: clip name -> clip.",
+     .element = clip,
+     .key_kind = KeyKind::clip_name,
+     .markdown = "The named animations of the model; an animation state machine plays a clip "
+                 "as `<model>@<clip name>`. Without `clips` Forge throws NullPointerException "
+                 "when a clip is looked up. Gson also reads `[[name, clip], ...]` pairs; armlint "
+                 "warns about that form (K106) and this schema rejects it."},
+    {.node = clip,
+     .shape = Shape::object,
+     .label = "clip",
+     .description = "A clip: whether it loops, what it animates, its events.",
+     .fields = kClipFields,
+     .markdown = "One animation: how `joint_clips` move joints as the clip's time goes from 0 to "
+                 "1, and which `events` fire on the way. Forge builds the clip when it is first "
+                 "used; if that fails (an unknown or repeated variable, no `joint_clips`) the "
+                 "clip fails on every later use too.",
+     .snippets = kClipSnippets},
+    {.node = loop,
+     .shape = Shape::boolean,
+     .label = "loop",
+     .description = "Whether the clip wraps around past 1 (true) or clamps (false).",
+     .markdown = "`true`: the clip repeats and its last sample blends back into the first. "
+                 "`false`: it plays once (Forge still wraps the time at 1, so t = 1 shows the "
+                 "first sample again). Forge treats a missing or null `loop` as `false`; armlint "
+                 "warns about it (C301), so this schema requires the key. A non-looping clip "
+                 "with two or more events hangs the game when one fires (C304).",
+     .default_json = "false",
+     .examples_json = "[true, false]"},
+    {.node = joint_clip_map,
+     .shape = Shape::map,
+     .label = "joint_clips map",
+     .description = "Joint name -> the list of variable clips animating that joint.",
+     .element = track_list,
+     .key_kind = KeyKind::joint_name,
+     .markdown = "Each key names a joint of `joints` (armlint reports a name `joints` does not "
+                 "declare: Forge evaluates it but never draws it). Without `joint_clips` the "
+                 "clip throws NullPointerException on every use."},
+    {.node = track_list,
+     .shape = Shape::list,
+     .label = "variable clip list",
+     .description = "The variable clips of one joint.",
+     .element = track,
+     .markdown = "One entry per animated variable; later entries overwrite earlier ones axis by "
+                 "axis (`scale`, then `scale_x`). The same `variable` twice makes the clip fail "
+                 "at its first use (IllegalArgumentException). An `angle` needs an axis "
+                 "variable, or Forge ignores it."},
+    {.node = track,
+     .shape = Shape::object,
+     .label = "variable clip",
+     .description = "One animated variable of a joint.",
+     .fields = kTrackFields,
+     .markdown = "Which `variable` of the joint this entry animates and how its `samples` "
+                 "become a value at each time. Forge's transform is translate(offset), then "
+                 "rotate(axis, angle), then scale, about the pivot `origin`.",
+     .snippets = kTrackSnippets},
+    {.node = variable,
+     .shape = Shape::enumeration,
+     .label = "variable",
+     .description = "The variable this clip animates.",
+     .values = kVariableNames,
+     .markdown = "One of the 14 names, exactly as written here (case-sensitive). Gson turns "
+                 "any other name into null, and the whole clip then throws "
+                 "NullPointerException when it is first used.",
+     .value_docs = kVariableDocs},
+    {.node = type,
+     .shape = Shape::enumeration,
+     .label = "type",
+     .description = "Ignored by Forge, but must be \"uniform\".",
+     .values = kTypeValues,
+     .markdown = "The documentation says it must be `\"uniform\"`. Forge 1.12.2 never reads it.",
+     .value_docs = kTypeDocs,
+     .default_json = "\"uniform\""},
+    {.node = interpolation,
+     .shape = Shape::enumeration,
+     .label = "interpolation",
+     .description = "How samples become a continuous value: linear or nearest.",
+     .values = kInterpolationNames,
+     .markdown = "`linear` or `nearest`, exactly. Gson turns any other value into null, and "
+                 "every evaluation of this variable then throws NullPointerException.",
+     .value_docs = kInterpolationDocs},
+    {.node = samples,
+     .shape = Shape::list,
+     .label = "samples",
+     .description = "The keyframe values, evenly spaced over the clip.",
+     .element = sample,
+     .markdown = "n samples divide the clip into n steps if it loops (the last blends back "
+                 "into the first) and n - 1 if not. An empty array throws "
+                 "ArrayIndexOutOfBoundsException on every evaluation; a single `linear` sample "
+                 "in a clip that does not loop throws it too.",
+     .min_items = 1,
+     .examples_json = "[[0, 1], [0, 45, 90], [1]]"},
+    {.node = sample,
+     .shape = Shape::number,
+     .label = "sample",
+     .description = "A keyframe value.",
+     .markdown = "In blocks for `offset_*` and `origin_*`, a factor for `scale*`, an axis "
+                 "component for `axis_*`, degrees for `angle`. Forge stores it as a float: a "
+                 "number beyond float range becomes infinite and the whole transform NaN.",
+     .range = kFloatRange,
+     .examples_json = "[0, 0.5, 90]"},
+    {.node = event_map,
+     .shape = Shape::map,
+     .label = "events map",
+     .description = "Event time (a number as a string) -> event text.",
+     .element = event_text,
+     .key_kind = KeyKind::event_time,
+     .markdown = "Events the clip fires: when its time passes a key, the animation state "
+                 "machine receives the text. Forge parses the keys with Float.parseFloat when "
+                 "the clip is first used. Without `events` that first use throws "
+                 "NullPointerException. A clip that does not loop and has two or more events "
+                 "hangs the game when one fires.",
+     .examples_json = R"([{}, {"0.5": "lid_opened"}])"},
+    {.node = event_text,
+     .shape = Shape::text,
+     .label = "event text",
+     .description = "The text of the event, handed to the state machine.",
+     .markdown = "Any text: the animation state machine passes it to the mod's event handler. "
+                 "A text starting with `!` is special: `!transition:<state>` switches the "
+                 "state machine to that state, and any other `!` text is dropped as an unknown "
+                 "special event.",
+     .pattern = "^($|[^!]|!transition:)",
+     .pattern_message = "Forge's only special event is \"!transition:<state>\"; other texts "
+                        "must not start with \"!\".",
+     .examples_json = R"(["lid_opened", "!transition:closed"])"},
+    {.node = ignored,
+     .shape = Shape::any,
+     .label = "unknown value",
+     .description = "A value Forge never reads."},
 };
 
 static_assert(std::size(kNodes) == kNodeCount, "every Node needs exactly one table entry");
+
+// node_spec() and key_spec() index the tables by enum value.
+template <typename Table>
+constexpr bool in_enum_order(const Table& table, auto member) {
+    for (std::size_t i = 0; i < std::size(table); ++i) {
+        if (static_cast<std::size_t>(table[i].*member) != i) return false;
+    }
+    return true;
+}
+static_assert(in_enum_order(kNodes, &NodeSpec::node));
+
+constexpr KeySpec kKeys[] = {
+    {KeyKind::none, ""},
+    {KeyKind::joint_name, "A joint name; `joint_clips` refers to the joint by it."},
+    {KeyKind::clip_name, "A clip name; a state machine plays the clip as `<model>@<name>`."},
+    {KeyKind::element_index, "A model element index, as a string of digits (\"0\", \"12\").",
+     "^(0|[1-9][0-9]*)$",
+     "Write the element index as a plain integer such as \"0\" or \"12\": no sign, no leading "
+     "zero, no decimals."},
+    {KeyKind::event_time, "The event time, from 0 to 1, as a plain decimal (\"0\", \"0.5\").",
+     "^(-?0|1)(\\.[0-9]+)?$",
+     "Write the event time as a plain decimal from 0 to 1, such as \"0.5\"."},
+};
+static_assert(in_enum_order(kKeys, &KeySpec::kind));
 
 }  // namespace
 
@@ -126,6 +317,10 @@ const NodeSpec& node_spec(Node node) {
 
 std::span<const NodeSpec> all_node_specs() {
     return kNodes;
+}
+
+const KeySpec& key_spec(KeyKind kind) {
+    return kKeys[static_cast<std::size_t>(kind)];
 }
 
 const Field* find_field(Node object, std::string_view key) {

@@ -1,4 +1,10 @@
 find_package(GTest REQUIRED)
+# Debian's python3 (with python3-jsonschema from scripts/install-deps), not whichever python3
+# comes first on PATH.
+find_program(ARMLINT_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ARMLINT_PYTHON)
+  find_program(ARMLINT_PYTHON python3 REQUIRED)
+endif()
 include(GoogleTest)
 
 file(GLOB ARMLINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
@@ -16,7 +22,7 @@ gtest_discover_tests(armlint_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCO
 
 # SARIF output against the official schema (needs ../shared/schemas; skipped without it).
 add_test(NAME SarifValidatesAgainstTheOfficialSchema
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/sarif_validate.py $<TARGET_FILE:armlint>
+  COMMAND ${ARMLINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sarif_validate.py $<TARGET_FILE:armlint>
           ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared/schemas/sarif-schema-2.1.0.json)
 set_tests_properties(SarifValidatesAgainstTheOfficialSchema PROPERTIES SKIP_RETURN_CODE 77)
 
@@ -27,3 +33,7 @@ add_test(NAME PreCommitHookFailsOnBadAndPassesOnFixed
 set_tests_properties(PreCommitHookFailsOnBadAndPassesOnFixed PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 300)
 
+# The JSON Schema against the samples and armlint itself (Debian's python3-jsonschema).
+add_test(NAME SchemaValidatesSamples
+  COMMAND ${ARMLINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_validate.py ${PROJECT_SOURCE_DIR}
+    $<TARGET_FILE:armlint>)

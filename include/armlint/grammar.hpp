@@ -1,9 +1,13 @@
 // THE grammar of an armature file, as the Forge documentation defines it: which keys each level
-// has, the kind of each value and whether it is required. The checker walks files with this
-// table and the JSON Schema test compares schemas/armature.schema.json against it.
+// has, the kind of each value and whether it is required, with the documentation editors show
+// for each of them. The checker walks files with this table; `armlint schema` turns it into
+// schemas/armature.schema.json (src/schema.cpp), and a test keeps the committed file equal to it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -12,7 +16,7 @@ namespace armlint {
 // Every place a value can appear in an armature file.
 enum class Node : std::uint8_t {
     root,            // the top-level object
-    schema_ref,      // "$schema": editors' schema link, ignored by Forge
+    schema_ref,      // "$schema": editors' schema link, never read (any value)
     joint_map,       // "joints": joint name -> joint
     joint,           // element index -> weights
     weights,         // [ weight ]
@@ -60,6 +64,26 @@ struct Field {
     Presence presence;
 };
 
+// The numbers a number node takes without an error or a warning. Forge casts every number to a
+// float, so the bounds are the exact doubles where the float changes (see kFloatOverflow).
+struct NumberRange {
+    double minimum;
+    bool minimum_exclusive;
+    double maximum;
+    bool maximum_exclusive;
+};
+
+// A value editors can insert (a JSON Schema `defaultSnippets` entry). `body` is JSON text whose
+// strings may hold editor snippet placeholders (${1:name}); a string starting with `^` is
+// inserted without its quotes, which is how a placeholder stands for a number or a boolean.
+struct Snippet {
+    std::string_view label;
+    std::string_view description;
+    std::string_view body;
+};
+
+inline constexpr std::uint32_t kUnbounded = std::numeric_limits<std::uint32_t>::max();
+
 struct NodeSpec {
     Node node;
     Shape shape;
@@ -69,10 +93,39 @@ struct NodeSpec {
     Node element = Node::ignored;                   // map value / list element
     KeyKind key_kind = KeyKind::none;               // map
     std::span<const std::string_view> values = {};  // enumeration
+    // ---- documentation and editor support (the JSON Schema); the checker does not read these.
+    std::string_view markdown = {};  // what it does and what Forge does with it (Markdown)
+    std::span<const std::string_view> value_docs = {};  // one per entry of `values`
+    std::uint32_t min_items = 0;                        // list: fewer is an error
+    std::uint32_t max_items = kUnbounded;               // list: more is a warning
+    std::optional<NumberRange> range = {};              // number: outside is an error or warning
+    // text: an ECMA-262 regex that every string armlint accepts without a warning matches.
+    std::string_view pattern = {};
+    std::string_view pattern_message = {};  // text: what to write instead
+    std::string_view default_json = {};     // JSON text of the value editors propose first
+    std::string_view examples_json = {};    // JSON text: an array of example values
+    std::span<const Snippet> snippets = {};
 };
+
+// What armlint accepts as the keys of a map of the given KeyKind.
+struct KeySpec {
+    KeyKind kind;
+    std::string_view description;
+    // An ECMA-262 regex that every key armlint accepts without an error or a warning matches
+    // (a few keys that match are still reported: an element index beyond int range).
+    std::string_view pattern = {};
+    std::string_view pattern_message = {};  // what to write instead
+};
+
+// The top-level keys that only an animation state machine has. A file with one of them and no
+// `joints` is an ASM kept under armatures/ (rule S011): not checked as an armature, by the
+// walker or by the schema.
+inline constexpr std::array<std::string_view, 4> kAsmRootKeys = {"parameters", "states",
+                                                                 "transitions", "start_state"};
 
 const NodeSpec& node_spec(Node node);
 std::span<const NodeSpec> all_node_specs();
+const KeySpec& key_spec(KeyKind kind);
 // The field `key` of an object node, or nullptr when Forge does not know the key.
 const Field* find_field(Node object, std::string_view key);
 

@@ -20,14 +20,15 @@ std::optional<double> java_parse_double(std::string_view text);
 // Float.parseFloat: the same grammar, rounded straight to float (not via double).
 std::optional<float> java_parse_float(std::string_view text);
 
+// Doubles at or beyond this magnitude (FLT_MAX + half an ulp) become an infinite float: the tie
+// rounds to the even neighbour, infinity, because FLT_MAX has an odd significand.
+inline constexpr double kFloatOverflow = 0x1.ffffffp+127;
+
 // Java's (float) cast of a double: round to nearest even, overflow to +-Infinity. (A plain C++
 // cast of an out-of-range double is undefined behaviour.) Inline: every sample goes through it.
 inline float java_double_to_float(double value) {
-    // Doubles at or above FLT_MAX + half an ulp round to infinity (the tie goes to the even
-    // neighbour, which is infinity because FLT_MAX has an odd significand).
-    constexpr double kOverflow = 0x1.ffffffp+127;
-    if (value >= kOverflow) return std::numeric_limits<float>::infinity();
-    if (value <= -kOverflow) return -std::numeric_limits<float>::infinity();
+    if (value >= kFloatOverflow) return std::numeric_limits<float>::infinity();
+    if (value <= -kFloatOverflow) return -std::numeric_limits<float>::infinity();
     return static_cast<float>(value);
 }
 

@@ -2,6 +2,7 @@
 // node means is in the *_checks.cpp files; pointers and diagnostics in walker_report.cpp.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "armlint/java_numbers.hpp"
@@ -13,9 +14,8 @@ namespace armlint::detail {
 namespace {
 constexpr std::size_t kMaxForgeDepth = 1000;  // see rule S008 deep-nesting
 
-// The top-level keys of an animation state machine (asm-behaviour.md, section 2).
 bool is_asm_key(std::string_view key) {
-    return key == "parameters" || key == "states" || key == "transitions" || key == "start_state";
+    return std::find(kAsmRootKeys.begin(), kAsmRootKeys.end(), key) != kAsmRootKeys.end();
 }
 }  // namespace
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     add(add_rules_command);
     add(add_explain_command);
     add(add_sample_command);
+    add(add_schema_command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

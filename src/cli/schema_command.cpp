@@ -1,0 +1,17 @@
+// `armlint schema`: prints the JSON Schema of armature files, for editors. The committed
+// schemas/armature.schema.json is this output (tests/schema_test.cpp keeps them equal).
+#include "armlint/schema.hpp"
+#include "cli/commands.hpp"
+
+namespace armlint::cli {
+
+Runner add_schema_command(CLI::App& app) {
+    app.add_subcommand("schema",
+                       "Print the JSON Schema (draft-07) of armature files, for editor support");
+    return [] {
+        write_stdout(armature_schema());
+        return kExitClean;
+    };
+}
+
+}  // namespace armlint::cli

@@ -1,0 +1,304 @@
+#!/usr/bin/env python3
+"""Checks that schemas/armature.schema.json agrees with armlint.
+
+    python3 tests/schema_validate.py PROJECT_DIR [ARMLINT_BINARY]
+
+With Debian's python3-jsonschema (Draft7Validator):
+  - every file in samples/good/ must pass the schema;
+  - every sample in samples/bad/ (one per rule, named after it) is in exactly one group below, and
+    behaves as its group says: the structural ones must fail the schema, the others must pass it
+    (or, for syntax rules, must not be JSON at all);
+  - with ARMLINT_BINARY (ctest passes it): every rule of `armlint rules` is in a group, and on every
+    sample and on the edge cases below the schema never rejects a file that armlint accepts without
+    an error or a warning.
+Prints a report; exits 1 on any mismatch.
+"""
+
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import jsonschema
+
+# The schema rejects these rules' samples: it expresses the rule (type, required, enum, pattern,
+# bounds, item counts, closed objects), or the closed grammar implies it.
+STRUCTURAL = {
+    "top-level-not-object": "the root is {\"type\": \"object\"}",
+    "deep-nesting": "the grammar under joints and clips is closed and shallow: anything nested "
+                    "that deep is an unknown key or a wrong kind",
+    "unknown-key": "additionalProperties: false in the root, clips and variable clips",
+    "missing-key": "required",
+    "null-value": "no node allows null",
+    "wrong-kind": "type",
+    "pair-array-map": "maps must be objects (armlint: a warning)",
+    "duplicate-pair-key": "maps must be objects, so the pair form never validates",
+    "number-as-string": "numbers must be JSON numbers (armlint: a warning)",
+    "invalid-number": "numbers must be JSON numbers",
+    "invalid-element-index": "propertyNames pattern ^(0|[1-9][0-9]*)$",
+    "colliding-element-index": "that pattern allows one spelling per index, so keys cannot collide",
+    "unusual-element-index": "the same pattern (armlint: a warning)",
+    "empty-weights": "minItems 1",
+    "extra-weights": "maxItems 1 (armlint: a warning)",
+    "non-finite-weight": "the weight bounds (2^-150, 1 + 2^-24], exactly the floats in (0, 1]",
+    "weight-out-of-range": "the weight bounds (armlint: a warning)",
+    "zero-weight": "exclusiveMinimum 2^-150, the largest double whose float is 0 (armlint: a "
+                   "warning)",
+    "missing-loop": "loop is required (armlint: a warning; Forge reads a missing loop as false)",
+    "loop-as-string": "loop must be a boolean (armlint: a warning)",
+    "unknown-variable": "enum of the 14 variables",
+    "type-not-uniform": "enum [\"uniform\"]",
+    "unknown-interpolation": "enum [\"nearest\", \"linear\"]",
+    "empty-samples": "minItems 1",
+    "non-finite-sample": "numbers must be JSON numbers within float range",
+    "sample-out-of-range": "exclusive bounds at the float overflow, +-(2 - 2^-24) * 2^127",
+    "invalid-event-time": "propertyNames pattern ^(-?0|1)(\\.[0-9]+)?$",
+    "non-finite-event-time": "the same pattern",
+    "event-time-out-of-range": "the same pattern only has times from 0 to 1.x (armlint: a warning)",
+    "unusual-event-time": "the same pattern only has plain decimals (armlint: a warning)",
+    "event-not-string": "event texts must be strings (armlint: a warning)",
+    "unknown-special-event": "pattern ^($|[^!]|!transition:) (armlint: a warning)",
+}
+
+# Not JSON: the editor's JSON parser reports these before any schema runs.
+SYNTAX = {
+    "not-json": "a syntax error",
+    "comment": "JSON has no comments",
+    "trailing-comma": "JSON has no trailing commas",
+    "empty-document": "an empty file is not JSON",
+    "comment-after-value": "JSON has no comments",
+    "non-standard-literal": "NaN and Infinity are not JSON",
+}
+
+# armlint reports these, but no JSON Schema can (or this one does not): their samples must pass.
+BEYOND_SCHEMA = {
+    "invalid-utf8": "a schema sees decoded strings, not the bytes of the file",
+    "duplicate-key": "a schema sees the parsed object, in which a duplicate key is already gone",
+    "undeclared-joint": "a cross-reference: joint_clips keys must be keys of joints",
+    "non-looping-events-hang": "depends on loop and on how many distinct float32 times the event "
+                               "keys are; Forge hangs at run time",
+    "duplicate-variable": "uniqueness of one key across the items of a list; Forge fails at clip "
+                          "init (uniqueItems compares whole items)",
+    "single-sample-linear": "depends on the enclosing clip's loop; Forge fails at evaluation",
+    "angle-without-axis": "a rule about the combination of a joint's variables",
+    "axis-without-angle": "a rule about the combination of a joint's variables",
+    "duplicate-event-time": "two different keys that parse to the same float32",
+}
+
+# Infos: the file is fine, so the schema must accept it.
+ACCEPTED = {
+    "byte-order-mark": "allowed in UTF-8",
+    "asm-file": "an animation state machine: the schema's if/then accepts it unchecked",
+    "unused-joint": "a cross-reference, and not a problem",
+    "empty-joint": "an empty joint is allowed",
+    "empty-clip": "an empty clip is allowed",
+}
+
+GROUPS = {"structural": STRUCTURAL, "syntax": SYNTAX, "beyond schema": BEYOND_SCHEMA,
+          "accepted": ACCEPTED}
+
+BASE = """{"joints": {"lid": {"0": [1.0]}},
+ "clips": {"open": {"loop": true,
+   "joint_clips": {"lid": [
+     {"variable": "offset_y", "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]},
+   "events": {"0.5": "opened"}}}}"""
+
+
+def edit(old, new):
+    assert old in BASE, old
+    return BASE.replace(old, new, 1)
+
+
+ASM = '"clips": {"open": "mymod:block/chest@open"}, "states": ["open"]'
+# (what, document, whether the schema accepts it, whether armlint reports no error or warning).
+# The two agree except where the schema is laxer: it may accept what armlint reports.
+EDGE_CASES = [
+    ("the base document", BASE, True),
+    ("weight 1 + 2^-24, which Forge rounds to 1.0f", edit("[1.0]", "[1.0000000596046448]"), True),
+    ("the next double above it", edit("[1.0]", "[1.000000059604645]"), False),
+    ("weight 2^-150, which Forge rounds to 0.0f", edit("[1.0]", "[7.006492321624085e-46]"), False),
+    ("weight 1.5e-45, the smallest float", edit("[1.0]", "[1.5e-45]"), True),
+    ("weight -0", edit("[1.0]", "[-0]"), False),
+    ("weight -1e-50", edit("[1.0]", "[-1e-50]"), False),
+    ("sample FLT_MAX", edit("[0, 1]", "[0, 3.4028234663852886e38]"), True),
+    ("sample at the float overflow", edit("[0, 1]", "[0, 3.4028235677973366e38]"), False),
+    ("sample at minus the float overflow", edit("[0, 1]", "[-3.4028235677973366e38, 0]"), False),
+    ("sample 1e400", edit("[0, 1]", "[0, 1e400]"), False),
+    ("a single linear sample in a looping clip", edit("[0, 1]", "[0]"), True),
+    ("event time 0", edit('"0.5"', '"0"'), True),
+    ("event time 1", edit('"0.5"', '"1"'), True),
+    ("event time -0", edit('"0.5"', '"-0"'), True),
+    ("event time 1.00000001 (1.0f)", edit('"0.5"', '"1.00000001"'), True),
+    ("event time 0.50", edit('"0.5"', '"0.50"'), True),
+    ("event time 1e-1", edit('"0.5"', '"1e-1"'), False),
+    ("event time +0.5", edit('"0.5"', '"+0.5"'), False),
+    ("event time ' 0.5'", edit('"0.5"', '" 0.5"'), False),
+    ("event time 2", edit('"0.5"', '"2"'), False),
+    ("event text ''", edit('"opened"', '""'), True),
+    ("event text !transition:closed", edit('"opened"', '"!transition:closed"'), True),
+    ("event text !Transition:closed", edit('"opened"', '"!Transition:closed"'), False),
+    ("event text ' !x'", edit('"opened"', '" !x"'), True),
+    ("events as pairs", edit('{"0.5": "opened"}', '[["0.5", "opened"]]'), False),
+    ("element index 10", edit('"0": [1.0]', '"10": [1.0]'), True),
+    ("element index 00", edit('"0": [1.0]', '"00": [1.0]'), False),
+    ("element index +1", edit('"0": [1.0]', '"+1": [1.0]'), False),
+    ("element index -1", edit('"0": [1.0]', '"-1": [1.0]'), False),
+    ("$schema URL", edit("{", '{"$schema": "https://armlint.dev/schemas/armature.schema.json",'),
+     True),
+    ("$schema 5", edit("{", '{"$schema": 5,'), True),
+    ("$schema null", edit("{", '{"$schema": null,'), True),
+    ("$schema object", edit("{", '{"$schema": {"a": [1]},'), True),
+    ("unknown root key _comment", edit("{", '{"_comment": "lid",'), False),
+    ("an ASM key next to joints", edit("{", '{"states": [],'), False),
+    ("loop false", edit('"loop": true', '"loop": false'), True),
+    ("loop \"true\"", edit('"loop": true', '"loop": "true"'), False),
+    ("loop null", edit('"loop": true', '"loop": null'), False),
+    ("no loop", edit('"loop": true,', ""), False),
+    ("type 1", edit('"type": "uniform"', '"type": 1'), False),
+    ("variable Offset_Y", edit('"offset_y"', '"Offset_Y"'), False),
+    ("a clip with an empty variable clip list",
+     edit('"clips": {', '"clips": {"rest": {"loop": false, "joint_clips": {"lid": []}, "events": {}},'),
+     True),
+] + [("an ASM with " + key, "{" + ASM.replace('"states"', '"' + key + '"') + "}", True)
+     for key in ("parameters", "states", "transitions", "start_state")]
+EDGE_CASES = [case if len(case) == 4 else case + (case[2],) for case in EDGE_CASES]
+
+
+class NotJson(ValueError):
+    pass
+
+
+def reject_constant(name):
+    raise NotJson(name + " is not JSON")
+
+
+def parse(data):
+    """Parses like an editor would: strict JSON, BOM skipped, invalid bytes as U+FFFD (as Gson)."""
+    try:
+        return json.loads(data.decode("utf-8-sig", errors="replace"),
+                          parse_constant=reject_constant)
+    except ValueError as e:  # JSONDecodeError and NotJson
+        raise NotJson(str(e).splitlines()[0][:80]) from None
+
+
+def schema_errors(validator, data):
+    return [e.message[:100] for e in validator.iter_errors(parse(data))]
+
+
+def armlint_severities(binary, data, cwd):
+    """The severities armlint reports for a document (run outside the project: no config)."""
+    run = subprocess.run([binary, "check", "--format", "json", "-"], input=data, cwd=cwd,
+                         capture_output=True, check=False)
+    report = json.loads(run.stdout)
+    return {d["severity"] for f in report["files"] for d in f.get("diagnostics", [])}
+
+
+class Report:
+    def __init__(self):
+        self.failures = 0
+
+    def line(self, ok, text):
+        print(("  ok    " if ok else "  FAIL  ") + text)
+        self.failures += 0 if ok else 1
+
+
+def check_good(root, validator, report):
+    print("samples/good: every file must pass the schema")
+    for path in sorted((root / "samples" / "good").glob("*.json")):
+        try:
+            errors = schema_errors(validator, path.read_bytes())
+        except NotJson as e:
+            errors = ["not JSON: " + str(e)]
+        report.line(not errors, f"{path.name}" + (f": {errors[0]}" if errors else ""))
+
+
+def check_bad(root, validator, report):
+    print("samples/bad: each sample behaves as its rule's group says")
+    samples = {p.stem: p for p in (root / "samples" / "bad").glob("*.json")}
+    grouped = {name: group for group, rules in GROUPS.items() for name in rules}
+    for name in sorted(set(samples) | set(grouped)):
+        group = grouped.get(name)
+        if group is None or name not in samples:
+            report.line(False, f"{name}: " + ("in no group of this script" if group is None
+                                              else "has no sample in samples/bad"))
+            continue
+        try:
+            errors = schema_errors(validator, samples[name].read_bytes())
+        except NotJson as e:
+            report.line(group == "syntax", f"{name} [{group}]: not JSON ({e})")
+            continue
+        if group == "structural":
+            report.line(bool(errors), f"{name} [{group}]: " + (errors[0] if errors else
+                                                               "the schema accepts it"))
+        else:
+            report.line(not errors, f"{name} [{group}]: " + (errors[0] if errors else
+                                                             "the schema accepts it"))
+
+
+def rule_severities(binary):
+    """name -> severity, from `armlint rules` (code, name, severity, summary per line)."""
+    out = subprocess.run([binary, "rules"], capture_output=True, check=True, text=True).stdout
+    return {parts[1]: parts[2] for parts in (line.split(None, 3) for line in out.splitlines())}
+
+
+def check_agreement(root, validator, binary, report):
+    print("agreement: the schema never rejects what armlint accepts without error or warning")
+    documents = [(f"samples/{p.parent.name}/{p.name}", p.read_bytes(), None, None)
+                 for p in sorted((root / "samples").glob("*/*.json"))]
+    documents += [(what, text.encode(), accepts, clean) for what, text, accepts, clean in EDGE_CASES]
+    with tempfile.TemporaryDirectory() as cwd:
+        for what, data, accepts, clean in documents:
+            try:
+                rejected = bool(schema_errors(validator, data))
+            except NotJson:
+                continue  # the syntax group, checked above
+            flagged = bool(armlint_severities(binary, data, cwd) & {"error", "warning"})
+            text = (f"{what}: schema {'rejects' if rejected else 'accepts'}, armlint reports "
+                    f"{'an error or warning' if flagged else 'no error or warning'}")
+            if accepts is not None and (rejected == accepts or flagged == clean):
+                report.line(False, text + " (the case expects otherwise)")
+                continue
+            report.line(flagged or not rejected, text)
+
+
+def check_rules(binary, report):
+    severities = rule_severities(binary)
+    grouped = {name for rules in GROUPS.values() for name in rules}
+    print("every rule of `armlint rules` is in exactly one group")
+    counts = sum(len(rules) for rules in GROUPS.values())
+    report.line(set(severities) == grouped and counts == len(grouped),
+                f"{len(severities)} rules, {counts} grouped")
+    stricter = sorted(n for n in STRUCTURAL if severities.get(n) == "warning")
+    print("where the schema is stricter than armlint (armlint warns, the schema rejects):")
+    for name in stricter:
+        print(f"        {name}: {STRUCTURAL[name]}")
+    print("what a schema cannot express (armlint reports it; the schema accepts the file):")
+    for name, why in BEYOND_SCHEMA.items():
+        print(f"        {name} ({severities.get(name, '?')}): {why}")
+
+
+def main(argv):
+    if len(argv) not in (2, 3):
+        print(__doc__)
+        return 2
+    sys.setrecursionlimit(20000)  # the deep-nesting sample is 1200 arrays deep
+    root = Path(argv[1])
+    schema = json.loads((root / "schemas" / "armature.schema.json").read_text())
+    jsonschema.Draft7Validator.check_schema(schema)
+    validator = jsonschema.Draft7Validator(schema)
+    report = Report()
+    check_good(root, validator, report)
+    check_bad(root, validator, report)
+    if len(argv) == 3:
+        binary = str(Path(argv[2]).resolve())  # the agreement runs happen in a temporary cwd
+        check_rules(binary, report)
+        check_agreement(root, validator, binary, report)
+    else:
+        print("(no armlint binary given: the agreement checks were skipped)")
+    print(f"{report.failures} mismatch(es)" if report.failures else "schema agrees with armlint")
+    return 1 if report.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
