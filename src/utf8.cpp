@@ -1,5 +1,8 @@
 #include "armlint/utf8.hpp"
 
+#include <cstdint>
+#include <cstring>
+
 namespace armlint {
 
 namespace {

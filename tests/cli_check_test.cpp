@@ -179,3 +179,34 @@ TEST(CheckCli, DirectoryWalkChecksArmaturesFoldersInSortedOrder) {
 
 }  // namespace
 }  // namespace armlint
+
+namespace armlint {
+namespace {
+
+TEST(CheckCli, DirectoryArgumentsInAnyFormFindTheSameFiles) {
+    const fs::path dir = make_temp_dir("forms");
+    write(dir / "assets/mod/armatures/a.json", kBad);
+    write(dir / "assets/mod/armatures/block/b.json", kBad);
+    write(dir / "assets/mod/models/c.json", kBad);
+    const auto count_errors = [&](const std::string& arg) {
+        const auto run =
+            run_armlint({"check", "-q", "--format", "concise", arg}, "", {}, dir.string());
+        std::size_t n = 0;
+        for (auto at = run.out.find("error[V401]"); at != std::string::npos;
+             at = run.out.find("error[V401]", at + 1)) {
+            ++n;
+        }
+        return n;
+    };
+    for (const char* arg : {".", "./", "assets", "assets/", "./assets/mod", "assets/mod/armatures",
+                            "assets/mod/armatures/", "assets/mod/armatures/block"}) {
+        const std::size_t expected = std::string(arg).ends_with("block") ? 1 : 2;
+        EXPECT_EQ(count_errors(arg), expected) << arg;
+    }
+    EXPECT_EQ(count_errors(dir.string()), 2u);
+    EXPECT_EQ(count_errors((dir / "assets/mod/models").string()), 0u);
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace armlint

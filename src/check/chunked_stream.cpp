@@ -49,7 +49,8 @@ void ChunkedStream::fill(int which, std::size_t base) {
     data_size_[which] = n;
     valid_[which] = true;
     active_ = which;
-    current_ = b;
+    current_ = active_start_ = b;
+    active_offset_ = base;
     if (n < chunk_size_) {
         // RapidJSON treats '\0' as the end of input; the sentinel sits one past the data.
         b[n] = '\0';
@@ -68,12 +69,12 @@ void ChunkedStream::refill() {
     fill(1 - active_, base_[active_] + data_size_[active_]);
 }
 
-bool ChunkedStream::byte_at(std::size_t offset, char& out) const {
-    for (int i = 0; i < 2; ++i) {
-        if (valid_[i] && offset >= base_[i] && offset < base_[i] + data_size_[i]) {
-            out = buffer(i)[offset - base_[i]];
-            return true;
-        }
+bool ChunkedStream::byte_at_previous(std::size_t offset, char& out) const {
+    const int previous = 1 - active_;
+    if (valid_[previous] && offset >= base_[previous] &&
+        offset < base_[previous] + data_size_[previous]) {
+        out = buffer(previous)[offset - base_[previous]];
+        return true;
     }
     return false;
 }

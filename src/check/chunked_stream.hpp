@@ -38,7 +38,14 @@ class ChunkedStream {
     std::size_t PutEnd(Ch*) { return 0; }
 
     // The byte at `offset` if it is still in one of the two chunks held.
-    bool byte_at(std::size_t offset, char& out) const;
+    bool byte_at(std::size_t offset, char& out) const {
+        const std::size_t in_active = offset - base_[active_];
+        if (offset >= base_[active_] && in_active < data_size_[active_]) [[likely]] {
+            out = buffer(active_)[in_active];
+            return true;
+        }
+        return byte_at_previous(offset, out);
+    }
     // Bytes of the file read so far (the file's size once the end is reached).
     std::size_t bytes_loaded() const { return base_[active_] + data_size_[active_]; }
     bool at_end() const { return eof_ && current_ == last_; }
@@ -51,9 +58,7 @@ class ChunkedStream {
     }
 
   private:
-    char* buffer(int i) const {
-        return storage_ + static_cast<std::size_t>(i) * (chunk_size_ + 1);
-    }
+    char* buffer(int i) const { return storage_ + static_cast<std::size_t>(i) * (chunk_size_ + 1); }
     void advance() {
         if (current_ < last_) {
             ++current_;
@@ -62,6 +67,7 @@ class ChunkedStream {
         }
     }
     void refill();
+    bool byte_at_previous(std::size_t offset, char& out) const;
     void fill(int which, std::size_t base);
 
     Source& source_;
@@ -74,6 +80,8 @@ class ChunkedStream {
     std::size_t data_size_[2] = {0, 0};  // real bytes in each buffer (without the sentinel)
     bool valid_[2] = {false, false};
     char* current_ = nullptr;
+    char* active_start_ = nullptr;   // buffer(active_), for a cheap Tell()
+    std::size_t active_offset_ = 0;  // base_[active_]
     char* last_ = nullptr;
     bool eof_ = false;
     bool bom_ = false;

@@ -63,7 +63,6 @@ void Walker::start_clip() {
     clip_.event_model_index.clear();
     clip_.event_owner.clear();
     clip_.events_begin = clip_.events_end = 0;
-    clip_.events_pointer.clear();
     clip_.pending_single_sample_linear.clear();
 }
 
@@ -95,7 +94,7 @@ void Walker::end_clip(const Frame& frame) {
         if (clip_.event_times.size() >= 2) {
             Diagnostic* d = report(RuleId::non_looping_events_hang,
                                    Span::exact_range(clip_.events_begin, clip_.events_begin + 1),
-                                   clip_.events_pointer,
+                                   container_pointer() + "/events",
                                    fmt::format("clip `{}` does not loop but has {} events",
                                                clip_.name, clip_.event_times.size()));
             if (d && !clip_.loop) d->help = "add `\"loop\": true`, or keep one event";
@@ -119,7 +118,6 @@ void Walker::start_events() {
     clip_.event_owner.clear();
     clip_.event_entries = 0;
     clip_.events_begin = frames_.back().begin;
-    clip_.events_pointer = container_pointer();
     if (current_clip_) current_clip_->events.clear();
 }
 

@@ -204,9 +204,16 @@ void Walker::end_document() {
         std::sort(declared.begin(), declared.end());
         for (const auto& ref : root_.references) {
             if (root_.declared_joints.contains(ref.joint)) continue;
-            Diagnostic* d =
-                report(RuleId::undeclared_joint, Span::string_token(ref.key_end), ref.pointer,
-                       fmt::format("joint `{}` is not declared in `joints`", ref.joint));
+            std::string pointer = ref.pointer;
+            if (pointer.empty()) {
+                pointer = "/clips";
+                append_pointer_token(pointer, ref.clip);
+                pointer += "/joint_clips";
+                append_pointer_token(pointer, ref.joint);
+            }
+            Diagnostic* d = report(
+                RuleId::undeclared_joint, Span::string_token(ref.key_end), std::move(pointer),
+                fmt::format("joint `{}` is not declared in `joints`", ref.joint));
             if (d == nullptr) continue;
             if (auto best = closest_name(ref.joint, declared)) {
                 d->help = fmt::format("did you mean `{}`?", *best);

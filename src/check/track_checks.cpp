@@ -2,6 +2,7 @@
 // samples) and the rules that need a joint's whole list (duplicates, angle and axis).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "armlint/java_numbers.hpp"
@@ -20,7 +21,18 @@ constexpr std::uint32_t kAxisBits =
 
 void Walker::on_joint_clip_name(std::string_view name, KeySeen& seen, bool duplicate) {
     current_joint_clip_name_ = name;
-    root_.references.push_back({std::string(name), stream_.Tell(), value_pointer()});
+    // Only references that may be undeclared are kept for the end of the file, so memory does
+    // not grow with the number of joint clips: with `joints` already read, a declared name is
+    // settled now. Pointers are built only for diagnostics; a plain path is rebuilt from the
+    // names later.
+    const bool joints_known = (root_.object.present & 0b01) != 0;
+    if (!joints_known || !root_.declared_joints.contains(name)) {
+        const bool plain_path = std::all_of(frames_.begin(), frames_.end(), [](const Frame& f) {
+            return f.mode == FrameMode::object || f.mode == FrameMode::map;
+        });
+        root_.references.push_back({std::string(name), stream_.Tell(), plain_path ? clip_.name : "",
+                                    plain_path ? std::string() : value_pointer()});
+    }
     if (!duplicate) ++clip_.joint_clip_count;
     current_joint_clip_ = nullptr;
     if (!current_clip_) return;
@@ -37,7 +49,6 @@ void Walker::start_track() {
     track_.variable.reset();
     track_.interpolation.reset();
     track_.sample_count = 0;
-    track_.samples_pointer.clear();
     track_.samples.clear();
 }
 
@@ -61,7 +72,6 @@ void Walker::on_enum_value(Node slot, JsonKind kind, std::string_view text, Span
     if (is_variable) {
         track_.variable = variable_from_name(text);
         track_.variable_span = span;
-        track_.variable_pointer = value_pointer();
         if (track_.variable) return;
     } else {
         track_.interpolation = interpolation_from_name(text);
@@ -107,7 +117,6 @@ void Walker::on_sample(double value, Span span, bool quoted) {
 
 void Walker::end_samples(const Frame& frame) {
     track_.samples_span = Span::exact_range(frame.begin, bracket_end());
-    if (track_.sample_count == 1) track_.samples_pointer = container_pointer();
     if (track_.sample_count == 0) {
         report(RuleId::empty_samples, track_.samples_span, container_pointer(),
                "`samples` is empty");
@@ -120,20 +129,20 @@ void Walker::end_track() {
     if (track_.variable) {
         const auto v = static_cast<std::size_t>(*track_.variable);
         if (track_list_.variables & bit(*track_.variable)) {
-            Diagnostic* d =
-                report(RuleId::duplicate_variable, track_.variable_span, track_.variable_pointer,
-                       fmt::format("`{}` is animated twice for joint `{}`",
-                                   variable_name(*track_.variable), current_joint_clip_name_));
+            Diagnostic* d = report(
+                RuleId::duplicate_variable, track_.variable_span, container_pointer() + "/variable",
+                fmt::format("`{}` is animated twice for joint `{}`",
+                            variable_name(*track_.variable), current_joint_clip_name_));
             if (d) d->related.push_back({track_list_.first_span[v], "first animated here", {}});
         } else {
             track_list_.variables |= bit(*track_.variable);
             track_list_.first_span[v] = track_.variable_span;
-            track_list_.first_pointer[v] = track_.variable_pointer;
+            track_list_.first_track[v] = frames_[frames_.size() - 2].count - 1;
         }
     }
     if (track_.interpolation == Interpolation::linear && track_.sample_count == 1) {
         clip_.pending_single_sample_linear.push_back(make_diagnostic(
-            RuleId::single_sample_linear, track_.samples_span, track_.samples_pointer,
+            RuleId::single_sample_linear, track_.samples_span, container_pointer() + "/samples",
             fmt::format("`{}` of joint `{}` is `linear` with a single sample in clip `{}`, "
                         "which does not loop",
                         track_.variable ? variable_name(*track_.variable) : "the variable",
@@ -145,13 +154,18 @@ void Walker::end_track() {
     }
 }
 
+// The pointer of the `variable` of the list's index-th variable clip (the list is on top).
+std::string Walker::track_pointer(std::uint32_t index) const {
+    return container_pointer() + fmt::format("/{}/variable", index);
+}
+
 void Walker::end_track_list() {
     const std::uint32_t vars = track_list_.variables;
     const std::size_t angle = static_cast<std::size_t>(Variable::angle);
     if ((vars & bit(Variable::angle)) && !(vars & kAxisBits)) {
         report(
             RuleId::angle_without_axis, track_list_.first_span[angle],
-            track_list_.first_pointer[angle],
+            track_pointer(track_list_.first_track[angle]),
             fmt::format("joint `{}` animates `angle` but has no axis", current_joint_clip_name_));
     }
     if ((vars & kAxisBits) && !(vars & bit(Variable::angle))) {
@@ -159,7 +173,7 @@ void Walker::end_track_list() {
             if (!(vars & bit(axis))) continue;
             const auto a = static_cast<std::size_t>(axis);
             report(RuleId::axis_without_angle, track_list_.first_span[a],
-                   track_list_.first_pointer[a],
+                   track_pointer(track_list_.first_track[a]),
                    fmt::format("joint `{}` animates `{}` but no `angle`", current_joint_clip_name_,
                                variable_name(axis)));
             break;

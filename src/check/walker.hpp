@@ -89,43 +89,50 @@ struct ClipContext {
     std::vector<std::size_t> event_model_index;
     std::vector<const KeySeen*> event_owner;  // the raw key whose value is each event's text
     std::size_t events_begin = 0;
-    std::size_t events_end = 0;  // offset one past the events map
-    std::string events_pointer;
+    std::size_t events_end = 0;                            // offset one past the events map
     std::vector<Diagnostic> pending_single_sample_linear;  // reported if the clip does not loop
 };
 
 struct TrackListContext {
     std::uint32_t variables = 0;  // bit per Variable
     Span first_span[kVariableCount];
-    std::string first_pointer[kVariableCount];
+    std::uint32_t first_track[kVariableCount] = {};  // index in the list, for the pointer
 };
 
 struct TrackContext {
     ObjectContext object;
     std::optional<Variable> variable;
     Span variable_span;
-    std::string variable_pointer;
     std::optional<Interpolation> interpolation;
     std::size_t sample_count = 0;
     Span samples_span;
-    std::string samples_pointer;  // kept only for single-sample arrays
-    std::vector<float> samples;   // when building the Armature
+    std::vector<float> samples;  // when building the Armature
 };
 
 struct WeightsContext {
     std::size_t count = 0;
 };
 
+// Hashing that lets string_views look up std::string keys without a temporary string.
+struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+template <typename Value>
+using NameMap = std::unordered_map<std::string, Value, NameHash, std::equal_to<>>;
+using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
+
 struct RootContext {
     ObjectContext object;
-    std::unordered_map<std::string, std::size_t> declared_joints;  // name -> key end offset
+    NameMap<std::size_t> declared_joints;  // name -> key end offset
     struct Reference {
         std::string joint;
         std::size_t key_end;
-        std::string pointer;
+        std::string clip;     // the pointer is /clips/<clip>/joint_clips/<joint> ...
+        std::string pointer;  // ... unless a map on the way is written as pairs: then this
     };
     std::vector<Reference> references;  // joint_clips keys, checked at the end
-    std::unordered_set<std::string> animated_joints;
+    NameSet animated_joints;
 };
 
 class Walker {
@@ -231,6 +238,7 @@ class Walker {
     void end_samples(const Frame& frame);
     void end_track();
     void end_track_list();
+    std::string track_pointer(std::uint32_t index) const;
 
     // --- syntax_checks.cpp: the document as a whole ---
     void end_document();

@@ -133,7 +133,8 @@ int run_check(const CheckSettings& settings) {
         reports.push_back(std::move(r));
     }
     for (FileReport& report : check_in_parallel(found.inputs, settings.jobs)) {
-        apply_policy(policy, relative_to(report.path, config.base_dir), report);
+        const bool per_file = !policy.per_file_ignores.empty();
+        apply_policy(policy, per_file ? relative_to(report.path, config.base_dir) : "", report);
         reports.push_back(std::move(report));
     }
     Severity fail_on = config.fail_on.value_or(Severity::error);

@@ -44,20 +44,35 @@ bool matches_any(const std::vector<std::string>& globs, const std::string& relat
                        [&](const std::string& g) { return glob_match(g, relative); });
 }
 
+// Walks `root` for *.json files. The per-file work is string work only (a pack has thousands of
+// files): whether `root` itself lies below an `armatures` folder is settled once, and below it
+// only the part of each path under `root` is searched for the folder name.
 void walk_directory(const fs::path& root, const WalkFilter& filter, Discovery& out) {
     std::error_code ec;
+    const std::string root_text = display_name(root);
+    const bool root_below = below_armatures_folder(root / "x");
+    const bool any_globs = !filter.include.empty() || !filter.exclude.empty();
     auto options = fs::directory_options::skip_permission_denied;
     for (fs::recursive_directory_iterator it(root, options, ec), end; !ec && it != end;
          it.increment(ec)) {
         std::error_code type_ec;
-        if (!it->is_regular_file(type_ec) || it->path().extension() != ".json") continue;
-        const std::string relative = relative_to(it->path().string(), filter.base_dir);
-        if (matches_any(filter.exclude, relative)) continue;
-        if (below_armatures_folder(it->path()) || matches_any(filter.include, relative)) {
-            out.inputs.push_back({display_name(it->path())});
+        const std::string& native = it->path().native();
+        if (!native.ends_with(".json") || !it->is_regular_file(type_ec)) continue;
+        // The iterator's paths start with `root` as given; keep what follows it.
+        const std::string below = native.substr(std::min(native.size(), root.native().size()));
+        const std::string display =
+            root_text == "." ? below.substr(below.starts_with('/') ? 1 : 0) : root_text + below;
+        const std::string folders = "/" + below.substr(0, below.rfind('/') + 1);
+        const bool in_armatures = root_below || folders.find("/armatures/") != std::string::npos;
+        if (!any_globs) {
+            if (in_armatures) out.inputs.push_back({display});
+            continue;
         }
+        const std::string relative = relative_to(native, filter.base_dir);
+        if (matches_any(filter.exclude, relative)) continue;
+        if (in_armatures || matches_any(filter.include, relative)) out.inputs.push_back({display});
     }
-    if (ec) out.unreadable.push_back({display_name(root), ec.message()});
+    if (ec) out.unreadable.push_back({root_text, ec.message()});
 }
 
 }  // namespace
