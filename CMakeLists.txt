@@ -23,6 +23,9 @@ find_package(Threads REQUIRED)
 # Forge's arithmetic is float32 with round-to-nearest for every operation: no contraction into
 # FMA and no fast-math anywhere, or `armlint sample` stops matching Forge bit for bit.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+# Sections per function let the linker drop unused code: a smaller binary faults in fewer pages
+# at start-up, which is most of a one-file pre-commit run.
+add_compile_options(-ffunction-sections -fdata-sections)
 if(ARMLINT_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -50,7 +53,7 @@ add_executable(armlint ${ARMLINT_CLI_SOURCES})
 target_include_directories(armlint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11 Threads::Threads)
 target_compile_definitions(armlint PRIVATE TOML_HEADER_ONLY=1)
-target_link_options(armlint PRIVATE -static-libstdc++ -static-libgcc)
+target_link_options(armlint PRIVATE -static-libstdc++ -static-libgcc -Wl,--gc-sections -Wl,-O1)
 
 if(ARMLINT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
