@@ -29,6 +29,11 @@ add_compile_options(-ffunction-sections -fdata-sections)
 if(ARMLINT_WERROR)
   add_compile_options(-Werror)
 endif()
+# GCC 12 reports -Wrestrict for `"literal" + std::string` at -O2 and above, a false positive
+# (GCC bug 105651) that depends on inlining; it is not a warning about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(ARMLINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -62,7 +62,8 @@ void walk_directory(const fs::path& root, const WalkFilter& filter, Discovery& o
         const std::string below = native.substr(std::min(native.size(), root.native().size()));
         const std::string display =
             root_text == "." ? below.substr(below.starts_with('/') ? 1 : 0) : root_text + below;
-        const std::string folders = "/" + below.substr(0, below.rfind('/') + 1);
+        std::string folders = "/";
+        folders += below.substr(0, below.rfind('/') + 1);
         const bool in_armatures = root_below || folders.find("/armatures/") != std::string::npos;
         if (!any_globs) {
             if (in_armatures) out.inputs.push_back({display});
