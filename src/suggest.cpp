@@ -60,4 +60,18 @@ std::optional<std::string_view> closest_name(std::string_view written,
     return best;
 }
 
+std::string did_you_mean(std::string_view written, std::span<const std::string_view> candidates,
+                         std::string_view fallback) {
+    if (auto best = closest_name(written, candidates)) {
+        return "did you mean `" + std::string(*best) + "`?";
+    }
+    std::string help(fallback);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        help += i == 0 ? "`" : ", `";
+        help += candidates[i];
+        help += '`';
+    }
+    return help;
+}
+
 }  // namespace armlint

@@ -28,16 +28,9 @@ std::vector<std::string> sample_files() {
     return files;
 }
 
-// Compares with tests/golden/<name>; ARMLINT_UPDATE_GOLDEN=1 rewrites the file instead.
 void expect_golden(const std::string& name, const std::string& actual) {
-    const std::string path = source_dir() + "/tests/golden/" + name;
-    if (const char* update = std::getenv("ARMLINT_UPDATE_GOLDEN"); update && *update == '1') {
-        std::ofstream(path, std::ios::binary) << actual;
-        return;
-    }
-    ASSERT_TRUE(fs::exists(path)) << "missing golden file " << path;
-    EXPECT_EQ(read_file(path), actual)
-        << "golden " << name << " differs (ARMLINT_UPDATE_GOLDEN=1 to accept)";
+    const std::string mismatch = testing::golden_mismatch(name, actual);
+    EXPECT_TRUE(mismatch.empty()) << mismatch;
 }
 
 fs::path make_temp_dir(const std::string& name) {

@@ -71,10 +71,11 @@ TEST(Formats, GithubEscapesPropertiesAndMessages) {
     const auto run =
         run_armlint({"check", "--format", "github", "a,b:c.json"}, "", {}, dir.path().string());
     EXPECT_EQ(run.exit_code, 0);
-    EXPECT_EQ(run.out,
-              "::warning file=a%2Cb%3Ac.json,line=1,col=29,endLine=1,endColumn=41,title=K102::"
-              "unknown key `x%25y:z,w%0Av` in the armature%0Ahelp: the keys of a armature are "
-              "`joints`, `clips`, `$schema`; delete this one\n");
+    EXPECT_EQ(
+        run.out,
+        "::warning file=a%2Cb%3Ac.json,line=1,col=29,endLine=1,endColumn=41,title=K102::"
+        "unknown key `x%25y:z,w%0Av` in the armature%0Ahelp: delete it; the armature keys are "
+        "`joints`, `clips`, `$schema`\n");
 }
 
 TEST(Formats, GithubUsesNoticeForInfos) {

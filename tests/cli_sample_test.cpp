@@ -17,13 +17,8 @@ using testing::run_armlint;
 using testing::source_dir;
 
 void expect_golden(const std::string& name, const std::string& actual) {
-    const std::string path = source_dir() + "/tests/golden/" + name;
-    if (const char* update = std::getenv("ARMLINT_UPDATE_GOLDEN"); update && *update == '1') {
-        std::ofstream(path, std::ios::binary) << actual;
-        return;
-    }
-    ASSERT_TRUE(fs::exists(path)) << "missing golden file " << path;
-    EXPECT_EQ(testing::read_file(path), actual) << "golden " << name << " differs";
+    const std::string mismatch = testing::golden_mismatch(name, actual);
+    EXPECT_TRUE(mismatch.empty()) << mismatch;
 }
 
 fs::path write_temp(const std::string& name, const std::string& text) {

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace armlint {
@@ -15,5 +16,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // a limit that grows with the length (so `xyz` suggests nothing).
 std::optional<std::string_view> closest_name(std::string_view written,
                                              std::span<const std::string_view> candidates);
+
+// The help line for a name nobody knows: "did you mean `x`?" when a candidate is close, else
+// `fallback` followed by every candidate ("`a`, `b`, `c`").
+std::string did_you_mean(std::string_view written, std::span<const std::string_view> candidates,
+                         std::string_view fallback);
 
 }  // namespace armlint

@@ -81,15 +81,7 @@ void Walker::on_enum_value(Node slot, JsonKind kind, std::string_view text, Span
         report(is_variable ? RuleId::unknown_variable : RuleId::unknown_interpolation, span,
                value_pointer(),
                fmt::format("unknown {} `{}`", is_variable ? "variable" : "interpolation", text));
-    if (d == nullptr) return;
-    if (auto best = closest_name(text, names)) {
-        d->help = fmt::format("did you mean `{}`?", *best);
-    } else {
-        std::string list;
-        for (std::string_view n : names)
-            list += fmt::format("{}{}", list.empty() ? "" : ", ", n);
-        d->help = fmt::format("use one of: {}", list);
-    }
+    if (d != nullptr) d->help = did_you_mean(text, names, "use one of: ");
 }
 
 void Walker::start_samples() {

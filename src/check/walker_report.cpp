@@ -166,14 +166,7 @@ void Walker::report_unknown_key(const NodeSpec& spec, std::string_view key, Span
     Diagnostic* d = report(RuleId::unknown_key, span, value_pointer(),
                            fmt::format("unknown key `{}` in the {}", key, spec.label));
     if (d == nullptr) return;
-    if (auto best = closest_name(key, known)) {
-        d->help = fmt::format("did you mean `{}`?", *best);
-    } else {
-        std::string list;
-        for (std::string_view k : known)
-            list += fmt::format("{}`{}`", list.empty() ? "" : ", ", k);
-        d->help = fmt::format("the keys of a {} are {}; delete this one", spec.label, list);
-    }
+    d->help = did_you_mean(key, known, fmt::format("delete it; the {} keys are ", spec.label));
 }
 
 void Walker::report_duplicate_key(std::string_view key, Span span, std::size_t first_key_end,

@@ -1,6 +1,7 @@
 #include "support/checking.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -62,6 +63,17 @@ std::vector<std::string> json_files_in(const std::string& dir) {
     }
     std::sort(files.begin(), files.end());
     return files;
+}
+
+std::string golden_mismatch(const std::string& name, const std::string& actual) {
+    const std::string path = source_dir() + "/tests/golden/" + name;
+    if (const char* update = std::getenv("ARMLINT_UPDATE_GOLDEN"); update && *update == '1') {
+        std::ofstream(path, std::ios::binary) << actual;
+        return "";
+    }
+    if (!std::filesystem::exists(path)) return "missing golden file " + path;
+    if (read_file(path) == actual) return "";
+    return "golden " + name + " differs (ARMLINT_UPDATE_GOLDEN=1 to accept); got:\n" + actual;
 }
 
 }  // namespace armlint::testing

@@ -23,4 +23,8 @@ std::string read_file(const std::string& path);
 std::string source_dir();                                        // the project's root
 std::vector<std::string> json_files_in(const std::string& dir);  // sorted
 
+// Compares `actual` with tests/golden/<name>; ARMLINT_UPDATE_GOLDEN=1 rewrites the file instead.
+// Returns a failure message, or an empty string when they agree.
+std::string golden_mismatch(const std::string& name, const std::string& actual);
+
 }  // namespace armlint::testing
