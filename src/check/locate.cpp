@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "armlint/check.hpp"
+#include "check/token_start.hpp"
 
 namespace armlint {
 
@@ -15,9 +16,6 @@ constexpr std::size_t kLookback = 4096;    // longest token start we search back
 constexpr std::size_t kWindowBefore = 60;  // bytes shown before the token on long lines
 constexpr std::size_t kWindowBytes = 200;  // bytes of a line shown at most
 
-bool is_scalar_byte(char c) {
-    return c != '\0' && std::strchr(" \t\r\n,:[]{}\"/", c) == nullptr;
-}
 bool is_continuation(char c) {
     return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
 }
@@ -32,22 +30,16 @@ void resolve_begin(Source& source, Span& span) {
     if (span.start == SpanStart::exact) return;
     const std::size_t from = span.end > kLookback ? span.end - kLookback : 0;
     const std::string before = read_range(source, from, span.end);
-    std::size_t i = before.size();
-    if (span.start == SpanStart::string_ending && i > 0) {
-        --i;  // the closing quote
-        while (i > 0) {
-            --i;
-            if (before[i] != '"') continue;
-            std::size_t backslashes = 0;
-            while (i > backslashes && before[i - backslashes - 1] == '\\')
-                ++backslashes;
-            if (backslashes % 2 == 0) break;
-        }
+    auto byte_at = [&](std::size_t at, char& c) {
+        if (at < from || at - from >= before.size()) return false;
+        c = before[at - from];
+        return true;
+    };
+    if (span.start == SpanStart::string_ending && !before.empty()) {
+        span.begin = detail::string_token_start(span.end - 1, from, byte_at).value_or(from);
     } else {
-        while (i > 0 && is_scalar_byte(before[i - 1]))
-            --i;
+        span.begin = detail::scalar_token_start(span.end, from, byte_at);
     }
-    span.begin = from + i;
     span.start = SpanStart::exact;
 }
 

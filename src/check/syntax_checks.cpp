@@ -7,6 +7,7 @@
 
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
+#include "check/token_start.hpp"
 #include "check/walker.hpp"
 
 namespace armlint::detail {
@@ -38,22 +39,11 @@ void Walker::scan_comments(std::size_t token_end, bool is_string) {
     }
 }
 
-// The opening quote of the string token whose closing quote is at string_end - 1: the first
-// quote before it that is not escaped (preceded by an even number of backslashes).
+// The opening quote of the string token ending at `string_end`. A string too long to look back
+// over counts as starting at the previous token: slashes in it are then never comments.
 std::size_t Walker::find_string_begin(std::size_t string_end) const {
-    std::size_t i = string_end - 1;
-    char c;
-    while (i > 0) {
-        --i;
-        if (!stream_.byte_at(i, c)) return last_token_end_;  // too long to look back: no comment
-        if (c != '"') continue;
-        std::size_t backslashes = 0;
-        while (i > backslashes && stream_.byte_at(i - backslashes - 1, c) && c == '\\') {
-            ++backslashes;
-        }
-        if (backslashes % 2 == 0) return i;
-    }
-    return 0;
+    auto byte_at = [this](std::size_t at, char& c) { return stream_.byte_at(at, c); };
+    return string_token_start(string_end - 1, 0, byte_at).value_or(last_token_end_);
 }
 
 void Walker::check_trailing_comma(std::size_t close_offset) {

@@ -7,6 +7,7 @@
 
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
+#include "check/token_start.hpp"
 #include "check/walker.hpp"
 
 namespace armlint::detail {
@@ -24,13 +25,6 @@ void append_pointer_token(std::string& out, std::string_view token) {
         }
     }
 }
-
-namespace {
-bool is_scalar_byte(char c) {
-    return c != ' ' && c != '\t' && c != '\n' && c != '\r' && c != ',' && c != ':' && c != '[' &&
-           c != ']' && c != '{' && c != '}' && c != '"' && c != '/';
-}
-}  // namespace
 
 Diagnostic Walker::make_diagnostic(RuleId rule, Span span, std::string pointer,
                                    std::string message) const {
@@ -120,12 +114,10 @@ void Walker::discard_range(std::size_t begin, std::size_t end) {
 
 // The text of the number or literal that ends at `end`, read back from the stream's chunks.
 std::string Walker::scalar_text_before(std::size_t end) const {
-    std::size_t begin = end;
-    char c;
-    while (begin > 0 && end - begin < 64 && stream_.byte_at(begin - 1, c) && is_scalar_byte(c)) {
-        --begin;
-    }
+    auto byte_at = [this](std::size_t at, char& c) { return stream_.byte_at(at, c); };
+    const std::size_t begin = scalar_token_start(end, end > 64 ? end - 64 : 0, byte_at);
     std::string text;
+    char c;
     for (std::size_t i = begin; i < end && stream_.byte_at(i, c); ++i)
         text.push_back(c);
     return text;
