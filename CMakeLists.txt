@@ -41,6 +41,7 @@ endif()
 
 file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)

@@ -55,7 +55,7 @@ PassResult check_pass(const std::vector<std::string>& files) {
         }
         CheckResult checked = check_source(*source, CheckOptions{});
         if (!checked.syntax_ok) ++result.failures;
-        result.diagnostics += checked.diagnostics.size() + checked.dropped;
+        result.diagnostics += checked.tally.total();
     }
     result.seconds = now_seconds() - start;
     return result;

@@ -51,18 +51,21 @@ void Policy::set_severity(RuleId rule, Severity s) {
     severity[index_of(rule)] = s;
 }
 
-void apply_policy(const Policy& policy, std::string_view relative_path, FileReport& report) {
-    std::vector<bool> ignored(policy.enabled.size(), false);
-    for (const PerFileIgnore& p : policy.per_file_ignores) {
+FileRules Policy::for_file(std::string_view relative_path) const {
+    FileRules rules;
+    for (const Rule& r : all_rules()) {
+        if (enabled[index_of(r.id)]) {
+            rules.set(r.id, severity[index_of(r.id)]);
+        } else {
+            rules.turn_off(r.id);
+        }
+    }
+    for (const PerFileIgnore& p : per_file_ignores) {
         if (!glob_match(p.glob, relative_path)) continue;
         for (RuleId id : p.rules)
-            ignored[index_of(id)] = true;
+            rules.turn_off(id);
     }
-    std::erase_if(report.diagnostics, [&](const Diagnostic& d) {
-        return !policy.enabled[index_of(d.rule)] || ignored[index_of(d.rule)];
-    });
-    for (Diagnostic& d : report.diagnostics)
-        d.severity = policy.severity[index_of(d.rule)];
+    return rules;
 }
 
 }  // namespace armlint

@@ -31,34 +31,23 @@ TEST(Policy, SelectorsByCodeNamePrefixAndAll) {
     EXPECT_TRUE(rules_matching("").empty());
 }
 
-TEST(Policy, AppliesSeveritiesSelectionAndPerFileIgnores) {
-    auto make = [] {
-        FileReport r;
-        for (RuleId id : {RuleId::unknown_variable, RuleId::unknown_key, RuleId::empty_clip}) {
-            Diagnostic d;
-            d.rule = id;
-            d.severity = rule_info(id).severity;
-            r.diagnostics.push_back(d);
-        }
-        return r;
-    };
+TEST(Policy, GivesEachFileItsRules) {
     Policy policy;
     policy.set_severity(RuleId::unknown_variable, Severity::warning);
     policy.turn_off({RuleId::empty_clip});
     policy.per_file_ignores.push_back({"legacy/**", {RuleId::unknown_key}});
-    FileReport fresh = make();
-    apply_policy(policy, "assets/a.json", fresh);
-    ASSERT_EQ(fresh.diagnostics.size(), 2u);
-    EXPECT_EQ(fresh.diagnostics[0].severity, Severity::warning);
-    FileReport legacy = make();
-    apply_policy(policy, "legacy/x/a.json", legacy);
-    ASSERT_EQ(legacy.diagnostics.size(), 1u);
-    EXPECT_EQ(legacy.diagnostics[0].rule, RuleId::unknown_variable);
+    const FileRules fresh = policy.for_file("assets/a.json");
+    EXPECT_EQ(fresh.severity(RuleId::unknown_variable), Severity::warning);
+    EXPECT_EQ(fresh.severity(RuleId::unknown_key), Severity::warning);
+    EXPECT_EQ(fresh.severity(RuleId::empty_clip), std::nullopt);
+    EXPECT_EQ(fresh.severity(RuleId::not_json), Severity::error);
+    const FileRules legacy = policy.for_file("legacy/x/a.json");
+    EXPECT_EQ(legacy.severity(RuleId::unknown_key), std::nullopt);
+    EXPECT_EQ(legacy.severity(RuleId::unknown_variable), Severity::warning);
     policy.select_only({RuleId::empty_clip});
-    FileReport selected = make();
-    apply_policy(policy, "assets/a.json", selected);
-    ASSERT_EQ(selected.diagnostics.size(), 1u);  // select_only replaces every earlier choice
-    EXPECT_EQ(selected.diagnostics[0].rule, RuleId::empty_clip);
+    const FileRules selected = policy.for_file("assets/a.json");
+    EXPECT_EQ(selected.severity(RuleId::empty_clip), Severity::info);  // select_only replaces
+    EXPECT_EQ(selected.severity(RuleId::unknown_variable), std::nullopt);
 }
 
 }  // namespace

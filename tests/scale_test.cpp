@@ -67,6 +67,39 @@ TEST(Scale, HundredMegabyteFileInFlatMemory) {
     }
 }
 
+// Ten million diagnostics (every sample written as a string) are counted, not kept: memory stays
+// flat, and the summary and the exit status still see all of them.
+TEST(Scale, TenMillionDiagnosticsInFlatMemory) {
+    const fs::path path = temp_file("quoted.json");
+    {
+        std::FILE* f = std::fopen(path.c_str(), "wb");
+        ASSERT_NE(f, nullptr);
+        std::fputs(R"({"joints": {"j": {"0": [1]}}, "clips": {"c": {"loop": true, )"
+                   R"("joint_clips": {"j": [{"variable": "offset_y", "type": "uniform", )"
+                   R"("interpolation": "linear", "samples": [)",
+                   f);
+        std::string row;
+        for (int i = 0; i < 1000; ++i)
+            row += "\"1\",";
+        for (int i = 0; i < 10000; ++i) {
+            std::fputs(row.c_str(), f);
+            std::fputc('\n', f);
+        }
+        std::fputs(R"("2"]}]}, "events": {}}}})", f);
+        std::fclose(f);
+    }
+    ASSERT_GE(fs::file_size(path), 40u * 1000 * 1000);
+    const auto run = run_armlint({"check", "--max-warnings", "10000000", path.string()});
+    fs::remove(path);
+    EXPECT_EQ(run.exit_code, 1) << run.out.substr(0, 500);  // 10,000,001 > --max-warnings
+    EXPECT_NE(run.out.find("0 errors, 10000001 warnings in 1 of 1 file"), std::string::npos)
+        << run.out.substr(run.out.size() > 500 ? run.out.size() - 500 : 0);
+    EXPECT_NE(run.out.find("9999001 more not shown: 9999001 warnings"), std::string::npos);
+    if (!kSanitized) {
+        EXPECT_LT(run.max_rss_kib, 32 * 1024) << "peak RSS in KiB";
+    }
+}
+
 TEST(Scale, MillionLevelsUnderAClipGetADiagnostic) {
     const std::size_t depth = 1000000;
     std::string json = R"({"joints": {}, "clips": {"c": {"loop": true, "joint_clips": {},)"

@@ -66,11 +66,32 @@ struct Diagnostic {
     bool discarded = false;
 };
 
+// Warnings and infos kept per file; the rest are counted.
+inline constexpr std::size_t kDefaultDiagnosticCap = 1000;
+
+// Everything the policy kept for one file, whether the cap kept it or not.
+struct Tally {
+    struct RuleCount {
+        RuleId rule;
+        Severity severity;
+        std::size_t count;
+    };
+    std::vector<RuleCount> by_rule;  // rules with a non-zero count, in rule-table order
+    std::size_t errors = 0;
+    std::size_t warnings = 0;
+    std::size_t infos = 0;
+    std::size_t not_shown = 0;  // counted but not kept (over the cap)
+    std::size_t cap = kDefaultDiagnosticCap;
+
+    std::size_t total() const { return errors + warnings + infos; }
+    std::size_t of(Severity s) const;
+};
+
 struct FileReport {
-    std::string path;  // as the user named it (or --stdin-filename)
-    std::vector<Diagnostic> diagnostics;
-    std::size_t dropped = 0;  // diagnostics beyond the per-file cap, counted but not kept
-    bool unreadable = false;  // the path could not be read (exit status 2)
+    std::string path;                     // as the user named it (or --stdin-filename)
+    std::vector<Diagnostic> diagnostics;  // the kept ones, located
+    Tally tally;                          // every diagnostic the policy kept, shown or not
+    bool unreadable = false;              // the path could not be read (exit status 2)
     std::string read_error;
 };
 

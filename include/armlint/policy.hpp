@@ -1,5 +1,6 @@
 // What configuration and flags change about the rules: which are on, their severities, and
-// per-file ignores. Applied to a file's diagnostics after checking, before reporting.
+// per-file ignores. Policy::for_file gives the checker's DiagnosticSink the rules of one file,
+// so the policy decides before the per-file cap does (sink.hpp).
 #pragma once
 
 #include <optional>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "armlint/diagnostic.hpp"
+#include "armlint/sink.hpp"
 
 namespace armlint {
 
@@ -30,10 +32,9 @@ struct Policy {
     void select_only(const std::vector<RuleId>& rules);
     void turn_off(const std::vector<RuleId>& rules);
     void set_severity(RuleId rule, Severity severity);
+    // The rules of one file. `relative_path` is the file's path relative to the folder the
+    // per-file globs are written for.
+    FileRules for_file(std::string_view relative_path) const;
 };
-
-// Drops the diagnostics the policy turns off for this file and sets the severities.
-// `relative_path` is the file's path relative to the folder per-file globs are written for.
-void apply_policy(const Policy& policy, std::string_view relative_path, FileReport& report);
 
 }  // namespace armlint

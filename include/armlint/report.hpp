@@ -43,6 +43,10 @@ std::string render_junit(const std::vector<FileReport>& reports, Severity fail_o
 // Counts per rule, most frequent first: `  12  C303  empty-clip`.
 std::string render_statistics(const std::vector<FileReport>& reports);
 
+// "102 more not shown: 102 warnings (at most 1000 ...)" for a file whose cap was reached;
+// empty when every diagnostic of the file is shown. Every format prints it in its own way.
+std::string not_shown_line(const FileReport& report);
+
 // The summary line of the text format: `3 errors, 1 warning in 2 of 7 files`.
 std::string summary_line(const Summary& summary);
 

@@ -8,11 +8,6 @@
 
 namespace armlint {
 
-bool CheckResult::has_errors() const {
-    return std::any_of(diagnostics.begin(), diagnostics.end(),
-                       [](const Diagnostic& d) { return d.severity == Severity::error; });
-}
-
 CheckResult check_source(Source& source, const CheckOptions& options) {
     detail::ChunkedStream stream(source, options.chunk_size);
     detail::Walker walker(stream, options);

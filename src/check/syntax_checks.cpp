@@ -182,7 +182,7 @@ void Walker::end_document() {
     if (asm_keys_ > 0 && !(present & 0b01)) {
         // An animation state machine kept under armatures/: its findings as an armature are
         // meaningless, so only the syntax ones stay.
-        discard_range(0, result_.diagnostics.size());
+        discard_range({}, sink_.mark());
         report(RuleId::asm_file, Span::exact_range(root_begin_, root_begin_ + 1), "",
                "this is an animation state machine, not an armature; it is not checked");
         return;

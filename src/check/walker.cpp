@@ -20,7 +20,7 @@ bool is_asm_key(std::string_view key) {
 }  // namespace
 
 Walker::Walker(ChunkedStream& stream, const CheckOptions& options)
-    : stream_(stream), options_(options) {
+    : stream_(stream), options_(options), sink_(options.rules, options.max_diagnostics) {
     frames_.reserve(16);
     keys_.reserve(256);
 }
@@ -310,7 +310,7 @@ void Walker::on_object_key(Frame& frame, std::string_view key) {
     if (field == nullptr) {
         frame.child = Node::ignored;
         object.current = -1;
-        frame.diag_mark = result_.diagnostics.size();
+        frame.diag_mark = sink_.mark();
         if (frame.node == Node::root && is_asm_key(key)) ++asm_keys_;
         report_unknown_key(spec, key, key_span);
         return;
@@ -329,7 +329,7 @@ void Walker::on_object_key(Frame& frame, std::string_view key) {
     }
     object.present |= bit;
     object.current = index;
-    frame.diag_mark = result_.diagnostics.size();
+    frame.diag_mark = sink_.mark();
     object.fields[index].diag_begin = object.fields[index].diag_end = frame.diag_mark;
     frame.child = field->value;
 }
@@ -351,7 +351,7 @@ void Walker::on_map_key(Frame& frame, std::string_view key, bool pair_form) {
         report_duplicate_key(key, Span::string_token(key_end), seen.key_end, true);
         discard_range(seen.diag_begin, seen.diag_end);
     }
-    frame.diag_mark = result_.diagnostics.size();
+    frame.diag_mark = sink_.mark();
     seen.diag_begin = seen.diag_end = frame.diag_mark;
     map.current = &seen;
     map.current_is_duplicate = !inserted;
@@ -383,11 +383,11 @@ void Walker::close_member(Frame& frame) {
     if (frame.mode == FrameMode::object) {
         ObjectContext* object = object_context(frame.node);
         if (object && object->current >= 0) {
-            object->fields[object->current].diag_end = result_.diagnostics.size();
+            object->fields[object->current].diag_end = sink_.mark();
         }
     } else if (frame.mode == FrameMode::map || frame.mode == FrameMode::pair_entry) {
         MapContext& map = map_context(frame.node);
-        if (map.current) map.current->diag_end = result_.diagnostics.size();
+        if (map.current) map.current->diag_end = sink_.mark();
     }
 }
 

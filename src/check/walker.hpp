@@ -20,6 +20,7 @@
 #include "armlint/armature.hpp"
 #include "armlint/check.hpp"
 #include "armlint/grammar.hpp"
+#include "armlint/sink.hpp"
 #include "check/chunked_stream.hpp"
 
 namespace armlint::detail {
@@ -49,14 +50,14 @@ struct Frame {
     bool has_key = false;
     std::size_t key_end = 0;     // offset one past the current key's closing quote
     Node child = Node::ignored;  // node of the value after the current key
-    std::size_t diag_mark = 0;   // diagnostics count when the current member started
+    DiagnosticSink::Mark diag_mark;  // the sink's position when the current member started
 };
 
 // What the walker remembers about one key of a map or fixed object, for duplicate keys.
 struct KeySeen {
     std::size_t key_end = 0;     // the key token (a string ending there)
-    std::size_t diag_begin = 0;  // diagnostics of its value: [diag_begin, diag_end)
-    std::size_t diag_end = 0;
+    DiagnosticSink::Mark diag_begin;  // diagnostics of its value: [diag_begin, diag_end)
+    DiagnosticSink::Mark diag_end;
     std::size_t model_index = 0;  // position of the entry in the Armature
 };
 
@@ -196,7 +197,7 @@ class Walker {
     std::string value_pointer() const;      // the value at the current slot
     std::string container_pointer() const;  // the innermost open container
     std::string pointer_upto(std::size_t frame_count, bool include_last_key) const;
-    void discard_range(std::size_t begin, std::size_t end);
+    void discard_range(DiagnosticSink::Mark begin, DiagnosticSink::Mark end);
     void report_unknown_key(const NodeSpec& spec, std::string_view key, Span span);
     void report_duplicate_key(std::string_view key, Span span, std::size_t first_key_end,
                               bool in_map);
@@ -268,6 +269,7 @@ class Walker {
     TrackListContext track_list_;
     TrackContext track_;
 
+    DiagnosticSink sink_;
     CheckResult result_;
     bool syntax_ok_ = false;
 

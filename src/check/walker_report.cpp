@@ -41,24 +41,18 @@ Diagnostic Walker::make_diagnostic(RuleId rule, Span span, std::string pointer,
 }
 
 Diagnostic* Walker::push_diagnostic(Diagnostic&& diagnostic) {
-    if (result_.diagnostics.size() >= options_.max_diagnostics) {
-        ++result_.dropped;
-        return nullptr;
-    }
-    return &result_.diagnostics.emplace_back(std::move(diagnostic));
+    return sink_.add(std::move(diagnostic));
 }
 
+// The sink decides before the message is formatted, so diagnostics the policy turns off or the
+// cap only counts cost no formatting.
 Diagnostic* Walker::report(RuleId rule, Span span, std::string pointer, std::string message) {
-    if (result_.diagnostics.size() >= options_.max_diagnostics) {
-        ++result_.dropped;
-        return nullptr;
-    }
-    return push_diagnostic(make_diagnostic(rule, span, std::move(pointer), std::move(message)));
+    if (!sink_.admit(rule)) return nullptr;
+    return sink_.keep(make_diagnostic(rule, span, std::move(pointer), std::move(message)));
 }
 
 CheckResult Walker::take_result() {
-    auto& diags = result_.diagnostics;
-    std::erase_if(diags, [](const Diagnostic& d) { return d.discarded; });
+    auto diags = sink_.take_diagnostics(result_.tally);
     // Deferred checks (end of clip, end of file) report late: restore file order.
     auto offset = [](const Diagnostic& d) {
         return d.span.start == SpanStart::exact ? d.span.begin : d.span.end;
@@ -66,6 +60,7 @@ CheckResult Walker::take_result() {
     std::stable_sort(diags.begin(), diags.end(), [&](const Diagnostic& a, const Diagnostic& b) {
         return offset(a) < offset(b);
     });
+    result_.diagnostics = std::move(diags);
     result_.syntax_ok = syntax_ok_;
     if (options_.build_armature && syntax_ok_) result_.armature = std::move(model_);
     return std::move(result_);
@@ -104,12 +99,8 @@ std::string Walker::container_pointer() const {
     return pointer_upto(frames_.size(), false);
 }
 
-void Walker::discard_range(std::size_t begin, std::size_t end) {
-    end = std::min(end, result_.diagnostics.size());
-    for (std::size_t i = begin; i < end; ++i) {
-        Diagnostic& d = result_.diagnostics[i];
-        if (rule_info(d.rule).kind == RuleKind::value) d.discarded = true;
-    }
+void Walker::discard_range(DiagnosticSink::Mark begin, DiagnosticSink::Mark end) {
+    sink_.discard_values(begin, end);
 }
 
 // The text of the number or literal that ends at `end`, read back from the stream's chunks.

@@ -132,9 +132,11 @@ int run_check(const CheckSettings& settings) {
         r.read_error = u.reason;
         reports.push_back(std::move(r));
     }
-    for (FileReport& report : check_in_parallel(found.inputs, settings.jobs)) {
-        const bool per_file = !policy.per_file_ignores.empty();
-        apply_policy(policy, per_file ? relative_to(report.path, config.base_dir) : "", report);
+    const bool per_file = !policy.per_file_ignores.empty();
+    auto rules_for = [&](const Input& input) {
+        return policy.for_file(per_file ? relative_to(input.display, config.base_dir) : "");
+    };
+    for (FileReport& report : check_in_parallel(found.inputs, settings.jobs, rules_for)) {
         reports.push_back(std::move(report));
     }
     Severity fail_on = config.fail_on.value_or(Severity::error);

@@ -10,7 +10,7 @@
 
 namespace armlint::cli {
 
-FileReport check_input(const Input& input) {
+FileReport check_input(const Input& input, FileRules rules) {
     FileReport report;
     report.path = input.display;
     std::unique_ptr<Source> source;
@@ -25,7 +25,9 @@ FileReport check_input(const Input& input) {
             return report;
         }
     }
-    CheckResult result = check_source(*source, CheckOptions{});
+    CheckOptions options;
+    options.rules = std::move(rules);
+    CheckResult result = check_source(*source, options);
     if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
         report.unreadable = true;
         report.read_error = file->error();
@@ -33,18 +35,19 @@ FileReport check_input(const Input& input) {
     }
     if (!result.diagnostics.empty()) locate(*source, result.diagnostics);
     report.diagnostics = std::move(result.diagnostics);
-    report.dropped = result.dropped;
+    report.tally = std::move(result.tally);
     return report;
 }
 
-std::vector<FileReport> check_in_parallel(const std::vector<Input>& inputs, unsigned jobs) {
+std::vector<FileReport> check_in_parallel(const std::vector<Input>& inputs, unsigned jobs,
+                                          const RulesFor& rules_for) {
     std::vector<FileReport> reports(inputs.size());
     if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
     jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, inputs.size()));
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t i; (i = next.fetch_add(1)) < inputs.size();) {
-            reports[i] = check_input(inputs[i]);
+            reports[i] = check_input(inputs[i], rules_for(inputs[i]));
         }
     };
     std::vector<std::thread> threads;

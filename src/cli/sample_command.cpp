@@ -181,6 +181,7 @@ int run_sample(const SampleSettings& s) {
         std::vector<FileReport> reports(1);
         reports[0].path = s.file;
         reports[0].diagnostics = std::move(checked.diagnostics);
+        reports[0].tally = std::move(checked.tally);
         std::fputs(render_text(reports, {isatty(STDERR_FILENO) != 0, false}).c_str(), stderr);
         print_error(s.file + " has errors; it is not sampled");
         return kExitErrors;

@@ -20,25 +20,33 @@ std::string render_concise(const std::vector<FileReport>& reports, bool quiet) {
                                d.location.start.column, severity_name(d.severity),
                                rule_info(d.rule).code, valid_utf8(d.message));
         }
+        if (const std::string line = not_shown_line(report); !line.empty()) {
+            out += fmt::format("{}: {}\n", report.path, line);
+        }
     }
     if (!quiet) out += summary_line(summarize(reports)) + "\n";
     return out;
 }
 
 std::string render_statistics(const std::vector<FileReport>& reports) {
-    std::map<RuleId, std::size_t> counts;
+    // Every diagnostic the policy kept, shown or not, at the severity the policy gave it.
+    std::map<RuleId, std::pair<std::size_t, Severity>> counts;
     for (const FileReport& report : reports) {
-        for (const Diagnostic& d : report.diagnostics)
-            ++counts[d.rule];
+        for (const Tally::RuleCount& c : report.tally.by_rule) {
+            auto& [n, severity] = counts[c.rule];
+            n += c.count;
+            severity = c.severity;
+        }
     }
-    std::vector<std::pair<RuleId, std::size_t>> rows(counts.begin(), counts.end());
+    std::vector<std::pair<RuleId, std::pair<std::size_t, Severity>>> rows(counts.begin(),
+                                                                          counts.end());
     std::stable_sort(rows.begin(), rows.end(),
-                     [](const auto& a, const auto& b) { return a.second > b.second; });
+                     [](const auto& a, const auto& b) { return a.second.first > b.second.first; });
     std::string out;
-    for (const auto& [rule, count] : rows) {
+    for (const auto& [rule, entry] : rows) {
         const Rule& r = rule_info(rule);
-        out +=
-            fmt::format("{:>6}  {}  {:<26} {}\n", count, r.code, r.name, severity_name(r.severity));
+        out += fmt::format("{:>6}  {}  {:<26} {}\n", entry.first, r.code, r.name,
+                           severity_name(entry.second));
     }
     return out;
 }

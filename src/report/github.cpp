@@ -62,6 +62,10 @@ std::string render_github(const std::vector<FileReport>& reports) {
                                at.start.column, at.end.line, at.end.column,
                                escape_property(rule_info(d.rule).code), escape_data(message));
         }
+        if (const std::string line = not_shown_line(report); !line.empty()) {
+            out += fmt::format("::notice file={},title=armlint::{}\n", escape_property(report.path),
+                               escape_data(line));
+        }
     }
     return out;
 }

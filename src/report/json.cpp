@@ -70,7 +70,7 @@ std::string render_json(const std::vector<FileReport>& reports) {
         for (const Diagnostic& d : report.diagnostics)
             write_diagnostic(w, d);
         w.EndArray();
-        write_uint(w, "dropped", report.dropped);
+        write_uint(w, "dropped", report.tally.not_shown);
         w.EndObject();
     }
     w.EndArray();

@@ -1,6 +1,8 @@
 // `--format junit`: JUnit XML for GitLab and Jenkins test reports.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "armlint/report.hpp"
 
 namespace armlint {
@@ -65,6 +67,25 @@ std::string testcase(const FileReport& report, Severity fail_on, std::size_t& fa
                                 xml(details(report.path, d)));
         } else {
             other += details(report.path, d) + "\n";
+        }
+    }
+    // Diagnostics over the cap: a failure when some of them fail the build, so that the
+    // failures agree with the exit status; otherwise a line in system-out.
+    if (const std::string line = not_shown_line(report); !line.empty()) {
+        std::size_t failing_hidden = 0;
+        for (Severity s : {Severity::error, Severity::warning, Severity::info}) {
+            if (s < fail_on) continue;
+            std::size_t shown = 0;
+            for (const Diagnostic& d : report.diagnostics)
+                shown += d.severity == s ? 1 : 0;
+            failing_hidden += report.tally.of(s) - std::min(report.tally.of(s), shown);
+        }
+        if (failing_hidden > 0) {
+            ++failures;
+            body += fmt::format("      <failure type=\"armlint\" message=\"{}\"/>\n",
+                                xml(report.path + ": " + line));
+        } else {
+            other += report.path + ": " + line + "\n";
         }
     }
     if (!other.empty()) body += fmt::format("      <system-out>{}</system-out>\n", xml(other));

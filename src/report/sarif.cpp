@@ -131,6 +131,12 @@ void write_invocation(Writer& w, const std::vector<FileReport>& reports) {
     key(w, "toolExecutionNotifications");
     w.StartArray();
     for (const FileReport& report : reports) {
+        if (const std::string line = not_shown_line(report); !line.empty()) {
+            w.StartObject();
+            string(w, "level", "warning");
+            text_object(w, "message", report.path + ": " + line);
+            w.EndObject();
+        }
         if (!report.unreadable) continue;
         ok = false;
         w.StartObject();

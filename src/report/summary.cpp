@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "armlint/report.hpp"
 
 namespace armlint {
@@ -9,12 +11,10 @@ Summary summarize(const std::vector<FileReport>& reports) {
     for (const FileReport& r : reports) {
         ++s.files;
         if (r.unreadable) ++s.unreadable;
-        if (!r.diagnostics.empty()) ++s.files_with_diagnostics;
-        for (const Diagnostic& d : r.diagnostics) {
-            if (d.severity == Severity::error) ++s.errors;
-            if (d.severity == Severity::warning) ++s.warnings;
-            if (d.severity == Severity::info) ++s.infos;
-        }
+        if (r.tally.total() > 0) ++s.files_with_diagnostics;
+        s.errors += r.tally.errors;
+        s.warnings += r.tally.warnings;
+        s.infos += r.tally.infos;
     }
     return s;
 }
@@ -24,6 +24,25 @@ std::string count(std::size_t n, std::string_view word) {
     return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
 }
 }  // namespace
+
+std::string not_shown_line(const FileReport& report) {
+    const Tally& t = report.tally;
+    if (t.not_shown == 0) return {};
+    std::size_t shown[3] = {0, 0, 0};
+    for (const Diagnostic& d : report.diagnostics)
+        ++shown[static_cast<int>(d.severity)];
+    std::string parts;
+    for (Severity s : {Severity::error, Severity::warning, Severity::info}) {
+        const std::size_t hidden = t.of(s) - std::min(t.of(s), shown[static_cast<int>(s)]);
+        if (hidden == 0) continue;
+        if (!parts.empty()) parts += ", ";
+        parts += count(hidden, severity_name(s));
+    }
+    return fmt::format(
+        "{} more not shown: {} (at most {} warnings and infos are shown per file; "
+        "every count includes them)",
+        t.not_shown, parts, t.cap);
+}
 
 std::string summary_line(const Summary& s) {
     std::string line = count(s.errors, "error") + ", " + count(s.warnings, "warning");

@@ -90,9 +90,8 @@ std::string render_text(const std::vector<FileReport>& reports, const TextOption
         }
         for (const Diagnostic& d : report.diagnostics)
             render_diagnostic(out, report.path, d, p);
-        if (report.dropped > 0) {
-            out += fmt::format("{}: {} more diagnostics not shown (at most {} per file)\n\n",
-                               report.path, report.dropped, report.diagnostics.size());
+        if (const std::string line = not_shown_line(report); !line.empty()) {
+            out += fmt::format("{}{}:{} {}\n\n", p.bold, report.path, p.reset, line);
         }
     }
     if (!options.quiet) out += summary_line(summarize(reports)) + "\n";

@@ -1,0 +1,96 @@
+// The diagnostic sink: the policy before the cap, a cap that never drops an error, counts that
+// include what was not kept, and discarding (a later duplicate key) across the cap.
+#include <gtest/gtest.h>
+
+#include "armlint/sink.hpp"
+
+namespace armlint {
+namespace {
+
+Diagnostic make(RuleId rule) {
+    Diagnostic d;
+    d.rule = rule;
+    d.severity = rule_info(rule).severity;
+    return d;
+}
+
+TEST(Sink, CapCountsWarningsButKeepsEveryError) {
+    DiagnosticSink sink({}, 3);
+    for (int i = 0; i < 10; ++i)
+        sink.add(make(RuleId::number_as_string));  // warning
+    sink.add(make(RuleId::unknown_variable));      // error, after the cap is full
+    Tally tally;
+    const auto kept = sink.take_diagnostics(tally);
+    ASSERT_EQ(kept.size(), 4u);
+    EXPECT_EQ(kept.back().rule, RuleId::unknown_variable);
+    EXPECT_EQ(tally.errors, 1u);
+    EXPECT_EQ(tally.warnings, 10u);
+    EXPECT_EQ(tally.not_shown, 7u);
+    EXPECT_EQ(tally.cap, 3u);
+}
+
+TEST(Sink, PolicyComesBeforeTheCap) {
+    FileRules rules;
+    rules.turn_off(RuleId::number_as_string);
+    rules.set(RuleId::empty_clip, Severity::error);
+    DiagnosticSink sink(rules, 2);
+    for (int i = 0; i < 10; ++i)
+        EXPECT_FALSE(sink.admit(RuleId::number_as_string));
+    sink.add(make(RuleId::unknown_key));
+    sink.add(make(RuleId::empty_clip));
+    EXPECT_TRUE(sink.has_errors());
+    Tally tally;
+    const auto kept = sink.take_diagnostics(tally);
+    ASSERT_EQ(kept.size(), 2u);  // the ignored rule took no place under the cap
+    EXPECT_EQ(kept[1].severity, Severity::error);
+    EXPECT_EQ(tally.warnings, 1u);
+    EXPECT_EQ(tally.errors, 1u);
+    EXPECT_EQ(tally.not_shown, 0u);
+    ASSERT_EQ(tally.by_rule.size(), 2u);
+    EXPECT_EQ(tally.by_rule[1].rule, RuleId::empty_clip);
+    EXPECT_EQ(tally.by_rule[1].severity, Severity::error);
+}
+
+TEST(Sink, DiscardingReachesDiagnosticsOverTheCap) {
+    DiagnosticSink sink({}, 2);
+    sink.add(make(RuleId::comment));  // a syntax rule: never discarded
+    const DiagnosticSink::Mark from = sink.mark();
+    for (int i = 0; i < 6; ++i)
+        sink.add(make(RuleId::number_as_string));
+    sink.add(make(RuleId::unknown_variable));
+    const DiagnosticSink::Mark middle = sink.mark();
+    for (int i = 0; i < 4; ++i)
+        sink.add(make(RuleId::zero_weight));
+    // Discard the value diagnostics of the first member only: 6 warnings and the error.
+    sink.discard_values(from, middle);
+    EXPECT_FALSE(sink.has_errors());
+    Tally tally;
+    const auto kept = sink.take_diagnostics(tally);
+    EXPECT_EQ(tally.errors, 0u);
+    EXPECT_EQ(tally.warnings, 5u);  // the comment and four zero weights
+    ASSERT_EQ(tally.by_rule.size(), 2u);
+    EXPECT_EQ(tally.by_rule[0].rule, RuleId::comment);
+    EXPECT_EQ(tally.by_rule[1].count, 4u);
+    EXPECT_EQ(tally.not_shown + kept.size(), tally.total());
+}
+
+TEST(Sink, DiscardingSplitsARunOfCountedDiagnostics) {
+    DiagnosticSink sink({}, 0);
+    for (int i = 0; i < 5; ++i)
+        sink.add(make(RuleId::number_as_string));
+    const DiagnosticSink::Mark from = sink.mark();
+    for (int i = 0; i < 5; ++i)
+        sink.add(make(RuleId::number_as_string));
+    const DiagnosticSink::Mark to = sink.mark();
+    for (int i = 0; i < 5; ++i)
+        sink.add(make(RuleId::number_as_string));
+    sink.discard_values(from, to);
+    sink.discard_values(from, to);  // twice is the same as once
+    Tally tally;
+    sink.take_diagnostics(tally);
+    EXPECT_EQ(tally.warnings, 10u);
+    EXPECT_EQ(tally.not_shown, 10u);
+}
+
+}  // namespace
+}  // namespace armlint
