@@ -19,6 +19,23 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+# libgit2 (ignore rules) and libzip (archives) are opened at run time, only when a walk or an
+# archive needs them (src/pack/shared_library.hpp): the build needs their headers and SONAMEs.
+function(armlint_runtime_library package module library out_soname)
+  pkg_check_modules(${package} REQUIRED ${module})
+  find_library(${package}_FILE NAMES ${library} HINTS ${${package}_LIBRARY_DIRS} REQUIRED)
+  execute_process(COMMAND objdump -p ${${package}_FILE} OUTPUT_VARIABLE dump
+                  COMMAND_ERROR_IS_FATAL ANY)
+  if(NOT dump MATCHES "SONAME +([^\n ]+)")
+    message(FATAL_ERROR "no SONAME in ${${package}_FILE}")
+  endif()
+  set(${out_soname} ${CMAKE_MATCH_1} PARENT_SCOPE)
+  set(${package}_INCLUDE_DIRS ${${package}_INCLUDE_DIRS} PARENT_SCOPE)
+endfunction()
+armlint_runtime_library(LIBGIT2 libgit2 git2 ARMLINT_LIBGIT2_SONAME)
+armlint_runtime_library(LIBZIP libzip zip ARMLINT_LIBZIP_SONAME)
 
 # Forge's arithmetic is float32 with round-to-nearest for every operation: no contraction into
 # FMA and no fast-math anywhere, or `armlint sample` stops matching Forge bit for bit.
@@ -42,6 +59,7 @@ endif()
 file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/pack/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
@@ -49,7 +67,12 @@ add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
 target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(armlint_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(armlint_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})
+target_include_directories(armlint_core SYSTEM PRIVATE ${LIBGIT2_INCLUDE_DIRS}
+                           ${LIBZIP_INCLUDE_DIRS})
 target_compile_definitions(armlint_core PUBLIC ARMLINT_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(armlint_core PRIVATE
+  ARMLINT_LIBGIT2_SONAME="${ARMLINT_LIBGIT2_SONAME}" ARMLINT_LIBZIP_SONAME="${ARMLINT_LIBZIP_SONAME}")
+target_link_libraries(armlint_core PUBLIC ${CMAKE_DL_LIBS})
 # Header-only fmt and toml++, and the C++ runtime linked in: a pre-commit run on one file is
 # mostly process start-up, and every shared library costs part of the 5 ms budget.
 target_link_libraries(armlint_core PUBLIC fmt::fmt-header-only)

@@ -74,11 +74,22 @@ bool match_here(std::string_view pattern, std::size_t p, std::string_view path, 
 bool glob_match(std::string_view pattern, std::string_view path) {
     if (pattern.starts_with("./")) pattern.remove_prefix(2);
     if (path.starts_with("./")) path.remove_prefix(2);
-    if (pattern.find('/') == std::string_view::npos) {
-        const auto slash = path.rfind('/');
-        if (slash != std::string_view::npos) path.remove_prefix(slash + 1);
+    const bool directories_only = pattern.ends_with('/');
+    if (directories_only) pattern.remove_suffix(1);
+    bool anchored = pattern.starts_with('/');
+    if (anchored) pattern.remove_prefix(1);
+    anchored = anchored || pattern.find('/') != std::string_view::npos;
+    // Like .gitignore: a pattern that matches a folder matches everything below it, so try
+    // every folder on the way down and then the path itself.
+    auto matches = [&](std::string_view candidate) {
+        if (!anchored) candidate.remove_prefix(candidate.rfind('/') + 1);
+        return match_here(pattern, 0, candidate, 0);
+    };
+    for (std::size_t slash = path.find('/'); slash != std::string_view::npos;
+         slash = path.find('/', slash + 1)) {
+        if (matches(path.substr(0, slash))) return true;
     }
-    return match_here(pattern, 0, path, 0);
+    return !directories_only && matches(path);
 }
 
 }  // namespace armlint

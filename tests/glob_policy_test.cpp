@@ -21,6 +21,20 @@ TEST(Glob, StarsQuestionMarksAndClasses) {
     EXPECT_TRUE(glob_match("./assets/*", "assets/x"));
 }
 
+TEST(Glob, FollowsGitignoreForNamesAndFolders) {
+    EXPECT_TRUE(glob_match("build", "build/resources/main/a.json"));
+    EXPECT_TRUE(glob_match("build", "sub/build/resources/a.json"));  // a name at any depth
+    EXPECT_TRUE(glob_match("build", "a/build"));                     // a file named build too
+    EXPECT_FALSE(glob_match("build", "buildings/a.json"));
+    EXPECT_TRUE(glob_match("build/", "x/build/a.json"));
+    EXPECT_FALSE(glob_match("build/", "x/build"));  // a trailing '/' means folders only
+    EXPECT_TRUE(glob_match("assets/legacy", "assets/legacy/armatures/a.json"));
+    EXPECT_FALSE(glob_match("assets/legacy", "src/assets/legacy/a.json"));  // anchored
+    EXPECT_TRUE(glob_match("/out", "out/x.json"));
+    EXPECT_FALSE(glob_match("/out", "a/out/x.json"));
+    EXPECT_TRUE(glob_match("gen*", "assets/generated/a.json"));
+}
+
 TEST(Policy, SelectorsByCodeNamePrefixAndAll) {
     EXPECT_EQ(rules_matching("V401"), std::vector<RuleId>{RuleId::unknown_variable});
     EXPECT_EQ(rules_matching("unknown-variable"), std::vector<RuleId>{RuleId::unknown_variable});

@@ -7,8 +7,10 @@
 namespace armlint {
 
 // `*` matches within one path segment, `**` any number of segments (also none: `a/**/b`
-// matches `a/b`), `?` one character, `[abc]`/`[a-z]`/`[!a]` a character class. A pattern
-// without '/' matches the file name in any folder (like .gitignore).
+// matches `a/b`), `?` one character, `[abc]`/`[a-z]`/`[!a]` a character class. As in
+// .gitignore: a pattern without '/' (but a trailing one) matches a file or folder name at any
+// depth (`build` matches `x/build/y.json`); one with a '/' is anchored at the start; a pattern
+// that matches a folder matches everything below it; a trailing '/' matches folders only.
 bool glob_match(std::string_view pattern, std::string_view path);
 
 }  // namespace armlint

@@ -1,6 +1,8 @@
 // UTF-8 validation, the way Java's decoder (and so Gson) treats invalid bytes.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <string>
 #include <string_view>
 
@@ -12,4 +14,26 @@ bool is_valid_utf8(std::string_view text);
 // every output is valid UTF-8 and names match what Forge sees.
 std::string valid_utf8(std::string_view text);
 
+// Text copied from a file (a key, a value, an event text, a path) made safe to print anywhere:
+// valid UTF-8 with no control characters. Invalid bytes become `\xFF`, `\n` `\r` `\t` stay
+// readable as such, other control characters become `\x1B` or `\u009B`, and the characters
+// that reorder text on screen (bidirectional overrides) become `\u202E`. Made once, where a
+// diagnostic is made, so that every reporter prints it as it is.
+std::string printable(std::string_view text);
+
+// A piece of input text to format into a message: `fmt::format("key `{}`", shown(key))`.
+struct Shown {
+    std::string_view text;
+};
+inline Shown shown(std::string_view text) {
+    return {text};
+}
+
 }  // namespace armlint
+
+template <>
+struct fmt::formatter<armlint::Shown> : fmt::formatter<std::string_view> {
+    auto format(const armlint::Shown& s, fmt::format_context& ctx) const {
+        return fmt::formatter<std::string_view>::format(armlint::printable(s.text), ctx);
+    }
+};

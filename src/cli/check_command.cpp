@@ -2,6 +2,7 @@
 // format, and gate with the exit status.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,7 +13,7 @@
 #include "cli/check_files.hpp"
 #include "cli/commands.hpp"
 #include "cli/config.hpp"
-#include "cli/discover.hpp"
+#include "pack/discover.hpp"
 
 namespace armlint::cli {
 
@@ -32,6 +33,8 @@ struct CheckSettings {
     std::string fail_on;
     std::optional<std::size_t> max_warnings;
     bool statistics = false;
+    bool no_ignore = false;
+    bool force_exclude = false;
 };
 
 bool use_color(const std::string& choice) {
@@ -122,8 +125,11 @@ int run_check(const CheckSettings& settings) {
     }
     std::vector<std::string> paths = settings.paths;
     if (paths.empty()) paths.push_back(".");
-    const Discovery found =
-        discover(paths, settings.stdin_filename, {config.base_dir, config.include, config.exclude});
+    const Discovery found = discover(paths, settings.stdin_filename,
+                                     {config.base_dir, config.include, config.exclude,
+                                      !settings.no_ignore, settings.force_exclude});
+    for (const std::string& warning : found.warnings)
+        std::fprintf(stderr, "armlint: warning: %s\n", warning.c_str());
     std::vector<FileReport> reports;
     for (const Unreadable& u : found.unreadable) {
         FileReport r;
@@ -139,6 +145,9 @@ int run_check(const CheckSettings& settings) {
     for (FileReport& report : check_in_parallel(found.inputs, settings.jobs, rules_for)) {
         reports.push_back(std::move(report));
     }
+    // Unreadable paths take their place in path order with the rest.
+    std::stable_sort(reports.begin(), reports.end(),
+                     [](const FileReport& a, const FileReport& b) { return a.path < b.path; });
     Severity fail_on = config.fail_on.value_or(Severity::error);
     if (!settings.fail_on.empty()) fail_on = *severity_from_name(settings.fail_on);
     write_stdout(render(settings, reports, fail_on));
@@ -190,6 +199,11 @@ Runner add_check_command(CLI::App& app) {
         ->check(CLI::IsMember({"error", "warning"}));
     cmd->add_option("--max-warnings", s->max_warnings, "Exit 1 when there are more warnings");
     cmd->add_flag("--statistics", s->statistics, "Print the number of diagnostics per rule");
+    cmd->add_flag("--no-ignore", s->no_ignore,
+                  "Also walk what git ignores, hidden folders and build output (build/, out/, "
+                  "bin/, run/)");
+    cmd->add_flag("--force-exclude", s->force_exclude,
+                  "Apply exclude globs and ignore rules to files named on the command line too");
     return [s] { return run_check(*s); };
 }
 

@@ -18,7 +18,7 @@ FileReport check_input(const Input& input, FileRules rules) {
         source = read_stream(stdin, input.display);
     } else {
         std::string error;
-        source = FileSource::open(input.display, error);
+        source = FileSource::open(input.path, error);
         if (!source) {
             report.unreadable = true;
             report.read_error = error;

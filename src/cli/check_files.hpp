@@ -6,7 +6,7 @@
 
 #include "armlint/diagnostic.hpp"
 #include "armlint/sink.hpp"
-#include "cli/discover.hpp"
+#include "pack/discover.hpp"
 
 namespace armlint::cli {
 
