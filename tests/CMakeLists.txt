@@ -20,10 +20,10 @@ target_compile_definitions(armlint_tests PRIVATE
 add_dependencies(armlint_tests armlint)
 gtest_discover_tests(armlint_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
-# SARIF output against the official schema (needs ../shared/schemas; skipped without it).
+# SARIF output against the official schema, committed in tests/data (a published standard).
 add_test(NAME SarifValidatesAgainstTheOfficialSchema
   COMMAND ${ARMLINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sarif_validate.py $<TARGET_FILE:armlint>
-          ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared/schemas/sarif-schema-2.1.0.json)
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data/sarif-schema-2.1.0.json)
 set_tests_properties(SarifValidatesAgainstTheOfficialSchema PROPERTIES SKIP_RETURN_CODE 77)
 
 # The pre-commit hook, run for real by pre-commit in a temporary repository.

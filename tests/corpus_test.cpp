@@ -29,7 +29,10 @@ struct Finding {
 class Corpus : public ::testing::Test {
   protected:
     void SetUp() override {
-        if (!fs::is_directory(corpus_dir())) GTEST_SKIP() << "no " << corpus_dir();
+        if (!fs::is_directory(corpus_dir())) {
+            GTEST_SKIP() << "corpus test skipped: " << corpus_dir()
+                         << " is not here (a clone without ../shared)";
+        }
     }
     // path suffix -> findings, from one run over the whole corpus
     std::map<std::string, std::vector<Finding>> findings(int& exit_code) {
@@ -111,7 +114,10 @@ using testing::run_armlint;
 // The example on the Forge documentation page must pass without errors or warnings.
 TEST(DocumentationExample, HasNoErrorsOrWarnings) {
     const std::string page_path = std::string(ARMLINT_SHARED_DIR) + "/spec/armature-files.txt";
-    if (!fs::exists(page_path)) GTEST_SKIP() << "no " << page_path;
+    if (!fs::exists(page_path)) {
+        GTEST_SKIP() << "corpus test skipped: " << page_path
+                     << " is not here (a clone without ../shared)";
+    }
     std::ifstream in(page_path);
     const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const auto begin = page.find("{\n  \"joints\"");

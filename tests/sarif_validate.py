@@ -2,11 +2,10 @@
 """SARIF output for samples/ validates against the official SARIF 2.1.0 schema (draft-04).
 
 Usage: sarif_validate.py ARMLINT_BINARY PROJECT_DIR SCHEMA_PATH
-Exits 77 (ctest: skipped) when the schema file is not there (users' clones lack ../shared).
+The schema is committed in tests/data/ (from the OASIS repository oasis-tcs/sarif-spec).
 """
 import glob
 import json
-import os
 import subprocess
 import sys
 
@@ -15,9 +14,6 @@ import jsonschema
 
 def main():
     binary, project, schema_path = sys.argv[1:4]
-    if not os.path.exists(schema_path):
-        print(f"skipped: no {schema_path}")
-        return 77
     with open(schema_path, encoding="utf-8") as f:
         schema = json.load(f)
     files = sorted(glob.glob("samples/good/*.json", root_dir=project) +
