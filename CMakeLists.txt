@@ -60,7 +60,9 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/pack/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/json/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})

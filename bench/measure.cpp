@@ -13,8 +13,8 @@
 
 #include "armlint/check.hpp"
 #include "armlint/source.hpp"
-#include "check/chunked_stream.hpp"
-#include "check/reader_flags.hpp"
+#include "json/chunked_stream.hpp"
+#include "json/reader_flags.hpp"
 
 namespace armlint::bench {
 
@@ -34,10 +34,10 @@ PassResult bare_pass(const std::vector<std::string>& files) {
             ++result.failures;
             continue;
         }
-        detail::ChunkedStream stream(*source, chunk_size);
+        json::ChunkedStream stream(*source, chunk_size);
         rapidjson::BaseReaderHandler<> handler;
         rapidjson::Reader reader;
-        if (reader.Parse<detail::kReaderFlags>(stream, handler).IsError()) ++result.failures;
+        if (reader.Parse<json::kReaderFlags>(stream, handler).IsError()) ++result.failures;
     }
     result.seconds = now_seconds() - start;
     return result;

@@ -15,13 +15,18 @@
 #include <stdexcept>
 #include <string>
 
-#include "armlint/grammar.hpp"
+#include "armlint/armature_grammar.hpp"
 
 namespace armlint {
 
 namespace {
 
 using Writer = rapidjson::PrettyWriter<rapidjson::StringBuffer>;
+using armature::Node;
+
+const NodeSpec& node_spec(NodeId node) {
+    return armature::grammar().node(node);
+}
 
 void key(Writer& w, std::string_view k) {
     w.Key(k.data(), static_cast<rapidjson::SizeType>(k.size()));
@@ -48,7 +53,7 @@ void json_text(Writer& w, std::string_view k, std::string_view text) {
     }
 }
 
-void write_node(Writer& w, Node node);
+void write_node(Writer& w, NodeId node);
 
 void write_docs(Writer& w, const NodeSpec& spec) {
     member(w, "description", spec.description);
@@ -76,6 +81,14 @@ void write_object_body(Writer& w, const NodeSpec& spec) {
         if (f.presence != Presence::optional) string(w, f.key);
     }
     w.EndArray();
+    // Keys starting with kCommentKeyPrefix are comments, which armlint accepts without a warning.
+    key(w, "patternProperties");
+    w.StartObject();
+    key(w, std::string("^") + std::string(kCommentKeyPrefix));
+    w.StartObject();
+    member(w, "description", "A comment: Forge ignores every key it does not know.");
+    w.EndObject();
+    w.EndObject();
     key(w, "additionalProperties");
     w.Bool(false);
 }
@@ -83,13 +96,12 @@ void write_object_body(Writer& w, const NodeSpec& spec) {
 // Only the object form of a map: Gson's [[key, value], ...] pairs are a warning (K106).
 void write_map(Writer& w, const NodeSpec& spec) {
     member(w, "type", "object");
-    const KeySpec& keys = key_spec(spec.key_kind);
     key(w, "propertyNames");
     w.StartObject();
-    member(w, "description", keys.description);
-    if (!keys.pattern.empty()) {
-        member(w, "pattern", keys.pattern);
-        member(w, "patternErrorMessage", keys.pattern_message);
+    member(w, "description", spec.key_description);
+    if (spec.key_pattern != nullptr) {
+        member(w, "pattern", spec.key_pattern->regex);
+        member(w, "patternErrorMessage", spec.key_pattern->message);
     }
     w.EndObject();
     key(w, "additionalProperties");
@@ -145,9 +157,9 @@ void write_enum(Writer& w, const NodeSpec& spec) {
 
 void write_text(Writer& w, const NodeSpec& spec) {
     member(w, "type", "string");
-    if (spec.pattern.empty()) return;
-    member(w, "pattern", spec.pattern);
-    member(w, "patternErrorMessage", spec.pattern_message);
+    if (spec.pattern == nullptr) return;
+    member(w, "pattern", spec.pattern->regex);
+    member(w, "patternErrorMessage", spec.pattern->message);
 }
 
 void write_snippets(Writer& w, const NodeSpec& spec) {
@@ -193,7 +205,7 @@ void write_structure(Writer& w, const NodeSpec& spec) {
     }
 }
 
-void write_node(Writer& w, Node node) {
+void write_node(Writer& w, NodeId node) {
     const NodeSpec& spec = node_spec(node);
     w.StartObject();
     write_docs(w, spec);
@@ -213,12 +225,14 @@ void write_asm_condition(Writer& w) {
     w.StartObject();
     key(w, "required");
     w.StartArray();
-    string(w, find_field(Node::root, "joints")->key);
+    const NodeId root = armature::id(Node::root);
+    const auto& grammar = armature::grammar();
+    string(w, node_spec(root).fields[grammar.field_index(root, armature::id(Node::joint_map))].key);
     w.EndArray();
     w.EndObject();
     key(w, "anyOf");
     w.StartArray();
-    for (std::string_view k : kAsmRootKeys) {
+    for (std::string_view k : armature::kAsmRootKeys) {
         w.StartObject();
         key(w, "required");
         w.StartArray();
@@ -242,7 +256,7 @@ std::string armature_schema() {
     rapidjson::StringBuffer buffer;
     Writer w(buffer);
     w.SetIndent(' ', 2);
-    const NodeSpec& root = node_spec(Node::root);
+    const NodeSpec& root = node_spec(armature::id(Node::root));
     w.StartObject();
     member(w, "$schema", "http://json-schema.org/draft-07/schema#");
     member(w, "$id", kSchemaId);

@@ -65,7 +65,7 @@ TEST(Formats, ConciseIsOneLinePerDiagnostic) {
 TEST(Formats, GithubEscapesPropertiesAndMessages) {
     TempDir dir("github");
     // A file name with a comma and a colon; a key with a percent sign, a colon, a comma and a
-    // newline (written as \n in JSON), which the unknown-key message quotes.
+    // newline (written as \n in JSON), which the unknown-key message quotes as printable text.
     const std::string file =
         dir.write("a,b:c.json", R"({"joints": {}, "clips": {}, "x%y:z,w\nv": 1})");
     const auto run =
@@ -74,8 +74,8 @@ TEST(Formats, GithubEscapesPropertiesAndMessages) {
     EXPECT_EQ(
         run.out,
         "::warning file=a%2Cb%3Ac.json,line=1,col=29,endLine=1,endColumn=41,title=K102::"
-        "unknown key `x%25y:z,w%0Av` in the armature%0Ahelp: delete it; the armature keys are "
-        "`joints`, `clips`, `$schema`\n");
+        "unknown key `x%25y:z,w\\nv` in the armature%0Ahelp: delete it, or start it with `_` to "
+        "keep it as a comment; the armature keys are `joints`, `clips`, `$schema`\n");
 }
 
 TEST(Formats, GithubUsesNoticeForInfos) {

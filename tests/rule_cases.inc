@@ -1,4 +1,4 @@
-{"S001", 28, 13, "/clips/open/joint_clips/lid/2"},  // not-json
+{"S001", 27, 30, "/clips/open/joint_clips/lid/2"},  // not-json: the missing comma
 {"S002", 3, 5, "/joints"},  // comment
 {"S003", 29, 34, "/clips/open/joint_clips/lid/2/samples"},  // trailing-comma
 {"S004", 3, 5, "/joints/b\xEF\xBF\xBDquille"},  // invalid-utf8

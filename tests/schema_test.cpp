@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "armlint/grammar.hpp"
+#include "armlint/armature_grammar.hpp"
 #include "armlint/rules.hpp"
 #include "support/checking.hpp"
 #include "support/process.hpp"
@@ -19,6 +19,14 @@ namespace armlint {
 namespace {
 
 using testing::check_text;
+using armature::Node;
+
+const NodeSpec& node_spec(NodeId node) {
+    return armature::grammar().node(node);
+}
+const NodeSpec& node_spec(Node node) {
+    return armature::spec(node);
+}
 
 TEST(Schema, CommittedFileIsTheOutputOfArmlintSchema) {
     const auto run = testing::run_armlint({"schema"});
@@ -33,7 +41,7 @@ TEST(Schema, CommittedFileIsTheOutputOfArmlintSchema) {
 }
 
 // Walks one node of the generated schema next to the grammar table.
-void expect_node(const rapidjson::Value& s, Node node, const std::string& where);
+void expect_node(const rapidjson::Value& s, NodeId node, const std::string& where);
 
 std::string type_of(Shape shape) {
     switch (shape) {
@@ -75,12 +83,11 @@ void expect_object(const rapidjson::Value& s, const NodeSpec& spec, const std::s
 }
 
 void expect_map(const rapidjson::Value& s, const NodeSpec& spec, const std::string& where) {
-    const KeySpec& keys = key_spec(spec.key_kind);
     ASSERT_TRUE(s.HasMember("propertyNames") && s.HasMember("additionalProperties")) << where;
     const auto& names = s["propertyNames"];
-    EXPECT_EQ(names.HasMember("pattern"), !keys.pattern.empty()) << where;
+    EXPECT_EQ(names.HasMember("pattern"), spec.key_pattern != nullptr) << where;
     if (names.HasMember("pattern")) {
-        EXPECT_EQ(names["pattern"].GetString(), keys.pattern) << where;
+        EXPECT_EQ(names["pattern"].GetString(), spec.key_pattern->regex) << where;
     }
     expect_node(s["additionalProperties"], spec.element, where + "/*");
 }
@@ -103,7 +110,7 @@ void expect_enum(const rapidjson::Value& s, const NodeSpec& spec, const std::str
     }
 }
 
-void expect_node(const rapidjson::Value& s, Node node, const std::string& where) {
+void expect_node(const rapidjson::Value& s, NodeId node, const std::string& where) {
     const NodeSpec& spec = node_spec(node);
     ASSERT_TRUE(s.IsObject()) << where;
     ASSERT_TRUE(s.HasMember("description") && s.HasMember("markdownDescription")) << where;
@@ -131,23 +138,28 @@ TEST(Schema, HasTheKeysKindsRequiredKeysAndEnumsOfTheGrammarTable) {
     rapidjson::Value armature(schema["else"], schema.GetAllocator());
     armature.AddMember("description", schema["description"], schema.GetAllocator());
     armature.AddMember("markdownDescription", schema["markdownDescription"], schema.GetAllocator());
-    expect_node(armature, Node::root, "");
+    expect_node(armature, armature::id(Node::root), "");
 }
 
 TEST(Schema, EveryNodeIsDocumented) {
-    for (const NodeSpec& spec : all_node_specs()) {
-        if (spec.node == Node::ignored) continue;
+    for (const NodeSpec& spec : armature::grammar().nodes) {
+        if (spec.node == armature::id(Node::ignored)) continue;
         EXPECT_FALSE(spec.description.empty()) << spec.label;
         EXPECT_FALSE(spec.markdown.empty()) << spec.label;
         EXPECT_EQ(spec.value_docs.size(), spec.values.size()) << spec.label;
-        EXPECT_EQ(spec.pattern.empty(), spec.pattern_message.empty()) << spec.label;
+        if (spec.pattern) {
+            EXPECT_FALSE(spec.pattern->message.empty()) << spec.label;
+        }
+        if (spec.key_pattern) {
+            EXPECT_FALSE(spec.key_pattern->message.empty()) << spec.label;
+        }
     }
 }
 
 // The schema applies the armature grammar only to files that are not state machines; the checker
 // must recognise exactly the same files (rule S011), or the two disagree.
 TEST(Schema, AsmKeysAreTheOnesTheCheckerRecognises) {
-    for (std::string_view key : kAsmRootKeys) {
+    for (std::string_view key : armature::kAsmRootKeys) {
         const auto checked = check_text("{\"" + std::string(key) + "\": [], \"clips\": {}}");
         EXPECT_EQ(checked.with_code("S011").size(), 1u) << key << "\n" << checked.describe();
         EXPECT_EQ(checked.diagnostics.size(), 1u) << key << "\n" << checked.describe();

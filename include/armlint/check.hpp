@@ -1,5 +1,6 @@
-// Checking one armature file: stream its bytes through RapidJSON's SAX reader, walk the grammar
-// table and collect diagnostics (and, on request, the in-memory Armature for the evaluator).
+// Checking one file: stream its bytes through RapidJSON's SAX reader, walk its kind's grammar
+// and collect diagnostics in a DiagnosticSink, the facts the cross-file rules need, and, on
+// request, the in-memory Armature for the evaluator.
 #pragma once
 
 #include <cstddef>
@@ -8,6 +9,7 @@
 
 #include "armlint/armature.hpp"
 #include "armlint/diagnostic.hpp"
+#include "armlint/facts.hpp"
 #include "armlint/sink.hpp"
 #include "armlint/source.hpp"
 
@@ -20,18 +22,36 @@ struct CheckOptions {
     std::size_t chunk_size = 64 * 1024;                   // bytes read at a time
 };
 
+// One file checked on its own: its diagnostics so far (the pack rules may add to them), its
+// facts, and the Armature when asked for and the file was read to the end.
+struct FileCheck {
+    DiagnosticSink sink;
+    FileFacts facts;
+    std::optional<Armature> armature;
+};
+
+// Checks `source` as a file of `kind`. An armature that turns out to be an animation state
+// machine is reported as such (rule S011).
+FileCheck check_file(Source& source, FileKind kind, const CheckOptions& options = {});
+
 struct CheckResult {
     std::vector<Diagnostic> diagnostics;  // kept, in file order, without discarded ones
     Tally tally;                          // everything the policy kept, capped or not
     bool syntax_ok = false;               // the whole file was read as JSON
     std::optional<Armature> armature;     // when requested and the file was read to the end
+    FileFacts facts;
     bool has_errors() const { return tally.errors > 0; }
 };
 
+// check_file for an armature, with its diagnostics taken out of the sink in file order.
 CheckResult check_source(Source& source, const CheckOptions& options = {});
 
+// The kept diagnostics of a sink, in file order (by the offset each points at).
+std::vector<Diagnostic> take_in_file_order(DiagnosticSink& sink, Tally& tally);
+
 // Resolves every diagnostic's byte span to line:column and copies its source line, reading
-// `source` again. Call it only for files that have diagnostics.
+// `source` again. Call it only for files that have diagnostics. Related spans in other files
+// (span.file != kThisFile) are left for locate_related (source_manager.hpp).
 void locate(Source& source, std::vector<Diagnostic>& diagnostics);
 
 }  // namespace armlint

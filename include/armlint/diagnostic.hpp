@@ -21,10 +21,16 @@ enum class SpanStart : std::uint8_t {
     scalar_ending,  // end is one past a number or literal; begin is the first byte of it
 };
 
+// Which file a span is in, handed out by the SourceManager (source_manager.hpp). 0 is the file
+// the diagnostic belongs to, so one file's checks never need to know their own id.
+using FileId = std::uint32_t;
+inline constexpr FileId kThisFile = 0;
+
 struct Span {
     std::size_t begin = 0;  // byte offset of the first byte (when start == exact)
     std::size_t end = 0;    // byte offset one past the last byte
     SpanStart start = SpanStart::exact;
+    FileId file = kThisFile;
 
     static Span exact_range(std::size_t b, std::size_t e) { return {b, e, SpanStart::exact}; }
     static Span string_token(std::size_t e) { return {e, e, SpanStart::string_ending}; }

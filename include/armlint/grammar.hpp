@@ -1,42 +1,23 @@
-// THE grammar of an armature file, as the Forge documentation defines it: which keys each level
-// has, the kind of each value and whether it is required, with the documentation editors show
-// for each of them. The checker walks files with this table; `armlint schema` turns it into
-// schemas/armature.schema.json (src/schema.cpp), and a test keeps the committed file equal to it.
+// The types every file kind's grammar table is written in. A Grammar says which keys each level
+// has, the kind of each value, whether it is required, its bounds and patterns, and the
+// documentation editors show. The generic walker (src/json/) checks a file against it and reads
+// the bounds from it; `armlint schema` turns it into a JSON Schema. So the schema and the
+// checker cannot disagree: both read the same entries.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <span>
 #include <string_view>
 
+#include "armlint/rules.hpp"
+
 namespace armlint {
 
-// Every place a value can appear in an armature file.
-enum class Node : std::uint8_t {
-    root,            // the top-level object
-    schema_ref,      // "$schema": editors' schema link, never read (any value)
-    joint_map,       // "joints": joint name -> joint
-    joint,           // element index -> weights
-    weights,         // [ weight ]
-    weight,          // a float
-    clip_map,        // "clips": clip name -> clip
-    clip,            // { loop, joint_clips, events }
-    loop,            // a boolean
-    joint_clip_map,  // "joint_clips": joint name -> track list
-    track_list,      // [ track, ... ]: the variable clips of one joint
-    track,           // { variable, type, interpolation, samples }
-    variable,        // one of the 14 variable names
-    type,            // "uniform"
-    interpolation,   // "linear" | "nearest"
-    samples,         // [ float, ... ]
-    sample,          // a float
-    event_map,       // "events": event time -> event text
-    event_text,      // a string
-    ignored,         // an unknown key's value: never bound by Forge
-};
-inline constexpr int kNodeCount = static_cast<int>(Node::ignored) + 1;
+// A place a value can appear in a file of some kind: an index into its Grammar's nodes. Each
+// kind names its nodes with an enum of this underlying type (armature::Node, ...).
+using NodeId = std::uint16_t;
 
 enum class Shape : std::uint8_t {
     object,       // fixed keys (Field list)
@@ -55,13 +36,18 @@ enum class Presence : std::uint8_t {
     optional,  // may be left out
 };
 
-// What the keys of a map stand for.
-enum class KeyKind : std::uint8_t { none, joint_name, clip_name, element_index, event_time };
+// What Forge does when a key appears twice in one object or map.
+enum class DuplicateKeys : std::uint8_t {
+    last_wins,  // the JSON is read into a tree first: earlier values are never bound
+    bind_each,  // fields are bound as they stream in: an invalid earlier copy still fails
+    merged,     // a multimap: every copy counts
+};
 
 struct Field {
     std::string_view key;
-    Node value;
+    NodeId value;
     Presence presence;
+    RuleId when_missing = RuleId::missing_key;  // for required and expected fields
 };
 
 // The numbers a number node takes without an error or a warning. Forge casts every number to a
@@ -71,6 +57,20 @@ struct NumberRange {
     bool minimum_exclusive;
     double maximum;
     bool maximum_exclusive;
+
+    constexpr bool contains(double value) const {
+        const bool above = minimum_exclusive ? value > minimum : value >= minimum;
+        const bool below = maximum_exclusive ? value < maximum : value <= maximum;
+        return above && below;
+    }
+};
+
+// A set of strings written twice in one place: as an ECMA-262 regex for the JSON Schema and as
+// the function armlint calls. A test checks that both accept the same strings.
+struct TextPattern {
+    std::string_view regex;
+    bool (*matches)(std::string_view text);
+    std::string_view message;  // what to write instead, for editors and help lines
 };
 
 // A value editors can insert (a JSON Schema `defaultSnippets` entry). `body` is JSON text whose
@@ -85,48 +85,61 @@ struct Snippet {
 inline constexpr std::uint32_t kUnbounded = std::numeric_limits<std::uint32_t>::max();
 
 struct NodeSpec {
-    Node node;
+    NodeId node;
     Shape shape;
     std::string_view label;                         // how messages name it: "clip", "weight array"
     std::string_view description = {};              // one sentence, for the schema and `explain`
     std::span<const Field> fields = {};             // object
-    Node element = Node::ignored;                   // map value / list element
-    KeyKind key_kind = KeyKind::none;               // map
+    NodeId element = 0;                             // map value / list element
     std::span<const std::string_view> values = {};  // enumeration
+    std::uint32_t min_items = 0;                    // list: fewer is reported by the kind
+    std::uint32_t max_items = kUnbounded;           // list: more is reported by the kind
+    std::optional<NumberRange> range = {};          // number: outside is reported by the kind
+    // number: the rule for a literal too big even for a double (RapidJSON stops reading there)
+    RuleId too_big = RuleId::not_json;
+    const TextPattern* pattern = nullptr;           // text: what is written without a warning
+    std::string_view key_description = {};          // map: what its keys are
+    const TextPattern* key_pattern = nullptr;       // map: keys written without a problem
+    std::optional<NumberRange> key_range = {};      // map: keys that are numbers, their range
+    DuplicateKeys duplicates = DuplicateKeys::last_wins;  // object and map
+    // Gson 2.8.0 builds this value as a tree, recursively: very deep nesting below it overflows
+    // the stack (rule S008). Values bound by streaming are skipped without recursion.
+    bool parsed_as_tree = false;
+    std::string_view null_note = {};  // what Forge does with a null here (K104)
     // ---- documentation and editor support (the JSON Schema); the checker does not read these.
     std::string_view markdown = {};  // what it does and what Forge does with it (Markdown)
     std::span<const std::string_view> value_docs = {};  // one per entry of `values`
-    std::uint32_t min_items = 0;                        // list: fewer is an error
-    std::uint32_t max_items = kUnbounded;               // list: more is a warning
-    std::optional<NumberRange> range = {};              // number: outside is an error or warning
-    // text: an ECMA-262 regex that every string armlint accepts without a warning matches.
-    std::string_view pattern = {};
-    std::string_view pattern_message = {};  // text: what to write instead
-    std::string_view default_json = {};     // JSON text of the value editors propose first
-    std::string_view examples_json = {};    // JSON text: an array of example values
+    std::string_view default_json = {};   // JSON text of the value editors propose first
+    std::string_view examples_json = {};  // JSON text: an array of example values
     std::span<const Snippet> snippets = {};
 };
 
-// What armlint accepts as the keys of a map of the given KeyKind.
-struct KeySpec {
-    KeyKind kind;
-    std::string_view description;
-    // An ECMA-262 regex that every key armlint accepts without an error or a warning matches
-    // (a few keys that match are still reported: an element index beyond int range).
-    std::string_view pattern = {};
-    std::string_view pattern_message = {};  // what to write instead
+// One file kind's grammar: its nodes, indexed by NodeId, in the kind's enum order.
+struct Grammar {
+    std::string_view kind;  // "armature", "block model", ...
+    std::span<const NodeSpec> nodes;
+    NodeId root;
+    NodeId ignored;  // the node of a value nobody reads (an unknown key's value)
+    std::string_view null_note = {};  // what Forge does with a null where no node says
+
+    const NodeSpec& node(NodeId id) const { return nodes[id]; }
+    // The field `key` of an object node, or nullptr when Forge does not know the key.
+    const Field* find_field(NodeId object, std::string_view key) const;
+    // The index in the object's fields of the field holding `value`, or -1.
+    int field_index(NodeId object, NodeId value) const;
 };
 
-// The top-level keys that only an animation state machine has. A file with one of them and no
-// `joints` is an ASM kept under armatures/ (rule S011): not checked as an armature, by the
-// walker or by the schema.
-inline constexpr std::array<std::string_view, 4> kAsmRootKeys = {"parameters", "states",
-                                                                 "transitions", "start_state"};
+// Grammar tables are indexed by NodeId: entry i describes node i.
+template <std::size_t N>
+constexpr bool in_node_order(const NodeSpec (&nodes)[N]) {
+    for (std::size_t i = 0; i < N; ++i) {
+        if (nodes[i].node != i) return false;
+    }
+    return true;
+}
 
-const NodeSpec& node_spec(Node node);
-std::span<const NodeSpec> all_node_specs();
-const KeySpec& key_spec(KeyKind kind);
-// The field `key` of an object node, or nullptr when Forge does not know the key.
-const Field* find_field(Node object, std::string_view key);
+// Keys of fixed objects that start with this are comments: no grammar has such a key, Forge
+// ignores them like every unknown key, and armlint does not warn about them (S002's advice).
+inline constexpr std::string_view kCommentKeyPrefix = "_";
 
 }  // namespace armlint

@@ -1,8 +1,8 @@
-#include "check/chunked_stream.hpp"
+#include "json/chunked_stream.hpp"
 
 #include <cstring>
 
-namespace armlint::detail {
+namespace armlint::json {
 
 namespace {
 // Each thread keeps its chunk memory from file to file: a fresh 128 KiB block per file is an
@@ -79,4 +79,4 @@ bool ChunkedStream::byte_at_previous(std::size_t offset, char& out) const {
     return false;
 }
 
-}  // namespace armlint::detail
+}  // namespace armlint::json

@@ -6,11 +6,11 @@
 
 #include <rapidjson/reader.h>
 
-namespace armlint::detail {
+namespace armlint::json {
 
 inline constexpr unsigned kReaderFlags =
     rapidjson::kParseIterativeFlag | rapidjson::kParseFullPrecisionFlag |
     rapidjson::kParseCommentsFlag | rapidjson::kParseTrailingCommasFlag |
     rapidjson::kParseNanAndInfFlag;
 
-}  // namespace armlint::detail
+}  // namespace armlint::json

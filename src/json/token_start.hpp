@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <optional>
 
-namespace armlint::detail {
+namespace armlint::json {
 
 // Bytes that can be part of a number or a bare literal (`-1.5e3`, `true`, `NaN`).
 inline bool is_scalar_byte(char c) {
@@ -60,4 +60,4 @@ std::size_t scalar_token_start(std::size_t end, std::size_t lowest, ByteAt byte_
     return begin;
 }
 
-}  // namespace armlint::detail
+}  // namespace armlint::json

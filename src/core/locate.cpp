@@ -6,7 +6,7 @@
 #include <tuple>
 
 #include "armlint/check.hpp"
-#include "check/token_start.hpp"
+#include "json/token_start.hpp"
 
 namespace armlint {
 
@@ -36,9 +36,9 @@ void resolve_begin(Source& source, Span& span) {
         return true;
     };
     if (span.start == SpanStart::string_ending && !before.empty()) {
-        span.begin = detail::string_token_start(span.end - 1, from, byte_at).value_or(from);
+        span.begin = json::string_token_start(span.end - 1, from, byte_at).value_or(from);
     } else {
-        span.begin = detail::scalar_token_start(span.end, from, byte_at);
+        span.begin = json::scalar_token_start(span.end, from, byte_at);
     }
     span.start = SpanStart::exact;
 }

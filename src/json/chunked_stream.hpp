@@ -10,7 +10,7 @@
 
 #include "armlint/source.hpp"
 
-namespace armlint::detail {
+namespace armlint::json {
 
 class ChunkedStream {
   public:
@@ -89,4 +89,4 @@ class ChunkedStream {
     std::size_t slash_head_ = 0;
 };
 
-}  // namespace armlint::detail
+}  // namespace armlint::json

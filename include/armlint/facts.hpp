@@ -1,0 +1,66 @@
+// What one file declares and refers to, with spans: the small summary each file's check leaves
+// for the cross-file rules (the pack index), so that they never read a file's text again and
+// memory grows with the facts, not with file sizes. No samples.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armlint/diagnostic.hpp"
+
+namespace armlint {
+
+enum class FileKind : std::uint8_t {
+    armature,       // assets/<ns>/armatures/**.json
+    block_model,    // assets/<ns>/models/**.json
+    state_machine,  // an animation state machine (ASM), conventionally assets/<ns>/asms/**.json
+};
+std::string_view file_kind_name(FileKind kind);
+
+struct ArmatureFacts {
+    struct ElementIndex {
+        std::int32_t element;  // Integer.parseInt of the key
+        Span span;             // the key
+    };
+    struct Joint {
+        std::string name;
+        Span span;  // the name's key
+        std::vector<ElementIndex> elements;
+    };
+    struct Event {
+        std::string text;
+        Span span;  // the text
+    };
+    struct Clip {
+        std::string name;
+        Span span;  // the name's key
+        std::vector<Event> events;
+    };
+    bool has_clips = false;  // a `clips` key (without one, looking a clip up crashes Forge)
+    std::vector<Joint> joints;
+    std::vector<Clip> clips;
+};
+
+struct ModelFacts {
+    std::optional<std::string> parent;  // the `parent` string
+    Span parent_span;
+    // `elements`: absent, or an array; Forge uses its own only when it is non-empty.
+    bool has_elements = false;
+    std::size_t element_count = 0;
+    Span elements_span;  // the `elements` key
+    // Why the elements cannot be counted (not JSON, `elements` not an array of objects, ...);
+    // empty when they can. `problem_span` points at the cause.
+    std::string problem;
+    Span problem_span;
+};
+
+struct FileFacts {
+    FileKind kind = FileKind::armature;
+    bool syntax_ok = false;  // the whole file was read as JSON
+    ArmatureFacts armature;  // when kind == armature
+    ModelFacts model;        // when kind == block_model
+};
+
+}  // namespace armlint

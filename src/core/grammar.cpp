@@ -1,0 +1,20 @@
+#include "armlint/grammar.hpp"
+
+namespace armlint {
+
+const Field* Grammar::find_field(NodeId object, std::string_view key) const {
+    for (const Field& f : node(object).fields) {
+        if (f.key == key) return &f;
+    }
+    return nullptr;
+}
+
+int Grammar::field_index(NodeId object, NodeId value) const {
+    const auto fields = node(object).fields;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (fields[i].value == value) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+}  // namespace armlint

@@ -1,0 +1,246 @@
+// The bytes between tokens (comments, trailing commas), string encoding, and what went wrong
+// when RapidJSON stops: the same for every file kind.
+#include <fmt/format.h>
+#include <rapidjson/error/error.h>
+
+#include <cctype>
+
+#include "armlint/utf8.hpp"
+#include "json/token_start.hpp"
+#include "json/walker_core.hpp"
+
+namespace armlint::json {
+
+namespace {
+bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+std::string_view closing_of(const Frame& frame) {
+    return frame.mode == FrameMode::object || frame.mode == FrameMode::map ? "}" : "]";
+}
+}  // namespace
+
+// Every '/' the stream loaded before this token is either inside a string token or part of a
+// comment in the gap before a token. One diagnostic per gap, however many comments it holds.
+void WalkerCore::scan_comments(std::size_t token_end, bool is_string) {
+    std::size_t string_begin = SIZE_MAX;
+    while (stream_.has_pending_slashes() && stream_.next_slash() < token_end) {
+        const std::size_t slash = stream_.next_slash();
+        stream_.pop_slash();
+        if (is_string) {
+            if (string_begin == SIZE_MAX) string_begin = find_string_begin(token_end);
+            if (slash >= string_begin) continue;
+        }
+        if (slash < last_token_end_ || comment_gap_ == last_token_end_) continue;
+        comment_gap_ = last_token_end_;
+        char next = 0;
+        stream_.byte_at(slash + 1, next);
+        report(RuleId::comment, Span::exact_range(slash, slash + 2), container_pointer(),
+               next == '*' ? "block comment `/* */`" : "line comment `//`");
+    }
+}
+
+// The opening quote of the string token ending at `string_end`. A string too long to look back
+// over counts as starting at the previous token: slashes in it are then never comments.
+std::size_t WalkerCore::find_string_begin(std::size_t string_end) const {
+    auto byte_at = [this](std::size_t at, char& c) { return stream_.byte_at(at, c); };
+    return string_token_start(string_end - 1, 0, byte_at).value_or(last_token_end_);
+}
+
+void WalkerCore::check_trailing_comma(std::size_t close_offset) {
+    std::size_t comma = SIZE_MAX;
+    char c;
+    if (comment_gap_ == last_token_end_) {
+        // The gap holds comments: walk it forwards, skipping them.
+        for (std::size_t i = last_token_end_; i < close_offset && stream_.byte_at(i, c); ++i) {
+            char next = 0;
+            stream_.byte_at(i + 1, next);
+            if (c == '/' && next == '/') {
+                while (i < close_offset && stream_.byte_at(i, c) && c != '\n')
+                    ++i;
+            } else if (c == '/' && next == '*') {
+                i += 2;
+                while (i + 1 < close_offset && stream_.byte_at(i, c) &&
+                       !(c == '*' && stream_.byte_at(i + 1, next) && next == '/')) {
+                    ++i;
+                }
+                ++i;
+            } else if (c == ',') {
+                comma = i;
+            }
+        }
+    } else {
+        std::size_t i = close_offset;
+        while (i > last_token_end_ && stream_.byte_at(i - 1, c)) {
+            --i;
+            if (c == ',') comma = i;
+            if (!is_space(c)) break;
+        }
+    }
+    if (comma == SIZE_MAX) return;
+    stream_.byte_at(close_offset, c);
+    const bool in_array = c == ']';
+    Diagnostic* d =
+        report(RuleId::trailing_comma, Span::exact_range(comma, comma + 1), container_pointer(),
+               fmt::format("trailing comma before `{}`", in_array ? ']' : '}'));
+    if (d != nullptr) {
+        d->note = in_array ? "Lenient Gson reads an extra null element here; Forge cannot bind it "
+                             "and the model fails to load."
+                           : "Gson rejects it (\"Expected name\"): the animation is skipped.";
+    }
+}
+
+void WalkerCore::check_utf8(std::string_view text, std::size_t end) {
+    if (is_valid_utf8(text)) [[likely]] {
+        return;
+    }
+    report(RuleId::invalid_utf8, Span::string_token(end), value_pointer(),
+           "the string contains bytes that are not UTF-8");
+}
+
+void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
+    using namespace rapidjson;
+    const auto code = static_cast<ParseErrorCode>(error_code);
+    Span span = Span::exact_range(offset, offset + 1);
+    char c = 0;
+    const bool have_char = stream_.byte_at(offset, c) && offset < stream_.bytes_loaded();
+    if (code == kParseErrorDocumentEmpty) {
+        report(RuleId::empty_document, span, "", "the file holds no JSON value");
+        return;
+    }
+    if (code == kParseErrorNumberTooBig && report_huge_number(span)) return;
+    std::string message;
+    std::string help;
+    std::optional<Related> related;
+    // RapidJSON stopped at the end of the input with brackets still open: the file is cut short.
+    if (!have_char && !frames_.empty()) {
+        const Frame& open = frames_.back();
+        const std::string_view close = closing_of(open);
+        message = fmt::format("the file ends inside the {}: its `{}` is never closed",
+                              spec(open.node).label, close == "}" ? "{" : "[");
+        help = fmt::format("the file is cut short: restore its end, or close it with `{}`", close);
+        related = Related{Span::exact_range(open.begin, open.begin + 1), "opened here", {}};
+    } else if (code == kParseErrorStringEscapeInvalid && (c == '\n' || c == '\r')) {
+        // A raw line break inside a string: in practice a string whose closing quote is missing.
+        auto byte_at = [this](std::size_t at, char& ch) { return stream_.byte_at(at, ch); };
+        const std::size_t quote = string_token_start(offset, 0, byte_at).value_or(offset);
+        span = Span::exact_range(quote, quote + 1);
+        message = "the string has no closing quote on its line";
+        help = "close the string with `\"`; a line break inside a string is written `\\n`";
+    } else if (code == kParseErrorStringEscapeInvalid && static_cast<unsigned char>(c) < 0x20) {
+        message = fmt::format("the control character `{}` must be escaped inside a string",
+                              shown(std::string_view(&c, 1)));
+    } else if (code == kParseErrorObjectMissCommaOrCurlyBracket ||
+               code == kParseErrorArrayMissCommaOrSquareBracket) {
+        const bool object = code == kParseErrorObjectMissCommaOrCurlyBracket;
+        span = Span::exact_range(last_token_end_, last_token_end_ + 1);
+        message = fmt::format("missing `,` between two {}", object ? "members" : "elements");
+        help = fmt::format("insert `,` here (or `{}` to end the {})", object ? "}" : "]",
+                           object ? "object" : "array");
+    } else if (code == kParseErrorStringMissQuotationMark) {
+        message = "the string has no closing quote";
+    } else {
+        switch (code) {
+            case kParseErrorDocumentRootNotSingular:
+                message = "unexpected content after the top-level value";
+                break;
+            case kParseErrorObjectMissName:
+                message = "expected a key in double quotes";
+                break;
+            case kParseErrorObjectMissColon:
+                message = "missing `:` after the key";
+                help = "insert `:` between the key and its value";
+                break;
+            case kParseErrorStringUnicodeEscapeInvalidHex:
+                message = "a `\\u` escape needs four hexadecimal digits";
+                break;
+            case kParseErrorStringUnicodeSurrogateInvalid:
+                message = "a `\\u` escape is half of a surrogate pair";
+                break;
+            case kParseErrorStringEscapeInvalid:
+                message = "invalid escape in a string";
+                help = "JSON escapes are `\\\"`, `\\\\`, `\\/`, `\\b`, `\\f`, `\\n`, `\\r`, `\\t` "
+                       "and `\\uXXXX`";
+                break;
+            case kParseErrorNumberMissFraction:
+                message = "a number needs digits after its `.`";
+                break;
+            case kParseErrorNumberMissExponent:
+                message = "a number needs digits after its exponent";
+                break;
+            case kParseErrorNumberTooBig:
+                message = "a number too big even for a double";
+                help = "write a number within float range";
+                break;
+            default:
+                message = have_char ? fmt::format("unexpected `{}`", shown(std::string_view(&c, 1)))
+                                    : "unexpected end of the file";
+                break;
+        }
+    }
+    Diagnostic* d = report(RuleId::not_json, span, container_pointer(), message);
+    if (d == nullptr) return;
+    if (related) d->related.push_back(*related);
+    char second = 0;
+    stream_.byte_at(1, second);
+    if (!help.empty()) {
+        d->help = help;
+    } else if (offset == 0 && have_char && (c == '\xFF' || c == '\xFE' || second == '\0')) {
+        d->help = "the file looks like UTF-16; save it as UTF-8";
+    } else if (have_char && c == '#') {
+        d->help = "`#` comments are not JSON (Gson's lenient mode skips them); delete it";
+    } else if (have_char && c == '\'') {
+        d->help = "JSON strings use double quotes";
+    } else if (have_char && (std::isalpha(static_cast<unsigned char>(c)) || c == '_')) {
+        d->help = "names and strings must be in double quotes";
+    } else if (have_char && (c == '=' || c == ';')) {
+        d->help = "JSON separates names and values with `:` and members with `,`";
+    }
+    if (code == kParseErrorNumberTooBig) {
+        d->note = "Gson reads such a number as Infinity, which makes the transform NaN.";
+    }
+}
+
+// A number too big for a double is valid JSON that RapidJSON cannot hold; Gson reads it as
+// Infinity. Where a number list expects it, the node says which rule that is.
+bool WalkerCore::report_huge_number(Span span) {
+    if (frames_.empty() || frames_.back().mode != FrameMode::list) return false;
+    const NodeSpec& element = spec(spec(frames_.back().node).element);
+    if (element.shape != Shape::number || element.too_big == RuleId::not_json) return false;
+    ++frames_.back().count;
+    Diagnostic* d = report(element.too_big, span, value_pointer(),
+                           fmt::format("the {} is too big even for a double", element.label));
+    if (d != nullptr) {
+        d->note += " armlint cannot read past such a number: the rest of the file is not checked.";
+    }
+    return true;
+}
+
+bool WalkerCore::finish(bool parse_ok, int error_code, std::size_t error_offset) {
+    if (stream_.starts_with_bom()) {
+        report(RuleId::byte_order_mark, Span::exact_range(0, 3), "",
+               "the file starts with a UTF-8 byte order mark");
+    }
+    if (!parse_ok) {
+        report_parse_error(error_code, error_offset);
+        return false;
+    }
+    if (!stream_.at_end()) {
+        report(RuleId::not_json, Span::exact_range(stream_.Tell(), stream_.Tell() + 1), "",
+               "unexpected NUL byte after the top-level value");
+        return false;
+    }
+    if (stream_.has_pending_slashes()) {
+        const std::size_t slash = stream_.next_slash();
+        while (stream_.has_pending_slashes())
+            stream_.pop_slash();
+        report(RuleId::comment_after_value, Span::exact_range(slash, slash + 2), "",
+               "comment after the top-level value");
+        return false;
+    }
+    syntax_ok_ = true;
+    return true;
+}
+
+}  // namespace armlint::json

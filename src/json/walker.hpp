@@ -1,0 +1,225 @@
+// The generic streaming walker: RapidJSON's SAX handler for a file of any kind. WalkerCore does
+// what every kind shares (frames, pointers, keys, kinds, nulls, bounds, syntax); the kind's
+// Handler gets one call per event that means something in its grammar. The walker is a template
+// over the handler so that these calls are direct (inlined) calls: the hot path of a 100 MB
+// armature, a number in `samples`, costs a few instructions.
+//
+// A Handler derives from KindHandler (which has a do-nothing version of every hook) and is
+// constructed with a WalkerCore& first, to report and to ask where the walker is.
+#pragma once
+
+#include <rapidjson/reader.h>
+
+#include <cmath>
+
+#include "armlint/java_numbers.hpp"
+#include "json/reader_flags.hpp"
+#include "json/walker_core.hpp"
+
+namespace armlint::json {
+
+class KindHandler {
+  public:
+    explicit KindHandler(WalkerCore& walker) : walker_(walker) {}
+    void open(Frame&) {}                    // a grammar container opened (it is on top)
+    void close(const Frame&) {}             // it is about to close (still on top)
+    void too_few(const Frame&) {}           // a list closes with fewer than min_items
+    void too_many(const Frame&, Span) {}    // the element after max_items
+    void field(Frame&, const Field&, bool /*duplicate*/) {}
+    void unknown_field(Frame&, std::string_view /*key*/) {}
+    // A key of a map; `key_ok`: it matches the node's key pattern.
+    void map_key(Frame&, std::string_view, KeyEntry&, bool /*duplicate*/, bool /*key_ok*/) {}
+    void scalar(NodeId, const Scalar&) {}
+    void list_number(Frame&, float) {}  // an in-range number of a number list (fast path)
+    bool null_value(NodeId, Span) { return false; }  // true: reported; false: the generic K104
+    void end_document() {}                            // the whole file was read as JSON
+    // How a missing-key message names this object ("clip `open`"); empty: its label.
+    std::string name_of(const Frame&) { return {}; }
+
+  protected:
+    WalkerCore& walker_;
+};
+
+template <typename Handler>
+class Walker : public WalkerCore {
+  public:
+    template <typename... Args>
+    Walker(ChunkedStream& stream, const Grammar& grammar, DiagnosticSink& sink, Args&&... args)
+        : WalkerCore(stream, grammar, sink), handler_(*this, std::forward<Args>(args)...) {}
+
+    Handler& handler() { return handler_; }
+
+    // Reads the whole stream; afterwards syntax_ok() says whether it was all JSON.
+    void run(ChunkedStream& stream) {
+        rapidjson::Reader reader;
+        const rapidjson::ParseResult parsed = reader.Parse<kReaderFlags>(stream, *this);
+        if (finish(!parsed.IsError(), static_cast<int>(parsed.Code()), parsed.Offset())) {
+            handler_.end_document();
+        }
+    }
+
+    // ---- RapidJSON SAX handler interface ----------------------------------------------------
+    bool Null() {
+        begin_token();
+        const Span span = Span::scalar_token(offset());
+        const Slot slot = next_slot(JsonKind::null, span);
+        check_too_many(span);
+        if (slot.kind == SlotKind::value && !handler_.null_value(slot.node, span)) {
+            null_value(slot.node, span);
+        }
+        end_token();
+        return true;
+    }
+    bool Bool(bool b) {
+        begin_token();
+        const Span span = Span::scalar_token(offset());
+        take_scalar(JsonKind::boolean, b ? "true" : "false", 0, span);
+        end_token();
+        return true;
+    }
+    bool Int(int i) { return number(static_cast<double>(i), false); }
+    bool Uint(unsigned u) { return number(static_cast<double>(u), false); }
+    bool Int64(std::int64_t i) { return number(static_cast<double>(i), false); }
+    bool Uint64(std::uint64_t u) { return number(static_cast<double>(u), false); }
+    bool Double(double d) { return number(d, true); }
+    bool RawNumber(const char*, unsigned, bool) { return true; }
+    bool String(const char* str, unsigned length, bool) {
+        begin_token(true);
+        const std::string_view text(str, length);
+        const Span span = Span::string_token(offset());
+        take_scalar(JsonKind::string, text, 0, span);
+        check_utf8(text, span.end);
+        end_token();
+        return true;
+    }
+    // RapidJSON's iterative parser calls the bracket events before it consumes the bracket:
+    // offset() is the bracket's own offset there.
+    bool StartObject() { return start(JsonKind::object); }
+    bool StartArray() { return start(JsonKind::array); }
+    bool EndObject(unsigned) { return end(); }
+    bool EndArray(unsigned) { return end(); }
+    bool Key(const char* str, unsigned length, bool) {
+        begin_token(true);
+        const std::string_view key(str, length);
+        if (!frames().empty()) {
+            Frame& frame = top();
+            if (frame.mode == FrameMode::object) {
+                bool duplicate = false;
+                if (const Field* field = object_key(frame, key, duplicate)) {
+                    handler_.field(frame, *field, duplicate);
+                } else {
+                    handler_.unknown_field(frame, key);
+                }
+            } else if (frame.mode == FrameMode::map) {
+                take_map_key(frame, key, false);
+            }
+        }
+        check_utf8(key, offset());
+        end_token();
+        return true;
+    }
+
+  private:
+    bool number(double value, bool is_double) {
+        begin_token();
+        if (!frames().empty()) [[likely]] {
+            Frame& frame = top();
+            if (frame.fast_range && frame.fast_range->contains(value)) [[likely]] {
+                ++frame.count;
+                handler_.list_number(frame, java_double_to_float(value));
+                end_token();
+                return true;
+            }
+        }
+        const Span span = Span::scalar_token(offset());
+        // RapidJSON only hands out non-finite doubles for the bare NaN/Infinity literals.
+        if (is_double && !std::isfinite(value)) {
+            const Slot slot = next_slot(JsonKind::number, span);
+            check_too_many(span);
+            report_non_standard_literal(span);
+            if (slot.kind == SlotKind::value) deliver(slot.node, JsonKind::number, {}, value, span);
+        } else {
+            take_scalar(JsonKind::number, {}, value, span);
+        }
+        end_token();
+        return true;
+    }
+
+    void take_scalar(JsonKind kind, std::string_view text, double value, Span span) {
+        const Slot slot = next_slot(kind, span);
+        check_too_many(span);
+        if (slot.kind == SlotKind::pair_key) {
+            take_map_key(top(), kind == JsonKind::number ? scalar_text_before(span.end)
+                                                         : std::string(text),
+                         true);
+        } else if (slot.kind == SlotKind::value) {
+            deliver(slot.node, kind, text, value, span);
+        }
+    }
+
+    void deliver(NodeId slot, JsonKind kind, std::string_view text, double value, Span span) {
+        Scalar s;
+        s.kind = kind;
+        s.text = text;
+        s.number = value;
+        s.span = span;
+        if (classify(slot, s)) handler_.scalar(slot, s);
+    }
+
+    void take_map_key(Frame& frame, std::string_view key, bool pair_form) {
+        bool duplicate = false;
+        KeyEntry& entry = map_key(frame, key, pair_form, duplicate);
+        handler_.map_key(frame, key, entry, duplicate, key_matches(frame, key));
+    }
+
+    bool start(JsonKind kind) {
+        begin_token();
+        const std::size_t begin = offset();
+        const Slot slot = next_slot(kind, Span::exact_range(begin, begin + 1));
+        check_too_many(Span::exact_range(begin, begin + 1));
+        if (slot.kind == SlotKind::value) {
+            if (open_container(kind, slot.node, begin)) handler_.open(top());
+        } else if (slot.kind == SlotKind::pair_key) {
+            // An object or array as a pair's key: Gson's String adapter rejects it.
+            wrong_kind(grammar().ignored, kind, Span::exact_range(begin, begin + 1));
+            open_container(kind, grammar().ignored, begin);
+        }
+        after_bracket();
+        return true;
+    }
+
+    // The element after a list's max_items, once, when it arrives (the list is on top).
+    void check_too_many(Span span) {
+        if (frames().empty()) return;
+        Frame& list = top();
+        if (list.mode == FrameMode::list && list.count == spec(list.node).max_items + 1 &&
+            spec(list.node).max_items != kUnbounded) {
+            handler_.too_many(list, span);
+        }
+    }
+
+    bool end() {
+        begin_token();
+        check_trailing_comma(offset());
+        if (Frame* frame = closing_frame()) {
+            if (frame->mode != FrameMode::skip) {
+                const NodeSpec& node = spec(frame->node);
+                if (frame->mode == FrameMode::object) {
+                    std::string name = handler_.name_of(*frame);
+                    report_missing_fields(*frame, name.empty() ? node.label : name);
+                }
+                if (frame->mode == FrameMode::list && frame->count < node.min_items) {
+                    handler_.too_few(*frame);
+                }
+                if (frame->mode != FrameMode::pair_entry) handler_.close(*frame);
+            }
+            pop_frame();
+        }
+        after_bracket();
+        return true;
+    }
+
+    Handler handler_;
+};
+
+}  // namespace armlint::json

@@ -1,0 +1,146 @@
+// The kind-independent half of the generic walker: frames, slots, keys, value kinds, nulls,
+// bounds, pointers and the syntax between tokens, driven by a Grammar. What the nodes of a kind
+// mean is its handler's business (json/walker.hpp); everything here is written once for every
+// file kind.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "armlint/grammar.hpp"
+#include "armlint/sink.hpp"
+#include "json/chunked_stream.hpp"
+#include "json/frame.hpp"
+#include "json/key_set.hpp"
+
+namespace armlint::json {
+
+// A value in a leaf slot, after the checks every kind shares. Filled in place (its text may
+// point into its own storage).
+struct Scalar {
+    JsonKind kind = JsonKind::null;
+    std::string_view text;  // a string's content, or a number's literal text where read as text
+    double number = 0;      // a number, or a numeric string read with Double.parseDouble
+    bool quoted = false;    // a number written as a string (K108 already reported)
+    bool in_range = true;   // number: inside the node's range
+    int value_index = -1;   // enumeration: the index in the node's values, -1 if none
+    bool pattern_ok = true;  // text: matches the node's pattern
+    Span span;
+    std::string storage;  // backs `text` when it is not in the stream
+};
+
+// Where the walker is when a token arrives: the grammar node of the value, or nothing to do.
+enum class SlotKind : std::uint8_t {
+    value,     // a value of node `node`
+    none,      // the walker dealt with it (a skipped value, a pair opened)
+    pair_key,  // the key of a [key, value] pair
+};
+struct Slot {
+    SlotKind kind;
+    NodeId node;
+};
+
+class WalkerCore {
+  public:
+    WalkerCore(ChunkedStream& stream, const Grammar& grammar, DiagnosticSink& sink);
+
+    // ---- what kind handlers use -----------------------------------------------------------
+    const Grammar& grammar() const { return grammar_; }
+    const NodeSpec& spec(NodeId node) const { return grammar_.node(node); }
+    // Reports a diagnostic unless the sink turns it away (then the message is never built).
+    Diagnostic* report(RuleId rule, Span span, std::string pointer, std::string message);
+    // A diagnostic built now and added later (when it is known whether it applies).
+    Diagnostic make_diagnostic(RuleId rule, Span span, std::string pointer,
+                               std::string message) const;
+    Diagnostic* add(Diagnostic&& diagnostic) { return sink_.add(std::move(diagnostic)); }
+    DiagnosticSink& sink() { return sink_; }
+    void discard(DiagnosticSink::Mark from, DiagnosticSink::Mark to) {
+        sink_.discard_values(from, to);
+    }
+
+    std::string value_pointer() const;      // the value at the current slot
+    std::string container_pointer() const;  // the innermost open container
+    std::string pointer_upto(std::size_t frame_count, bool include_last_key) const;
+    // The text of the number or literal that ends at `end`, read back from the stream.
+    std::string scalar_text_before(std::size_t end) const;
+
+    std::size_t offset() const { return stream_.Tell(); }
+    // One past the bracket of the current StartObject/StartArray/EndObject/EndArray event.
+    std::size_t bracket_end() const { return stream_.Tell() + 1; }
+    const std::vector<Frame>& frames() const { return frames_; }
+    Frame& top() { return frames_.back(); }
+    const Frame* parent_of_top() const {
+        return frames_.size() >= 2 ? &frames_[frames_.size() - 2] : nullptr;
+    }
+    KeyEntry& entry_of(const Frame& map_frame) {
+        return key_sets_[map_frame.key_set].entry(map_frame.entry);
+    }
+    KeySet& key_set_of(const Frame& map_frame) { return key_sets_[map_frame.key_set]; }
+    bool syntax_ok() const { return syntax_ok_; }
+    std::size_t root_begin() const { return root_begin_; }
+    bool root_is_object() const { return root_is_object_; }
+
+  protected:
+    // ---- structure, for Walker<Handler> (walker_core.cpp) ----------------------------------
+    void begin_token(bool is_string = false) {
+        if (stream_.has_pending_slashes()) scan_comments(stream_.Tell(), is_string);
+    }
+    void end_token() { last_token_end_ = stream_.Tell(); }
+    void after_bracket() { last_token_end_ = bracket_end(); }
+    Slot next_slot(JsonKind kind, Span span);
+    // Opens the container of a value at `slot`; false when it is skipped (unread or wrong kind).
+    bool open_container(JsonKind kind, NodeId slot, std::size_t begin);
+    // The frame an EndObject/EndArray closes, or nullptr when it only closes a skipped value.
+    Frame* closing_frame();
+    void pop_frame();
+    void report_missing_fields(const Frame& frame, std::string_view name);
+    // A key of a fixed object: its field (nullptr when unknown) and whether it is a duplicate.
+    const Field* object_key(Frame& frame, std::string_view key, bool& duplicate);
+    // A key of a map (or of a pair): its entry in the map's key set and whether it is new.
+    KeyEntry& map_key(Frame& frame, std::string_view key, bool pair_form, bool& duplicate);
+    bool key_matches(const Frame& frame, std::string_view key) const;
+    // The checks every kind shares for a value in a leaf slot; false when nothing is left to do.
+    bool classify(NodeId slot, Scalar& scalar);
+    void null_value(NodeId slot, Span span);
+    void wrong_kind(NodeId slot, JsonKind kind, Span span);
+    void report_non_standard_literal(Span span);
+    // After the parse (syntax.cpp): BOM, RapidJSON's error, trailing bytes. True when the whole
+    // document was read as JSON.
+    bool finish(bool parse_ok, int error_code, std::size_t error_offset);
+    void check_trailing_comma(std::size_t close_offset);
+    void check_utf8(std::string_view text, std::size_t end);
+
+  private:
+    void push(NodeId node, FrameMode mode, std::size_t begin);
+    void check_depth();
+    void set_key(Frame& frame, std::string_view key);
+    void close_member(Frame& frame);
+    std::optional<double> float_from_string(std::string_view text, Span span);
+    void report_unknown_key(const NodeSpec& spec, std::string_view key, Span span);
+    void report_duplicate_key(const NodeSpec& spec, std::string_view key, Span span,
+                              std::size_t first_key_end);
+    // syntax.cpp
+    void scan_comments(std::size_t token_end, bool is_string);
+    std::size_t find_string_begin(std::size_t string_end) const;
+    void report_parse_error(int error_code, std::size_t offset);
+    bool report_huge_number(Span span);
+
+    ChunkedStream& stream_;
+    const Grammar& grammar_;
+    DiagnosticSink& sink_;
+    std::vector<Frame> frames_;
+    std::string keys_;                    // the current key of every open object, back to back
+    std::vector<KeyEntry> field_slots_;   // one per field of every open fixed object
+    std::vector<KeySet> key_sets_;        // one per open map, reused
+    std::uint32_t open_maps_ = 0;
+    std::size_t last_token_end_ = 0;
+    std::size_t comment_gap_ = SIZE_MAX;  // token end before the last reported comment
+    bool nesting_reported_ = false;
+    bool root_is_object_ = false;
+    bool syntax_ok_ = false;
+    std::size_t root_begin_ = 0;
+};
+
+}  // namespace armlint::json

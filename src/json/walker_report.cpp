@@ -1,0 +1,134 @@
+// How the walker words and places diagnostics: JSON pointers, and the diagnostics every level of
+// every kind shares (unknown, duplicate and missing keys).
+#include <fmt/format.h>
+
+#include <vector>
+
+#include "armlint/suggest.hpp"
+#include "armlint/utf8.hpp"
+#include "json/pointer.hpp"
+#include "json/token_start.hpp"
+#include "json/walker_core.hpp"
+
+namespace armlint::json {
+
+Diagnostic WalkerCore::make_diagnostic(RuleId rule, Span span, std::string pointer,
+                                       std::string message) const {
+    Diagnostic d;
+    d.rule = rule;
+    d.severity = rule_info(rule).severity;
+    d.span = span;
+    d.pointer = std::move(pointer);
+    d.message = std::move(message);
+    d.help = std::string(rule_info(rule).fix);
+    d.note = std::string(rule_info(rule).forge);
+    return d;
+}
+
+// The sink decides before the message is formatted, so diagnostics the policy turns off or the
+// cap only counts cost no formatting.
+Diagnostic* WalkerCore::report(RuleId rule, Span span, std::string pointer, std::string message) {
+    if (!sink_.admit(rule)) return nullptr;
+    return sink_.keep(make_diagnostic(rule, span, std::move(pointer), std::move(message)));
+}
+
+std::string WalkerCore::pointer_upto(std::size_t frame_count, bool include_last_key) const {
+    std::string out;
+    for (std::size_t i = 0; i < frame_count; ++i) {
+        const Frame& f = frames_[i];
+        if (i + 1 == frame_count && !include_last_key) break;
+        switch (f.mode) {
+            case FrameMode::object:
+            case FrameMode::map:
+                if (f.has_key) {
+                    append_pointer_token(out,
+                                         std::string_view(keys_).substr(f.key_base, f.key_size));
+                }
+                break;
+            case FrameMode::list:
+            case FrameMode::pair_list:
+            case FrameMode::pair_entry:
+                if (f.count > 0) out += fmt::format("/{}", f.count - 1);
+                break;
+            case FrameMode::skip:
+                return out;
+        }
+    }
+    return out;
+}
+
+std::string WalkerCore::value_pointer() const {
+    return pointer_upto(frames_.size(), true);
+}
+
+std::string WalkerCore::container_pointer() const {
+    return pointer_upto(frames_.size(), false);
+}
+
+std::string WalkerCore::scalar_text_before(std::size_t end) const {
+    auto byte_at = [this](std::size_t at, char& c) { return stream_.byte_at(at, c); };
+    const std::size_t begin = scalar_token_start(end, end > 64 ? end - 64 : 0, byte_at);
+    std::string text;
+    char c;
+    for (std::size_t i = begin; i < end && stream_.byte_at(i, c); ++i)
+        text.push_back(c);
+    return text;
+}
+
+void WalkerCore::report_unknown_key(const NodeSpec& s, std::string_view key, Span span) {
+    Diagnostic* d = report(RuleId::unknown_key, span, value_pointer(),
+                           fmt::format("unknown key `{}` in the {}", shown(key), s.label));
+    if (d == nullptr) return;
+    std::vector<std::string_view> known;
+    for (const Field& f : s.fields)
+        known.push_back(f.key);
+    d->help = did_you_mean(key, known,
+                           fmt::format("delete it, or start it with `{}` to keep it as a comment; "
+                                       "the {} keys are ",
+                                       kCommentKeyPrefix, s.label));
+}
+
+void WalkerCore::report_duplicate_key(const NodeSpec& s, std::string_view key, Span span,
+                                      std::size_t first_key_end) {
+    Diagnostic* d =
+        report(RuleId::duplicate_key, span, value_pointer(), fmt::format("duplicate key `{}`", shown(key)));
+    if (d == nullptr) return;
+    d->related.push_back({Span::string_token(first_key_end), "first defined here", {}});
+    switch (s.duplicates) {
+        case DuplicateKeys::last_wins:
+            d->note = s.shape == Shape::map
+                          ? "Forge keeps the last value, at the position of the first key."
+                          : "Forge keeps the last value; the earlier one is never used.";
+            break;
+        case DuplicateKeys::bind_each:
+            d->note =
+                "Forge binds both copies in order and keeps the last; an invalid first copy "
+                "still fails the load.";
+            break;
+        case DuplicateKeys::merged:
+            d->note = "Forge merges both copies; write them as one.";
+            break;
+    }
+}
+
+void WalkerCore::report_missing_fields(const Frame& frame, std::string_view name) {
+    const NodeSpec& s = spec(frame.node);
+    const Span span = Span::exact_range(frame.begin, frame.begin + 1);
+    for (std::size_t i = 0; i < s.fields.size(); ++i) {
+        const Field& field = s.fields[i];
+        if (frame.has_field(static_cast<int>(i)) || field.presence == Presence::optional) continue;
+        Diagnostic* d = report(field.when_missing, span, container_pointer(),
+                               fmt::format("the {} has no `{}`", name, field.key));
+        if (d == nullptr || field.presence != Presence::required) continue;
+        const NodeSpec& value = spec(field.value);
+        if (!value.default_json.empty()) {
+            d->help = fmt::format("add `\"{}\": {}`", field.key, value.default_json);
+        } else if (value.shape == Shape::map) {
+            d->help = fmt::format("add `\"{}\": {{}}`", field.key);
+        } else {
+            d->help = fmt::format("add the `{}` key", field.key);
+        }
+    }
+}
+
+}  // namespace armlint::json

@@ -1,0 +1,80 @@
+// Checks of one clip: `loop`, and the clip-wide rules that need the whole clip (the non-looping
+// event hang, single-sample linear variables, a clip that does nothing).
+#include <fmt/format.h>
+
+#include "armlint/utf8.hpp"
+#include "kinds/armature/handler.hpp"
+
+namespace armlint::armature {
+
+namespace {
+bool iequals_true(std::string_view s) {
+    return s.size() == 4 && (s[0] | 0x20) == 't' && (s[1] | 0x20) == 'r' && (s[2] | 0x20) == 'u' &&
+           (s[3] | 0x20) == 'e';
+}
+}  // namespace
+
+void Handler::on_clip_name(std::string_view name, json::KeyEntry& entry, bool duplicate) {
+    clip_.name = name;
+    if (!duplicate) {
+        entry.user = facts_.clips.size();
+        facts_.clips.push_back({std::string(name), Span::string_token(entry.key_end), {}});
+        if (build_) model_.clips.push_back(Clip{std::string(name), false, {}, {}});
+    }
+    current_clip_index_ = entry.user;
+    facts_.clips[entry.user].events.clear();  // Forge keeps the last value of a duplicate
+    current_clip_ = build_ ? &model_.clips[entry.user] : nullptr;
+    if (current_clip_) *current_clip_ = Clip{std::string(name), false, {}, {}};
+}
+
+void Handler::start_clip() {
+    std::string name = std::move(clip_.name);
+    clip_ = ClipState{};
+    clip_.name = std::move(name);
+}
+
+void Handler::on_loop(const json::Scalar& value) {
+    if (value.kind == json::JsonKind::boolean) {
+        clip_.loop = value.text == "true";
+        return;
+    }
+    const bool loops = iequals_true(value.text);  // Boolean.parseBoolean
+    clip_.loop = loops;
+    if (Diagnostic* d =
+            walker_.report(RuleId::loop_as_string, value.span, walker_.value_pointer(),
+                           fmt::format("`loop` is the string \"{}\"", shown(value.text)))) {
+        d->note = fmt::format("Forge reads it with Boolean.parseBoolean: \"{}\" means {}.",
+                              shown(value.text), loops ? "true" : "false");
+        d->help = fmt::format("write `\"loop\": {}`", loops ? "true" : "false");
+    }
+}
+
+void Handler::end_clip(const json::Frame& frame) {
+    const bool loops = clip_.loop.value_or(false);
+    if (current_clip_) current_clip_->loop = loops;
+    if (!loops) {
+        for (Diagnostic& d : clip_.pending_single_sample_linear)
+            walker_.add(std::move(d));
+        if (clip_.event_times.size() >= 2) {
+            Diagnostic* d = walker_.report(
+                RuleId::non_looping_events_hang,
+                Span::exact_range(clip_.events_begin, clip_.events_begin + 1),
+                walker_.container_pointer() + "/events",
+                fmt::format("clip `{}` does not loop but has {} events", shown(clip_.name),
+                            clip_.event_times.size()));
+            if (d && !clip_.loop) d->help = "add `\"loop\": true`, or keep one event";
+        }
+    }
+    clip_.pending_single_sample_linear.clear();
+    const auto& g = grammar();
+    const bool complete = frame.has_field(g.field_index(id(Node::clip), id(Node::joint_clip_map))) &&
+                          frame.has_field(g.field_index(id(Node::clip), id(Node::event_map)));
+    if (complete && clip_.track_count == 0 && clip_.event_entries == 0) {
+        walker_.report(RuleId::empty_clip, Span::exact_range(frame.begin, frame.begin + 1),
+                       walker_.container_pointer(),
+                       fmt::format("clip `{}` animates nothing and has no events", shown(clip_.name)));
+    }
+    current_clip_ = nullptr;
+}
+
+}  // namespace armlint::armature

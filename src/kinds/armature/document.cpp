@@ -1,0 +1,66 @@
+// The rules that need the whole armature: what `joint_clips` refers to, joints nothing animates,
+// and whether the file is an armature at all.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "armlint/suggest.hpp"
+#include "armlint/utf8.hpp"
+#include "json/pointer.hpp"
+#include "kinds/armature/handler.hpp"
+
+namespace armlint::armature {
+
+void Handler::end_document() {
+    if (!walker_.root_is_object()) return;
+    if (asm_keys_ > 0 && !root_has(Node::joint_map)) {
+        // An animation state machine kept under armatures/: its findings as an armature are
+        // meaningless, so only the syntax ones stay.
+        state_machine_ = true;
+        walker_.discard({}, walker_.sink().mark());
+        const std::size_t begin = walker_.root_begin();
+        walker_.report(RuleId::asm_file, Span::exact_range(begin, begin + 1), "",
+                       "this is an animation state machine, not an armature; it is not checked");
+        return;
+    }
+    if (root_has(Node::joint_map)) check_references();
+    if (root_has(Node::clip_map)) check_unused_joints();
+}
+
+// Every joint_clips name must be declared in `joints`.
+void Handler::check_references() {
+    std::vector<std::string_view> declared;
+    for (const auto& [name, key_end] : declared_joints_)
+        declared.push_back(name);
+    std::sort(declared.begin(), declared.end());
+    for (const Reference& ref : references_) {
+        if (declared_joints_.contains(ref.joint)) continue;
+        std::string pointer = ref.pointer;
+        if (pointer.empty()) {
+            pointer = "/clips";
+            json::append_pointer_token(pointer, ref.clip);
+            pointer += "/joint_clips";
+            json::append_pointer_token(pointer, ref.joint);
+        }
+        Diagnostic* d = walker_.report(
+            RuleId::undeclared_joint, Span::string_token(ref.key_end), std::move(pointer),
+            fmt::format("joint `{}` is not declared in `joints`", shown(ref.joint)));
+        if (d == nullptr) continue;
+        if (auto best = closest_name(ref.joint, declared)) {
+            d->help = fmt::format("did you mean `{}`?", shown(*best));
+        }
+    }
+}
+
+// Every joint should be animated by some clip.
+void Handler::check_unused_joints() {
+    for (const auto& [name, key_end] : declared_joints_) {
+        if (animated_joints_.contains(name)) continue;
+        std::string pointer = "/joints";
+        json::append_pointer_token(pointer, name);
+        walker_.report(RuleId::unused_joint, Span::string_token(key_end), std::move(pointer),
+                       fmt::format("no clip animates joint `{}`", shown(name)));
+    }
+}
+
+}  // namespace armlint::armature

@@ -1,0 +1,145 @@
+// Checks of `events`: event times (Float.parseFloat at clip init) and texts.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "armlint/evaluate.hpp"
+#include "armlint/java_numbers.hpp"
+#include "armlint/utf8.hpp"
+#include "kinds/armature/handler.hpp"
+
+namespace armlint::armature {
+
+namespace {
+// Two times that fire at the same instant: equal as floats (so -0 and 0 too), or both NaN.
+bool same_instant(float a, float b) {
+    return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+// How the help line writes a time back: a float's shortest form, `0` for -0.
+std::string plain_time(float time) {
+    return time == 0 ? "0" : fmt::format("{}", time);
+}
+}  // namespace
+
+void Handler::start_events(const json::Frame& frame) {
+    clip_.event_times.clear();
+    clip_.event_key_ends.clear();
+    clip_.event_model_index.clear();
+    clip_.event_owner.clear();
+    clip_.event_entries = 0;
+    clip_.events_begin = frame.begin;
+    if (current_clip_index_ < facts_.clips.size()) facts_.clips[current_clip_index_].events.clear();
+    if (current_clip_) current_clip_->events.clear();
+}
+
+// Forge builds the event map from the raw keys in first-occurrence order (each with its last
+// value), and a raw key that parses to an earlier key's float replaces it (the evaluator's
+// java_float_compare: -0 and 0 stay apart). So the text of an event is the last value of the
+// latest raw key, by first occurrence, with that float: a raw key repeated verbatim changes the
+// text only if no other raw key took its float over since.
+void Handler::on_event_time(const json::Frame& map, std::string_view key, json::KeyEntry& entry,
+                            bool duplicate, bool plain) {
+    current_event_ = SIZE_MAX;
+    if (duplicate) {
+        const std::size_t i = entry.user;  // index into clip_.event_times
+        if (i < clip_.event_owner.size() && clip_.event_owner[i] == map.entry) {
+            current_event_ = clip_.event_model_index[i];
+        }
+        return;
+    }
+    entry.user = SIZE_MAX;
+    ++clip_.event_entries;
+    const Span span = Span::string_token(walker_.offset());
+    const std::optional<float> time = java_parse_float(key);
+    if (!time) {
+        walker_.report(RuleId::invalid_event_time, span, walker_.value_pointer(),
+                       fmt::format("`\"{}\"` is not an event time", shown(key)));
+        return;
+    }
+    if (!std::isfinite(*time)) {
+        walker_.report(RuleId::non_finite_event_time, span, walker_.value_pointer(),
+                       fmt::format("the event time `{}` is not finite", shown(key)));
+    } else if (!spec(Node::event_map).key_range->contains(*time)) {
+        walker_.report(RuleId::event_time_out_of_range, span, walker_.value_pointer(),
+                       fmt::format("the event time `{}` is outside [0, 1]", shown(key)));
+    } else if (!plain) {
+        if (Diagnostic* d = walker_.report(
+                RuleId::unusual_event_time, span, walker_.value_pointer(),
+                fmt::format("the event time is written as `\"{}\"`", shown(key)))) {
+            d->help = fmt::format("write `\"{}\"`", plain_time(*time));
+        }
+    }
+    // An earlier time that collapses with this one (the same Float key), else one that fires at
+    // the same instant (-0 and 0).
+    std::size_t same = SIZE_MAX;
+    bool collapses = false;
+    for (std::size_t i = 0; i < clip_.event_times.size() && !collapses; ++i) {
+        if (!same_instant(clip_.event_times[i], *time)) continue;
+        same = i;
+        collapses = java_float_compare(clip_.event_times[i], *time) == 0;
+    }
+    if (same != SIZE_MAX) {
+        if (Diagnostic* d = walker_.report(
+                RuleId::duplicate_event_time, span, walker_.value_pointer(),
+                collapses ? fmt::format("the event time `{}` is the same float as an earlier one",
+                                        shown(key))
+                          : fmt::format("the event time `{}` fires at the same instant as an "
+                                        "earlier one",
+                                        shown(key)))) {
+            d->related.push_back(
+                {Span::string_token(clip_.event_key_ends[same]), "the earlier event time", {}});
+            if (!collapses) {
+                d->note = "Forge keeps both events (the Float keys -0 and 0 differ) and fires "
+                          "both at the same time.";
+            }
+        }
+    }
+    if (collapses) {
+        current_event_ = clip_.event_model_index[same];
+        clip_.event_owner[same] = map.entry;
+        entry.user = same;
+        return;
+    }
+    entry.user = clip_.event_times.size();
+    clip_.event_times.push_back(*time);
+    clip_.event_key_ends.push_back(span.end);
+    clip_.event_owner.push_back(map.entry);
+    if (current_clip_index_ < facts_.clips.size()) {
+        auto& events = facts_.clips[current_clip_index_].events;
+        current_event_ = events.size();
+        events.push_back({{}, {}});
+        if (current_clip_) current_clip_->events.push_back(Event{*time, {}});
+    }
+    clip_.event_model_index.push_back(current_event_);
+}
+
+void Handler::on_event_text(const json::Scalar& value) {
+    std::string text(value.text);
+    // Gson keeps a number's literal text, except that it reads `-0` as the long 0.
+    if (value.kind == json::JsonKind::number && text == "-0") text = "0";
+    if (value.kind != json::JsonKind::string) {
+        if (Diagnostic* d = walker_.report(
+                RuleId::event_not_string, value.span, walker_.value_pointer(),
+                fmt::format("the event text is {}", json::kind_name(value.kind)))) {
+            d->help = fmt::format("write `\"{}\"`", shown(text));
+        }
+    } else if (!value.pattern_ok) {
+        if (Diagnostic* d = walker_.report(
+                RuleId::unknown_special_event, value.span, walker_.value_pointer(),
+                fmt::format("`{}` is not a special event Forge knows", shown(text)))) {
+            if (text.starts_with("!Transition:") || text.starts_with("!TRANSITION:")) {
+                d->help = fmt::format("write `!transition:{}`", shown(text.substr(12)));
+            }
+        }
+    }
+    if (current_clip_index_ < facts_.clips.size()) {
+        auto& events = facts_.clips[current_clip_index_].events;
+        if (current_event_ < events.size()) events[current_event_] = {text, value.span};
+    }
+    if (current_clip_ && current_event_ < current_clip_->events.size()) {
+        current_clip_->events[current_event_].text = std::move(text);
+    }
+}
+
+}  // namespace armlint::armature

@@ -1,0 +1,153 @@
+// What the nodes of an armature file mean: the armature kind's handler for the generic walker.
+// The grammar is not recursive, so each kind of context (the current clip, the current variable
+// clip, ...) exists at most once at a time and lives in a fixed member below. The checks for
+// each part of the grammar are in their own files: joints.cpp, clips.cpp, events.cpp,
+// tracks.cpp, document.cpp (whole-file rules), handler.cpp (dispatch).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "armlint/armature.hpp"
+#include "armlint/armature_grammar.hpp"
+#include "armlint/facts.hpp"
+#include "json/walker.hpp"
+
+namespace armlint::armature {
+
+// Hashing that lets string_views look up std::string keys without a temporary string.
+struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+template <typename Value>
+using NameMap = std::unordered_map<std::string, Value, NameHash, std::equal_to<>>;
+using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
+
+class Handler : public json::KindHandler {
+  public:
+    Handler(json::WalkerCore& walker, bool build_armature);
+
+    // ---- the walker's hooks (handler.cpp) ---------------------------------------------------
+    void open(json::Frame& frame);
+    void close(const json::Frame& frame);
+    void too_few(const json::Frame& frame);
+    void too_many(const json::Frame& frame, Span span);
+    void unknown_field(json::Frame& frame, std::string_view key);
+    void map_key(json::Frame& frame, std::string_view key, json::KeyEntry& entry, bool duplicate,
+                 bool key_ok);
+    void scalar(NodeId slot, const json::Scalar& value);
+    void list_number(json::Frame&, float sample) {
+        ++track_.sample_count;
+        if (build_) track_.samples.push_back(sample);
+    }
+    bool null_value(NodeId slot, Span span);
+    std::string name_of(const json::Frame& frame);
+    void end_document();
+
+    // ---- results ----------------------------------------------------------------------------
+    // An animation state machine kept under armatures/: its findings as an armature mean
+    // nothing (rule S011).
+    bool is_state_machine() const { return state_machine_; }
+    Armature take_model() { return std::move(model_); }
+    ArmatureFacts take_facts() { return std::move(facts_); }
+
+  private:
+    struct Reference {  // a joint_clips key, checked against `joints` at the end
+        std::string joint;
+        std::size_t key_end;
+        std::string clip;     // the pointer is /clips/<clip>/joint_clips/<joint> ...
+        std::string pointer;  // ... unless a map on the way is written as pairs: then this
+    };
+    struct ClipState {
+        std::string name;
+        std::optional<bool> loop;  // what Forge makes of `loop`
+        std::size_t track_count = 0;
+        std::size_t event_entries = 0;
+        std::vector<float> event_times;  // distinct times (Float.compareTo equality)
+        std::vector<std::size_t> event_key_ends;
+        std::vector<std::size_t> event_model_index;
+        std::vector<std::uint32_t> event_owner;  // the raw key whose value is each event's text
+        std::size_t events_begin = 0;
+        std::vector<Diagnostic> pending_single_sample_linear;  // reported if the clip does not loop
+    };
+    struct TrackListState {
+        std::uint32_t variables = 0;  // bit per Variable
+        Span first_span[kVariableCount];
+        std::uint32_t first_track[kVariableCount] = {};  // index in the list, for the pointer
+    };
+    struct TrackState {
+        std::optional<Variable> variable;
+        Span variable_span;
+        std::optional<Interpolation> interpolation;
+        std::size_t sample_count = 0;
+        Span samples_span;
+        std::vector<float> samples;  // when building the Armature
+    };
+
+    bool root_has(Node field_value) const;
+
+    // joints.cpp
+    void on_joint_name(std::string_view name, json::KeyEntry& entry, bool duplicate);
+    void on_element_index(std::string_view key, json::KeyEntry& entry, bool duplicate, bool plain);
+    void start_weights();
+    void on_weight(const json::Scalar& value);
+    void end_joint(const json::Frame& frame);
+    // clips.cpp
+    void on_clip_name(std::string_view name, json::KeyEntry& entry, bool duplicate);
+    void start_clip();
+    void on_loop(const json::Scalar& value);
+    void end_clip(const json::Frame& frame);
+    // events.cpp
+    void start_events(const json::Frame& frame);
+    void on_event_time(const json::Frame& map, std::string_view key, json::KeyEntry& entry,
+                       bool duplicate, bool plain);
+    void on_event_text(const json::Scalar& value);
+    // tracks.cpp
+    void on_joint_clip_name(std::string_view name, json::KeyEntry& entry, bool duplicate);
+    void start_track();
+    void on_enum_value(NodeId slot, const json::Scalar& value);
+    void start_samples(const json::Frame& frame);
+    void on_sample(const json::Scalar& value);
+    void end_samples(const json::Frame& frame);
+    void end_track();
+    void end_track_list();
+    std::string track_pointer(std::uint32_t index) const;
+    // document.cpp
+    void check_references();
+    void check_unused_joints();
+
+    const bool build_;
+    std::uint32_t root_fields_ = 0;  // which root fields the file has, once the root closed
+    bool state_machine_ = false;
+    int asm_keys_ = 0;  // top-level keys that only animation state machines have
+
+    NameMap<std::size_t> declared_joints_;  // name -> key end offset
+    std::vector<Reference> references_;
+    NameSet animated_joints_;
+    std::unordered_map<std::int32_t, std::size_t> element_indices_;  // of the current joint
+    std::size_t weight_count_ = 0;
+    ClipState clip_;
+    TrackListState track_list_;
+    TrackState track_;
+
+    // The facts are always built; the Armature only when build_. Their joints, clips and events
+    // are added together, so one index names an entry of both.
+    ArmatureFacts facts_;
+    std::size_t current_joint_index_ = SIZE_MAX;
+    std::size_t current_clip_index_ = SIZE_MAX;
+    Armature model_;
+    Joint* current_joint_ = nullptr;
+    JointElement* current_element_ = nullptr;
+    Clip* current_clip_ = nullptr;
+    JointClip* current_joint_clip_ = nullptr;
+    std::size_t current_event_ = SIZE_MAX;
+    std::string current_joint_clip_name_;
+};
+
+}  // namespace armlint::armature

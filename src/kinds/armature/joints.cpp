@@ -1,0 +1,113 @@
+// Checks of `joints`: joint names, element index keys (Integer.parseInt at bake) and weights.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "armlint/java_numbers.hpp"
+#include "armlint/utf8.hpp"
+#include "kinds/armature/handler.hpp"
+
+namespace armlint::armature {
+
+void Handler::on_joint_name(std::string_view name, json::KeyEntry& entry, bool duplicate) {
+    declared_joints_.try_emplace(std::string(name), entry.key_end);
+    if (!duplicate) {
+        entry.user = facts_.joints.size();
+        facts_.joints.push_back({std::string(name), Span::string_token(entry.key_end), {}});
+        if (build_) model_.joints.push_back(Joint{std::string(name), {}});
+    }
+    current_joint_index_ = entry.user;
+    facts_.joints[entry.user].elements.clear();  // Forge keeps the last value of a duplicate
+    current_joint_ = build_ ? &model_.joints[entry.user] : nullptr;
+    if (current_joint_) current_joint_->elements.clear();
+}
+
+void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool duplicate,
+                               bool plain) {
+    current_element_ = nullptr;
+    if (duplicate) {
+        if (current_joint_ && entry.user < current_joint_->elements.size()) {
+            current_element_ = &current_joint_->elements[entry.user];
+        }
+        return;
+    }
+    const Span span = Span::string_token(walker_.offset());
+    const std::optional<std::int32_t> index = java_parse_int(key);
+    if (!index) {
+        Diagnostic* d = walker_.report(RuleId::invalid_element_index, span, walker_.value_pointer(),
+                                       fmt::format("`{}` is not an element index", shown(key)));
+        const std::optional<double> number = java_parse_double(key);
+        if (d && number && std::isfinite(*number) && *number >= 0 && *number < 2147483648.0 &&
+            std::floor(*number) == *number) {
+            d->help = fmt::format("write the index as a plain integer: `\"{}\"`",
+                                  static_cast<std::int64_t>(*number));
+        }
+        return;
+    }
+    if (!plain) {  // Integer.parseInt reads it, but it is not written the plain way
+        if (key[0] == '-' && *index != 0) {
+            walker_.report(
+                RuleId::unusual_element_index, span, walker_.value_pointer(),
+                fmt::format("negative element index `{}` never names a model element", key));
+        } else if (Diagnostic* d = walker_.report(
+                       RuleId::unusual_element_index, span, walker_.value_pointer(),
+                       fmt::format("element index written as `{}`", key))) {
+            d->help = fmt::format("write `\"{}\"`", *index);
+            d->note = fmt::format("Integer.parseInt reads it as element {}.", *index);
+        }
+    }
+    auto [first, inserted] = element_indices_.try_emplace(*index, span.end);
+    if (!inserted) {
+        Diagnostic* d = walker_.report(RuleId::colliding_element_index, span, walker_.value_pointer(),
+                                       fmt::format("`{}` names element {} a second time", key, *index));
+        if (d) d->related.push_back({Span::string_token(first->second), "first named here", {}});
+    }
+    if (current_joint_index_ < facts_.joints.size()) {
+        facts_.joints[current_joint_index_].elements.push_back({*index, span});
+    }
+    if (current_joint_) {
+        entry.user = current_joint_->elements.size();
+        current_joint_->elements.push_back(JointElement{*index, {}});
+        current_element_ = &current_joint_->elements.back();
+    }
+}
+
+void Handler::start_weights() {
+    weight_count_ = 0;
+    if (current_element_) current_element_->weights.clear();
+}
+
+// Only the first weight counts (Forge reads weights[0]); the table's range is where its float is
+// above 0 and at most 1.
+void Handler::on_weight(const json::Scalar& value) {
+    ++weight_count_;
+    const float weight = java_double_to_float(value.number);
+    if (current_element_) current_element_->weights.push_back(weight);
+    if (weight_count_ != 1 || value.in_range) return;
+    const std::string written =
+        value.quoted ? fmt::format("{}", value.number) : walker_.scalar_text_before(value.span.end);
+    const Span span = value.span;
+    if (std::isnan(weight)) {
+        walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(), "the weight is NaN");
+    } else if (std::isinf(weight)) {
+        walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(),
+                       std::isinf(value.number)
+                           ? "the weight is infinite"
+                           : fmt::format("the weight `{}` is beyond float range", written));
+    } else if (weight == 0) {
+        walker_.report(RuleId::zero_weight, span, walker_.value_pointer(), "the weight is 0");
+    } else {
+        walker_.report(RuleId::weight_out_of_range, span, walker_.value_pointer(),
+                       fmt::format("the weight `{}` is outside [0, 1]", written));
+    }
+}
+
+void Handler::end_joint(const json::Frame& frame) {
+    current_element_ = nullptr;
+    if (walker_.key_set_of(frame).size() == 0) {
+        walker_.report(RuleId::empty_joint, Span::exact_range(frame.begin, frame.begin + 1),
+                       walker_.container_pointer(), "the joint controls no model element");
+    }
+}
+
+}  // namespace armlint::armature

@@ -1,0 +1,165 @@
+// Checks of `joint_clips`: the variable clips of each joint (variable, type, interpolation,
+// samples) and the rules that need a joint's whole list (duplicates, angle and axis).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "armlint/suggest.hpp"
+#include "armlint/utf8.hpp"
+#include "kinds/armature/handler.hpp"
+
+namespace armlint::armature {
+
+namespace {
+constexpr std::uint32_t bit(Variable v) {
+    return 1u << static_cast<unsigned>(v);
+}
+constexpr std::uint32_t kAxisBits =
+    bit(Variable::axis_x) | bit(Variable::axis_y) | bit(Variable::axis_z);
+}  // namespace
+
+void Handler::on_joint_clip_name(std::string_view name, json::KeyEntry& entry, bool duplicate) {
+    current_joint_clip_name_ = name;
+    // Only references that may be undeclared are kept for the end of the file, so memory does
+    // not grow with the number of joint clips: with `joints` already read, a declared name is
+    // settled now. Pointers are built only for diagnostics; a plain path is rebuilt from the
+    // names later.
+    if (!root_has(Node::joint_map) || !declared_joints_.contains(name)) {
+        const auto& frames = walker_.frames();
+        const bool plain_path = std::all_of(frames.begin(), frames.end(), [](const json::Frame& f) {
+            return f.mode == json::FrameMode::object || f.mode == json::FrameMode::map;
+        });
+        references_.push_back({std::string(name), walker_.offset(), plain_path ? clip_.name : "",
+                               plain_path ? std::string() : walker_.value_pointer()});
+    }
+    current_joint_clip_ = nullptr;
+    if (!current_clip_) return;
+    if (!duplicate) {
+        entry.user = current_clip_->joint_clips.size();
+        current_clip_->joint_clips.push_back(JointClip{std::string(name), {}});
+    }
+    current_joint_clip_ = &current_clip_->joint_clips[entry.user];
+    current_joint_clip_->tracks.clear();
+}
+
+void Handler::start_track() {
+    track_.variable.reset();
+    track_.interpolation.reset();
+    track_.sample_count = 0;
+    track_.samples.clear();
+}
+
+void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
+    const Node node = node_of(slot);
+    if (node == Node::type) {
+        if (value.value_index < 0) {
+            walker_.report(RuleId::type_not_uniform, value.span, walker_.value_pointer(),
+                           fmt::format("`type` is `{}`, not `uniform`", shown(value.text)));
+        }
+        return;
+    }
+    const bool is_variable = node == Node::variable;
+    if (is_variable) {
+        track_.variable_span = value.span;
+        if (value.value_index >= 0) track_.variable = static_cast<Variable>(value.value_index);
+    } else if (value.value_index >= 0) {
+        track_.interpolation = static_cast<Interpolation>(value.value_index);
+    }
+    if (value.value_index >= 0) return;
+    Diagnostic* d = walker_.report(
+        is_variable ? RuleId::unknown_variable : RuleId::unknown_interpolation, value.span,
+        walker_.value_pointer(),
+        fmt::format("unknown {} `{}`", is_variable ? "variable" : "interpolation",
+                    shown(value.text)));
+    if (d != nullptr) d->help = did_you_mean(value.text, walker_.spec(slot).values, "use one of: ");
+}
+
+void Handler::start_samples(const json::Frame& frame) {
+    track_.sample_count = 0;
+    track_.samples.clear();
+    track_.samples_span = Span::exact_range(frame.begin, frame.begin + 1);
+}
+
+// A sample outside the table's range: a float that is not finite.
+void Handler::on_sample(const json::Scalar& value) {
+    ++track_.sample_count;
+    const float sample = java_double_to_float(value.number);
+    if (build_) track_.samples.push_back(sample);
+    if (value.in_range) return;
+    if (!std::isfinite(value.number)) {
+        walker_.report(RuleId::non_finite_sample, value.span, walker_.value_pointer(),
+                       fmt::format("the sample is {}", std::isnan(value.number) ? "NaN" : "infinite"));
+    } else {
+        walker_.report(RuleId::sample_out_of_range, value.span, walker_.value_pointer(),
+                       fmt::format("the sample `{}` is beyond float range",
+                                   value.quoted ? fmt::format("{}", value.number)
+                                                : walker_.scalar_text_before(value.span.end)));
+    }
+}
+
+void Handler::end_samples(const json::Frame& frame) {
+    track_.samples_span = Span::exact_range(frame.begin, walker_.bracket_end());
+}
+
+void Handler::end_track() {
+    ++clip_.track_count;
+    animated_joints_.insert(current_joint_clip_name_);
+    if (track_.variable) {
+        const auto v = static_cast<std::size_t>(*track_.variable);
+        if (track_list_.variables & bit(*track_.variable)) {
+            Diagnostic* d = walker_.report(
+                RuleId::duplicate_variable, track_.variable_span,
+                walker_.container_pointer() + "/variable",
+                fmt::format("`{}` is animated twice for joint `{}`",
+                            variable_name(*track_.variable), shown(current_joint_clip_name_)));
+            if (d) d->related.push_back({track_list_.first_span[v], "first animated here", {}});
+        } else {
+            track_list_.variables |= bit(*track_.variable);
+            track_list_.first_span[v] = track_.variable_span;
+            track_list_.first_track[v] = walker_.parent_of_top()->count - 1;
+        }
+    }
+    if (track_.interpolation == Interpolation::linear && track_.sample_count == 1) {
+        clip_.pending_single_sample_linear.push_back(walker_.make_diagnostic(
+            RuleId::single_sample_linear, track_.samples_span,
+            walker_.container_pointer() + "/samples",
+            fmt::format("`{}` of joint `{}` is `linear` with a single sample in clip `{}`, "
+                        "which does not loop",
+                        track_.variable ? variable_name(*track_.variable) : "the variable",
+                        shown(current_joint_clip_name_), shown(clip_.name))));
+    }
+    if (current_joint_clip_ && track_.variable && track_.interpolation) {
+        current_joint_clip_->tracks.push_back(
+            Track{*track_.variable, *track_.interpolation, std::move(track_.samples)});
+    }
+}
+
+// The pointer of the `variable` of the list's index-th variable clip (the list is on top).
+std::string Handler::track_pointer(std::uint32_t index) const {
+    return walker_.container_pointer() + fmt::format("/{}/variable", index);
+}
+
+void Handler::end_track_list() {
+    const std::uint32_t vars = track_list_.variables;
+    const std::size_t angle = static_cast<std::size_t>(Variable::angle);
+    if ((vars & bit(Variable::angle)) && !(vars & kAxisBits)) {
+        walker_.report(RuleId::angle_without_axis, track_list_.first_span[angle],
+                       track_pointer(track_list_.first_track[angle]),
+                       fmt::format("joint `{}` animates `angle` but has no axis",
+                                   shown(current_joint_clip_name_)));
+    }
+    if ((vars & kAxisBits) && !(vars & bit(Variable::angle))) {
+        for (Variable axis : {Variable::axis_x, Variable::axis_y, Variable::axis_z}) {
+            if (!(vars & bit(axis))) continue;
+            const auto a = static_cast<std::size_t>(axis);
+            walker_.report(RuleId::axis_without_angle, track_list_.first_span[a],
+                           track_pointer(track_list_.first_track[a]),
+                           fmt::format("joint `{}` animates `{}` but no `angle`",
+                                       shown(current_joint_clip_name_), variable_name(axis)));
+            break;
+        }
+    }
+}
+
+}  // namespace armlint::armature
