@@ -26,67 +26,70 @@ constexpr Rule kRules[] = {
      "value; Forge logs it and the model loads with no animation. Lenient forms load in Forge but "
      "break every other JSON tool.",
      "Fix the syntax at the reported position.", R"({"joints": {} "clips": {}})",
-     R"({"joints": {}, "clips": {}})"},
+     R"({"joints": {}, "clips": {}})", ""},
     {comment, "S002", "comment", W, SYN, "The file contains a comment.",
      "JSON has no comments. Forge's lenient reader skips `//` and `/* */` comments before or "
      "inside the top-level value, but editors, schema validators and other tools reject them.",
      "Gson in lenient mode skips the comment; the file loads.",
-     "Remove the comment, or move the explanation into an unused key such as `\"_comment\"`.",
-     R"({"joints": {} // lid
-})",
-     R"({"joints": {}})"},
+     R"(Remove the comment, or move the explanation into an unused key such as `"_comment"`.)",
+     "{\"joints\": {}, // the lid\n \"clips\": {}}",
+     R"({"joints": {}, "_comment": "the lid", "clips": {}})", ""},
     {trailing_comma, "S003", "trailing-comma", E, SYN, "A comma before a closing bracket or brace.",
      "A trailing comma is not JSON. In an object Gson rejects it outright; in an array lenient "
      "Gson "
      "adds an implicit null element, which Forge cannot bind.",
-     "Object: JsonSyntaxException (\"Expected name\"), the animation is skipped. Array: the extra "
+     R"(Object: JsonSyntaxException ("Expected name"), the animation is skipped. Array: the extra )"
      "null makes the model fail to load (IllegalArgumentException in `samples`/weights, "
      "NullPointerException in a joint's variable list).",
-     "Delete the comma.", R"("samples": [0, 1,])", R"("samples": [0, 1])"},
+     "Delete the comma.", R"("samples": [0, 90,])", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
     {invalid_utf8, "S004", "invalid-utf8", W, SYN, "A string contains bytes that are not UTF-8.",
      "Armature files must be UTF-8. Invalid bytes usually mean the file was saved in a legacy "
      "encoding, so names may not match what the Java code or another file uses.",
      "Gson replaces each invalid byte with U+FFFD without an error; names containing them match "
      "only other names with the same replacement.",
-     "Re-save the file as UTF-8.", "\"joints\": {\"t\xE9te\": {\"0\": [1]}}",
-     R"("joints": {"tete": {"0": [1]}})"},
+     "Re-save the file as UTF-8.", "\"0.5\": \"ouvert\xE9\"", R"("0.5": "ouvert")",
+     R"("0.5": "opened")"},
     {empty_document, "S005", "empty-document", E, SYN, "The file is empty, blank or only comments.",
      "An armature file must hold one JSON object with `joints` and `clips`.",
      "Gson returns null; Forge stores a null animation and the model throws NullPointerException "
      "when it is baked or a clip is requested.",
-     "Write the armature object, or delete the file.", "", R"({"joints": {}, "clips": {}})"},
+     "Write the armature object, or delete the file.", "", R"({"joints": {}, "clips": {}})", ""},
     {comment_after_value, "S006", "comment-after-value", E, SYN,
      "A comment after the top-level object.",
      "Forge's reader accepts comments inside the document but checks the end of the document "
      "strictly: a comment after the closing brace is a syntax error.",
-     "JsonIOException/JsonSyntaxException (\"document not fully consumed\"): the animation is "
+     R"(JsonIOException/JsonSyntaxException ("document not fully consumed"): the animation is )"
      "skipped.",
      "Move the comment inside the object or delete it.", R"({"joints": {}, "clips": {}} // end)",
-     R"({"joints": {}, "clips": {}})"},
+     R"({"joints": {}, "clips": {}})", ""},
     {top_level_not_object, "S007", "top-level-not-object", E, SYN,
      "The top-level value is not an object.",
      "An armature file is one JSON object with the keys `joints` and `clips`.",
      "An array or string is rejected at load (JsonSyntaxException, animation skipped); a literal "
      "null gives a null animation that throws NullPointerException at bake.",
-     "Wrap the content in `{\"joints\": {...}, \"clips\": {...}}`.", R"([{"joints": {}}])",
-     R"({"joints": {}, "clips": {}})"},
+     R"(Wrap the content in `{"joints": {...}, "clips": {...}}`.)",
+     R"([{"joints": {}, "clips": {}}])", R"({"joints": {}, "clips": {}})", ""},
     {deep_nesting, "S008", "deep-nesting", E, SYN,
      "Values nested more than 1000 levels deep under `joints` or `clips`.",
      "Gson 2.8.0 builds the maps under `joints` and `clips` as trees, recursively; very deep "
      "nesting (even under an unknown key) overflows the Java stack. 300 levels are known to load; "
      "100000 are known to crash; the limit depends on the thread's stack size.",
      "StackOverflowError, which is not an Exception: nothing in the model loader catches it.",
-     "Flatten the value; armature files never need deep nesting.", R"("x": [[[[[[ ... ]]]]]])",
-     R"("x": [])"},
+     "Flatten the value; armature files never need deep nesting.",
+     R"({"joints": {}, "clips": {"c": {"x": [[[[[[ ... ]]]]]]}}})",
+     R"({"joints": {}, "clips": {"c": {"x": []}}})", ""},
     {non_standard_literal, "S009", "non-standard-literal", E, SYN,
      "`NaN` or `Infinity` written as a bare literal.",
      "JSON has no NaN or Infinity. Lenient Gson reads them, but strict tools reject the file, and "
      "in an armature file they can only break a transform.",
      "Gson reads the literal as a double; as a sample it makes the joint's matrix NaN.",
-     "Write a finite number.", R"("samples": [NaN])", R"("samples": [0])"},
+     "Write a finite number.", R"("samples": [0, NaN])", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
     {byte_order_mark, "S010", "byte-order-mark", I, SYN, "The file starts with a UTF-8 BOM.",
      "A byte order mark is allowed but unnecessary in UTF-8; some JSON tools reject it.",
-     "Forge skips the BOM.", "Save the file as UTF-8 without BOM.", "\xEF\xBB\xBF{...}", "{...}"},
+     "Forge skips the BOM.", "Save the file as UTF-8 without BOM.",
+     "\xEF\xBB\xBF{\"joints\": {}, \"clips\": {}}", R"({"joints": {}, "clips": {}})", ""},
     {asm_file, "S011", "asm-file", I, SYN,
      "The file is an animation state machine, not an armature.",
      "Forge recognises files by how they are loaded, not by folder: a file with `parameters`, "
@@ -96,7 +99,7 @@ constexpr Rule kRules[] = {
      "never reads it as an armature unless a model of the same name exists.",
      "Nothing to fix if it is meant to be an ASM; consider moving it to `asms/`.",
      R"({"parameters": {}, "clips": {}, "states": ["a"], "start_state": "a"})",
-     R"({"joints": {}, "clips": {}})"},
+     R"({"joints": {}, "clips": {}})", ""},
 
     // ---- K: keys and kinds ------------------------------------------------------------------
     {duplicate_key, "K101", "duplicate-key", W, VAL, "The same key appears twice in one object.",
@@ -104,14 +107,13 @@ constexpr Rule kRules[] = {
      "The last value wins. In maps it keeps the position of the first key; inside clip and "
      "variable-clip objects the earlier value is discarded unread. At the top level both copies "
      "are bound in order, so an invalid first copy still fails the load.",
-     "Delete one of the two entries, or merge them.", R"({"0": [1], "0": [0.5]})",
-     R"({"0": [0.5]})"},
+     "Delete one of the two entries, or merge them.", R"("0": [1.0], "0": [0.5])", R"("0": [0.5])",
+     R"("0": [1.0])"},
     {unknown_key, "K102", "unknown-key", W, VAL, "A key that Forge does not read.",
      "Only the documented keys have an effect; an unknown key is usually a typo of a real one.",
      "Gson ignores unknown keys at every level, so the intended setting silently has no effect.",
      "Use the key the documentation names (see the suggestion), or delete it.",
-     R"({"variable": "angle", "interp": "linear"})",
-     R"({"variable": "angle", "interpolation": "linear"})"},
+     R"("interp": "nearest")", R"("interpolation": "nearest")", R"("interpolation": "nearest")"},
     {missing_key, "K103", "missing-key", E, VAL, "A required key is missing.",
      "`joints` and `clips` (top level), `joint_clips` and `events` (clip), `variable`, `type`, "
      "`interpolation` and `samples` (variable clip) are required.",
@@ -120,119 +122,130 @@ constexpr Rule kRules[] = {
      "no `joint_clips` or `events` when the clip is first used, no `variable` at clip init, no "
      "`interpolation` or `samples` on every evaluation (NullPointerException).",
      "Add the key; an empty object `{}` is fine for `events` and `joint_clips`.",
-     R"("open": {"loop": false, "joint_clips": {}})",
-     R"("open": {"loop": false, "joint_clips": {}, "events": {}})"},
+     R"("joint_clips": {...})", R"("joint_clips": {...}, "events": {})",
+     R"("joint_clips": {...}, "events": {"0.5": "opened"})"},
     {null_value, "K104", "null-value", E, VAL, "`null` where Forge binds a value.",
      "null is never a valid joint, clip, weight, sample, event text, variable clip or setting.",
      "Guava's immutable maps and lists throw NullPointerException at load (the model fails); null "
      "`variable`, `interpolation` or `samples` throw when the clip is used.",
-     "Replace null with a value, or delete the entry.", R"("joints": {"lid": null})",
-     R"("joints": {"lid": {"0": [1]}})"},
+     "Replace null with a value, or delete the entry.", R"("lid": null)", R"("lid": {"0": [1.0]})",
+     R"("lid": {"0": [1.0]})"},
     {wrong_kind, "K105", "wrong-kind", E, VAL, "A value of the wrong JSON kind.",
      "Every key has a fixed kind: maps are objects, `samples` and weights are arrays of numbers, "
      "`loop` is a boolean, a joint's variable clips are an array of objects, event texts are "
      "strings.",
      "Gson throws JsonSyntaxException (the animation is skipped) or the value cannot be bound.",
-     "Write the value in the documented form.", R"("samples": 0.5)", R"("samples": [0.5])"},
+     "Write the value in the documented form.", R"("samples": 90)", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
     {pair_array_map, "K106", "pair-array-map", W, VAL,
      "A map written as an array of [key, value] pairs.",
      "The documented form of `joints`, `clips`, `joint_clips`, `events` and a joint's index map "
      "is an object. Gson also accepts `[[key, value], ...]`, but no other tool understands it.",
      "Gson's map adapter loads the pair form like the object form.", "Write the map as an object.",
-     R"("joints": [["lid", {"0": [1]}]])", R"("joints": {"lid": {"0": [1]}})"},
+     R"("joints": [["lid", {"0": [1.0]}]])", R"("joints": {"lid": {"0": [1.0]}})",
+     R"("joints": {"lid": {"0": [1.0]}})"},
     {duplicate_pair_key, "K107", "duplicate-pair-key", E, VAL,
      "A key repeated in a map written as pairs.",
      "In the pair-array form Gson builds the map itself and refuses repeated keys.",
-     "JsonSyntaxException \"duplicate key\": the animation is skipped.",
+     R"(JsonSyntaxException "duplicate key": the animation is skipped.)",
      "Remove the repeated pair, or write the map as an object.",
-     R"("clips": [["a", {...}], ["a", {...}]])", R"("clips": [["a", {...}]])"},
+     R"("joints": [["lid", {"0": [1.0]}], ["lid", {"1": [1.0]}]])",
+     R"("joints": [["lid", {"0": [1.0]}]])", R"("joints": {"lid": {"0": [1.0]}})"},
     {number_as_string, "K108", "number-as-string", W, VAL, "A number written as a string.",
      "Samples and weights are numbers. Forge parses quoted numbers with Double.parseDouble, but "
      "the grammar says float and strict tools disagree.",
-     "The string is parsed as a number (`\" 2 \"`, `\"1e1\"` and `\"0x1p-1\"` all work).",
-     "Remove the quotes.", R"("samples": ["0.5"])", R"("samples": [0.5])"},
+     R"(The string is parsed as a number (`" 2 "`, `"1e1"` and `"0x1p-1"` all work).)",
+     "Remove the quotes.", R"("samples": [0, "90"])", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
     {invalid_number, "K109", "invalid-number", E, VAL,
      "A string where a number is expected that is not a number.",
      "Forge reads a string in `samples` or a weight array with Double.parseDouble.",
      "NumberFormatException escapes the loader: the model becomes the missing model.",
-     "Write a number.", R"("samples": ["half"])", R"("samples": [0.5])"},
+     "Write a number.", R"("samples": [0, "ninety"])", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
 
     // ---- J: joints --------------------------------------------------------------------------
     {invalid_element_index, "J201", "invalid-element-index", E, VAL,
      "A joint's element index key is not an integer.",
-     "The keys of a joint are model element indices: decimal integers such as \"0\" or \"12\".",
+     R"(The keys of a joint are model element indices: decimal integers such as "0" or "12".)",
      "Integer.parseInt throws NumberFormatException when the model is baked; the baker uses the "
      "missing model for the whole block.",
      "Use the 0-based index of the element in the model's `elements` list.",
-     R"("lid": {"1.0": [1]})", R"("lid": {"1": [1]})"},
+     R"("lid": {"0.0": [1.0]})", R"("lid": {"0": [1.0]})", R"("lid": {"0": [1.0]})"},
     {colliding_element_index, "J202", "colliding-element-index", E, VAL,
      "Two index keys of one joint name the same element.",
-     "\"1\" and \"01\" are different JSON keys but the same element index.",
+     R"("1" and "01" are different JSON keys but the same element index.)",
      "IllegalArgumentException (duplicate key) at bake: the whole model becomes the missing model.",
-     "Keep one entry per element.", R"("lid": {"1": [1], "01": [0.5]})", R"("lid": {"1": [1]})"},
+     "Keep one entry per element.", R"("lid": {"0": [1.0], "00": [0.5]})", R"("lid": {"0": [1.0]})",
+     R"("lid": {"0": [1.0]})"},
     {unusual_element_index, "J203", "unusual-element-index", W, VAL,
      "An index key with a sign or a leading zero.",
      "Element indices are written as plain non-negative integers. A negative index never names "
      "an element; `+2` and `01` work but look like mistakes.",
      "Integer.parseInt accepts the key; a negative index never matches, so the entry does nothing.",
-     "Write the plain index (`2`, `1`).", R"("lid": {"-1": [1]})", R"("lid": {"1": [1]})"},
+     "Write the plain index (`2`, `1`).", R"("lid": {"+0": [1.0]})", R"("lid": {"0": [1.0]})",
+     R"("lid": {"0": [1.0]})"},
     {empty_weights, "J204", "empty-weights", E, VAL, "A weight array with no weight.",
-     "Each element entry needs exactly one weight: `\"0\": [1.0]`.",
+     R"(Each element entry needs exactly one weight: `"0": [1.0]`.)",
      "Forge reads weights[0]: ArrayIndexOutOfBoundsException at render time, as soon as the joint "
      "is not at identity.",
-     "Write one weight, usually 1.0.", R"("lid": {"0": []})", R"("lid": {"0": [1.0]})"},
+     "Write one weight, usually 1.0.", R"("lid": {"0": []})", R"("lid": {"0": [1.0]})",
+     R"("lid": {"0": [1.0]})"},
     {extra_weights, "J205", "extra-weights", W, VAL, "A weight array with more than one weight.",
      "The documentation expects exactly one value in the array.",
      "Only the first weight is used; the rest are ignored.", "Keep only the first weight.",
-     R"("lid": {"0": [1.0, 0.5]})", R"("lid": {"0": [1.0]})"},
+     R"("lid": {"0": [1.0, 0.5]})", R"("lid": {"0": [1.0]})", R"("lid": {"0": [1.0]})"},
     {non_finite_weight, "J206", "non-finite-weight", E, VAL,
      "A weight that is NaN, infinite or beyond float range.",
      "A weight is averaged into the element's matrix.",
      "The weighted average becomes NaN or infinite and the element is drawn with a broken "
      "transform.",
-     "Use a weight between 0 and 1.", R"("lid": {"0": [1e39]})", R"("lid": {"0": [1]})"},
+     "Use a weight between 0 and 1.", R"("lid": {"0": [1e39]})", R"("lid": {"0": [1.0]})",
+     R"("lid": {"0": [1.0]})"},
     {weight_out_of_range, "J207", "weight-out-of-range", W, VAL, "A weight outside [0, 1].",
      "The documentation defines weights between 0 and 1.",
      "Forge divides by the sum of weights: a lone weight of 2 acts like 1; negative weights can "
      "cancel other joints or make the element untransformed (sum <= 1e-5).",
-     "Use a weight between 0 and 1.", R"("lid": {"0": [2]})", R"("lid": {"0": [1]})"},
+     "Use a weight between 0 and 1.", R"("lid": {"0": [2]})", R"("lid": {"0": [1.0]})",
+     R"("lid": {"0": [1.0]})"},
     {zero_weight, "J208", "zero-weight", W, VAL, "A weight of 0.",
      "A joint with weight 0 contributes nothing to the element.",
      "If no other joint moves the element, the sum of weights is below 1e-5 and the element is "
      "drawn untransformed.",
      "Use a positive weight, or remove the element from the joint.", R"("lid": {"0": [0]})",
-     R"("lid": {"0": [1]})"},
+     R"("lid": {"0": [1.0]})", R"("lid": {"0": [1.0]})"},
     {undeclared_joint, "J209", "undeclared-joint", E, VAL,
      "`joint_clips` names a joint that `joints` does not declare.",
      "A clip can only move joints that exist; an undeclared name is usually a typo.",
      "Forge evaluates the variables but no element follows them: the clip does nothing there.",
-     "Declare the joint under `joints` or fix the name.",
-     R"("joints": {"lid": ...}, ... "joint_clips": {"lidd": [...]})",
-     R"("joints": {"lid": ...}, ... "joint_clips": {"lid": [...]})"},
+     "Declare the joint under `joints` or fix the name.", R"("joint_clips": {"lidd": [)",
+     R"("joint_clips": {"lid": [)", R"("joint_clips": {"lid": [)"},
     {unused_joint, "J210", "unused-joint", I, VAL, "A joint that no clip animates.",
      "Every declared joint is usually moved by at least one clip.",
      "The joint's elements are never transformed.", "Animate the joint in a clip, or remove it.",
-     R"("joints": {"lid": ..., "spare": ...})", R"("joints": {"lid": ...})"},
+     R"("joints": {"lid": {"0": [1.0]}, "spare": {"1": [1.0]}})",
+     R"("joints": {"lid": {"0": [1.0]}})", R"("joints": {"lid": {"0": [1.0]}})"},
     {empty_joint, "J211", "empty-joint", I, VAL, "A joint that controls no element.",
      "A joint with an empty index map moves nothing.", "Nothing is drawn differently.",
      "Add the element indices the joint moves, or remove the joint.", R"("lid": {})",
-     R"("lid": {"0": [1]})"},
+     R"("lid": {"0": [1.0]})", R"("lid": {"0": [1.0]})"},
 
     // ---- C: clips ---------------------------------------------------------------------------
     {missing_loop, "C301", "missing-loop", W, VAL, "A clip without `loop` (or with `loop: null`).",
      "The documentation lists `loop` for every clip; leaving it out hides a decision.",
      "Missing or null means false: the clip does not loop (and its time still wraps at 1).",
-     "Write `\"loop\": true` or `\"loop\": false`.", R"("open": {"joint_clips": {}, ...})",
-     R"("open": {"loop": false, "joint_clips": {}, ...})"},
+     R"(Write `"loop": true` or `"loop": false`.)", R"({"joint_clips")",
+     R"({"loop": true, "joint_clips")", R"({"loop": true, "joint_clips")"},
     {loop_as_string, "C302", "loop-as-string", W, VAL, "`loop` written as a string.",
      "`loop` is a boolean.",
-     "Boolean.parseBoolean: only \"true\" in any case is true; \"yes\" or \"1\" mean false.",
-     "Write `true` or `false` without quotes.", R"("loop": "true")", R"("loop": true)"},
+     R"(Boolean.parseBoolean: only "true" in any case is true; "yes" or "1" mean false.)",
+     "Write `true` or `false` without quotes.", R"("loop": "true")", R"("loop": true)",
+     R"("loop": true)"},
     {empty_clip, "C303", "empty-clip", I, VAL, "A clip that animates nothing and fires no events.",
      "Such clips are sometimes used as a rest pose on purpose; otherwise they are unfinished.",
      "The clip is the identity: nothing moves.", "Add joint clips or events, or remove it.",
-     R"("idle": {"loop": false, "joint_clips": {}, "events": {}})",
-     R"("idle": {"loop": false, "joint_clips": {"lid": [...]}, "events": {}})"},
+     R"("joint_clips": {}, "events": {})", R"("joint_clips": {...}, "events": {"0.5": "opened"})",
+     R"("joint_clips": {...}, "events": {"0.5": "opened"})"},
     {non_looping_events_hang, "C304", "non-looping-events-hang", E, VAL,
      "A non-looping clip with two or more events.",
      "Forge never updates the stored time of a non-looping clip, so every event offset is "
@@ -240,8 +253,8 @@ constexpr Rule kRules[] = {
      "The first poll that fires an event with an earlier event hangs the client thread forever "
      "(`while (key + inf >= stop + 1) stop++` stops counting at 2^24): the game freezes.",
      "Make the clip loop, or keep at most one event in it.",
-     R"("open": {"loop": false, ..., "events": {"0.25": "a", "0.75": "b"}})",
-     R"("open": {"loop": true, ..., "events": {"0.25": "a", "0.75": "b"}})"},
+     R"("loop": false, ...{"0.25": "a", "0.75": "b"})",
+     R"("loop": true, ...{"0.25": "a", "0.75": "b"})", R"("loop": true, ...{"0.5": "opened"})"},
 
     // ---- V: variable clips ------------------------------------------------------------------
     {unknown_variable, "V401", "unknown-variable", E, VAL, "`variable` is not one of the 14.",
@@ -249,101 +262,106 @@ constexpr Rule kRules[] = {
      "origin_x/y/z.",
      "Gson turns an unknown name into null; EnumSet.add(null) throws NullPointerException when the "
      "clip is first used, and the clip fails on every later use too.",
-     "Use one of the 14 names (see the suggestion).", R"("variable": "Offset_X")",
-     R"("variable": "offset_x")"},
-    {type_not_uniform, "V402", "type-not-uniform", E, VAL, "`type` is not \"uniform\".",
-     "The documentation: the type attribute is currently ignored, but must be \"uniform\".",
-     "Forge never reads `type`; any value behaves like \"uniform\".",
-     "Write `\"type\": \"uniform\"`.", R"("type": "keyframed")", R"("type": "uniform")"},
+     "Use one of the 14 names (see the suggestion).", R"("variable": "Angle")",
+     R"("variable": "angle")", R"("variable": "angle")"},
+    {type_not_uniform, "V402", "type-not-uniform", E, VAL, R"(`type` is not "uniform".)",
+     R"(The documentation: the type attribute is currently ignored, but must be "uniform".)",
+     R"(Forge never reads `type`; any value behaves like "uniform".)",
+     R"(Write `"type": "uniform"`.)", R"("type": "keyframed")", R"("type": "uniform")",
+     R"("type": "uniform")"},
     {unknown_interpolation, "V403", "unknown-interpolation", E, VAL,
      "`interpolation` is not `linear` or `nearest`.",
      "Only `linear` and `nearest` exist (case-sensitive).",
      "Gson turns an unknown name into null; every evaluation of that variable throws "
      "NullPointerException at render time.",
-     "Use `linear` or `nearest`.", R"("interpolation": "LINEAR")", R"("interpolation": "linear")"},
+     "Use `linear` or `nearest`.", R"("interpolation": "LINEAR")", R"("interpolation": "linear")",
+     R"("interpolation": "linear")"},
     {empty_samples, "V404", "empty-samples", E, VAL, "`samples` is an empty array.",
      "A variable needs at least one sample.",
      "Every evaluation throws ArrayIndexOutOfBoundsException at render time.",
-     "Add the sample values.", R"("samples": [])", R"("samples": [0])"},
+     "Add the sample values.", R"("samples": [])", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
     {non_finite_sample, "V405", "non-finite-sample", E, VAL, "A sample that is NaN or infinite.",
      "Samples are finite floats.",
      "The whole 4x4 matrix becomes NaN (except the entry holding an infinite translation); "
      "interpolating towards an infinite sample gives NaN.",
-     "Write a finite number.", R"("samples": ["Infinity"])", R"("samples": [0])"},
+     "Write a finite number.", R"("samples": [0, "Infinity"])", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
     {sample_out_of_range, "V406", "sample-out-of-range", E, VAL,
      "A sample beyond the range of a float.",
      "Samples are stored as 32-bit floats (largest about 3.4e38).",
      "The double is cast to float and becomes Infinity, then NaN in the matrix.",
-     "Use a smaller value.", R"("samples": [1e40])", R"("samples": [1])"},
+     "Use a smaller value.", R"("samples": [0, 1e39])", R"("samples": [0, 90])",
+     R"("samples": [0, 90])"},
     {duplicate_variable, "V407", "duplicate-variable", E, VAL,
      "The same variable twice in one joint's list.",
      "Each variable may be animated once per joint per clip.",
      "IllegalArgumentException when the clip is first used; the clip fails for good.",
-     "Merge the two variable clips into one.",
-     R"("lid": [{"variable": "angle", ...}, {"variable": "angle", ...}])",
-     R"("lid": [{"variable": "angle", ...}])"},
+     "Merge the two variable clips into one.", R"({"variable": "axis_x")",
+     R"({"variable": "angle")", R"({"variable": "angle")"},
     {single_sample_linear, "V408", "single-sample-linear", E, VAL,
      "A single-sample `linear` variable in a non-looping clip.",
      "With one sample and no loop the clip has length 0, so Forge indexes sample -1.",
      "ArrayIndexOutOfBoundsException on every evaluation (`nearest` works: it picks sample 0).",
      "Use `nearest` for a constant, add a second sample, or make the clip loop.",
-     R"("interpolation": "linear", "samples": [1])",
-     R"("interpolation": "nearest", "samples": [1])"},
+     R"("loop": false, ..."linear", "samples": [1])",
+     R"("loop": false, ..."nearest", "samples": [1])",
+     R"("loop": true, ..."nearest", "samples": [1])"},
     {angle_without_axis, "V409", "angle-without-axis", W, VAL,
      "`angle` is animated but the joint has no axis.",
      "A rotation needs an axis: add axis_x, axis_y or axis_z to the same joint.",
      "With no axis the quaternion is all zeros: the angle is silently ignored.",
-     "Add an axis variable (e.g. `axis_y` with samples [1]).",
-     R"("lid": [{"variable": "angle", ...}])",
-     R"("lid": [{"variable": "axis_y", ...}, {"variable": "angle", ...}])"},
+     "Add an axis variable (e.g. `axis_y` with samples [1]).", R"({"variable": "offset_x")",
+     R"({"variable": "axis_x")", R"({"variable": "axis_x")"},
     {axis_without_angle, "V410", "axis-without-angle", W, VAL,
      "An axis is animated but the joint has no `angle`.", "An axis alone does not rotate anything.",
      "An axis with no angle means angle 0: the identity.",
-     "Add an `angle` variable or remove the axis.", R"("lid": [{"variable": "axis_y", ...}])",
-     R"("lid": [{"variable": "axis_y", ...}, {"variable": "angle", ...}])"},
+     "Add an `angle` variable or remove the axis.", R"({"variable": "offset_y")",
+     R"({"variable": "angle")", R"({"variable": "angle")"},
 
     // ---- E: events --------------------------------------------------------------------------
     {invalid_event_time, "E501", "invalid-event-time", E, VAL,
      "An event time that is not a number.", "Event keys are times, read with Float.parseFloat.",
      "NumberFormatException on the clip's first use; the clip works afterwards but without any "
      "events.",
-     "Write the time as a number between 0 and 1, e.g. \"0.5\".", R"("events": {"half": "x"})",
-     R"("events": {"0.5": "x"})"},
+     R"(Write the time as a number between 0 and 1, e.g. "0.5".)", R"("half": "opened")",
+     R"("0.5": "opened")", R"("0.5": "opened")"},
     {non_finite_event_time, "E502", "non-finite-event-time", E, VAL,
      "An event time that is NaN or infinite.", "An event time is a point between 0 and 1.",
      "In looping clips NaN and Infinity times fire on almost every poll.",
-     "Write a finite time between 0 and 1.", R"("events": {"NaN": "x"})",
-     R"("events": {"0.5": "x"})"},
+     "Write a finite time between 0 and 1.", R"("NaN": "opened")", R"("0.5": "opened")",
+     R"("0.5": "opened")"},
     {event_time_out_of_range, "E503", "event-time-out-of-range", W, VAL,
      "An event time outside [0, 1].",
      "The clip's time runs from 0 to 1; events are usually placed inside that range.",
      "Only the fractional part of the time is polled; negative times and times above 1 are "
      "reached only through Forge's wrap-around rules.",
-     "Use a time between 0 and 1.", R"("events": {"1.5": "x"})", R"("events": {"0.5": "x"})"},
+     "Use a time between 0 and 1.", R"("1.5": "opened")", R"("0.5": "opened")",
+     R"("0.5": "opened")"},
     {unusual_event_time, "E504", "unusual-event-time", W, VAL,
      "An event time written in an unusual form.",
-     "Write times as plain decimals (`0.5`). Forms like `\" 0.5\"`, `+0.5`, `5e-1`, `0x1p-1` or "
+     R"(Write times as plain decimals (`0.5`). Forms like `" 0.5"`, `+0.5`, `5e-1`, `0x1p-1` or )"
      "`0.5f` work in Java only.",
-     "Float.parseFloat accepts the form.", "Write the plain decimal.", R"("events": {"+0.5": "x"})",
-     R"("events": {"0.5": "x"})"},
+     "Float.parseFloat accepts the form.", "Write the plain decimal.", R"("+0.5": "opened")",
+     R"("0.5": "opened")", R"("0.5": "opened")"},
     {duplicate_event_time, "E505", "duplicate-event-time", W, VAL,
      "Two event times that are the same float.",
-     "`\"0.5\"` and `\"0.50\"` are different keys but the same time.",
+     R"(`"0.5"` and `"0.50"` are different keys but the same time.)",
      "The events collapse: the key later in the file wins and the other event never fires.",
-     "Keep one event per time.", R"("events": {"0.5": "a", "0.50": "b"})",
-     R"("events": {"0.5": "a"})"},
+     "Keep one event per time.", R"("0.5": "opened", "0.50": "closed")", R"("0.5": "opened")",
+     R"("0.5": "opened")"},
     {event_not_string, "E506", "event-not-string", W, VAL, "An event text that is not a string.",
      "Event texts are strings.",
-     "Gson converts numbers and booleans to text (`5` becomes \"5\", but `-0` becomes \"0\").",
-     "Quote the event text.", R"("events": {"0.5": 5})", R"("events": {"0.5": "5"})"},
+     R"(Gson converts numbers and booleans to text (`5` becomes "5", but `-0` becomes "0").)",
+     "Quote the event text.", R"("0.5": 5)", R"("0.5": "5")", R"("0.5": "opened")"},
     {unknown_special_event, "E507", "unknown-special-event", W, VAL,
      "An event text starting with `!` that Forge does not know.",
      "The animation state machine consumes every event whose text starts with `!`. The only "
      "special event is `!transition:NAME`.",
-     "Forge logs \"Unknown special event\" and drops the event; the mod's handleEvents never "
+     R"(Forge logs "Unknown special event" and drops the event; the mod's handleEvents never )"
      "sees it.",
      "Use `!transition:STATE`, or drop the `!` so the mod receives the event.",
-     R"("events": {"0.5": "!action:open"})", R"("events": {"0.5": "action:open"})"},
+     R"("0.5": "!action:open")", R"("0.5": "action:open")", R"("0.5": "opened")"},
 };
 
 static_assert(std::size(kRules) == static_cast<std::size_t>(RuleId::unknown_special_event) + 1,
@@ -357,6 +375,37 @@ bool iequals(std::string_view a, std::string_view b) {
 }
 
 }  // namespace
+
+std::string example_document(const Rule& rule, std::string_view fragment) {
+    const std::string_view base = kExampleArmature;
+    const std::string_view target = rule.example_target;
+    if (target.empty()) return std::string(fragment);
+    constexpr std::string_view kGap = "...";
+    const std::size_t target_gap = target.find(kGap);
+    if (target_gap == std::string_view::npos) {
+        std::string out(base);
+        const std::size_t at = out.find(target);
+        if (at != std::string::npos) out.replace(at, target.size(), fragment);
+        return out;
+    }
+    // "A...B": from the first A to the first B after it; a fragment "C...D" keeps what was in
+    // between, a fragment without "..." replaces all of it.
+    const std::string_view before = target.substr(0, target_gap);
+    const std::string_view after = target.substr(target_gap + kGap.size());
+    const std::size_t from = base.find(before);
+    if (from == std::string_view::npos) return std::string(base);
+    const std::size_t middle = from + before.size();
+    const std::size_t to = base.find(after, middle);
+    if (to == std::string_view::npos) return std::string(base);
+    std::string replacement(fragment);
+    if (const std::size_t gap = fragment.find(kGap); gap != std::string_view::npos) {
+        replacement = std::string(fragment.substr(0, gap)) +
+                      std::string(base.substr(middle, to - middle)) +
+                      std::string(fragment.substr(gap + kGap.size()));
+    }
+    return std::string(base.substr(0, from)) + replacement +
+           std::string(base.substr(to + after.size()));
+}
 
 std::span<const Rule> all_rules() {
     return kRules;

@@ -90,6 +90,23 @@ void append_hex(std::string& out, const char* prefix, unsigned value, int digits
 }
 }  // namespace
 
+std::string printable_excerpt(std::string_view line) {
+    std::string out;
+    out.reserve(line.size());
+    for (char c : valid_utf8(line)) {
+        const auto b = static_cast<unsigned char>(c);
+        if (b < 0x20 && c != '\t') {
+            out += "\xE2\x90";  // U+2400 + b
+            out += static_cast<char>(0x80 + b);
+        } else if (b == 0x7F) {
+            out += "\xE2\x90\xA1";  // U+2421 SYMBOL FOR DELETE
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 std::string printable(std::string_view text) {
     const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
         return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F;

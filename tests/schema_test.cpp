@@ -18,8 +18,8 @@
 namespace armlint {
 namespace {
 
-using testing::check_text;
 using armature::Node;
+using testing::check_text;
 
 const NodeSpec& node_spec(NodeId node) {
     return armature::grammar().node(node);

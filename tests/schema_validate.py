@@ -53,9 +53,9 @@ STRUCTURAL = {
     "empty-samples": "minItems 1",
     "non-finite-sample": "numbers must be JSON numbers within float range",
     "sample-out-of-range": "exclusive bounds at the float overflow, +-(2 - 2^-24) * 2^127",
-    "invalid-event-time": "propertyNames pattern ^(-?0|1)(\\.[0-9]+)?$",
+    "invalid-event-time": "propertyNames pattern ^(0(\\.[0-9]+)?|1(\\.0+)?)$",
     "non-finite-event-time": "the same pattern",
-    "event-time-out-of-range": "the same pattern only has times from 0 to 1.x (armlint: a warning)",
+    "event-time-out-of-range": "the same pattern only has times from 0 to 1 (armlint: a warning)",
     "unusual-event-time": "the same pattern only has plain decimals (armlint: a warning)",
     "event-not-string": "event texts must be strings (armlint: a warning)",
     "unknown-special-event": "pattern ^($|[^!]|!transition:) (armlint: a warning)",
@@ -284,6 +284,34 @@ def check_rules(binary, report):
         print(f"        {name} ({severities.get(name, '?')}): {why}")
 
 
+def check_examples(validator, binary, report):
+    print("rule examples: bad ones behave as their rule's group says, good ones pass")
+    rules = json.loads(subprocess.run([binary, "rules", "--format", "json"], capture_output=True,
+                                      check=True, text=True).stdout)
+    grouped = {name: group for group, names in GROUPS.items() for name in names}
+    with tempfile.TemporaryDirectory() as cwd:
+        for rule in rules:
+            name, group = rule["name"], grouped.get(rule["name"])
+            good = rule["good_document"].encode()
+            try:
+                flagged = bool(armlint_severities(binary, good, cwd) & {"error", "warning"})
+                errors = schema_errors(validator, good)
+                report.line(flagged or not errors, f"{name} good example: " +
+                            (errors[0] if errors else "the schema accepts it"))
+            except NotJson as e:
+                report.line(False, f"{name} good example: not JSON ({e})")
+            if name == "deep-nesting":
+                continue  # the example only sketches the thousand levels
+            try:
+                errors = schema_errors(validator, rule["bad_document"].encode())
+            except NotJson as e:
+                report.line(group == "syntax", f"{name} bad example [{group}]: not JSON ({e})")
+                continue
+            expected = group == "structural"
+            report.line(bool(errors) == expected, f"{name} bad example [{group}]: " +
+                        (errors[0] if errors else "the schema accepts it"))
+
+
 def main(argv):
     if len(argv) not in (2, 3):
         print(__doc__)
@@ -300,6 +328,7 @@ def main(argv):
         binary = str(Path(argv[2]).resolve())  # the agreement runs happen in a temporary cwd
         check_rules(binary, report)
         check_agreement(root, validator, binary, report)
+        check_examples(validator, binary, report)
     else:
         print("(no armlint binary given: the agreement checks were skipped)")
     print(f"{report.failures} mismatch(es)" if report.failures else "schema agrees with armlint")

@@ -97,10 +97,10 @@ struct NodeSpec {
     std::optional<NumberRange> range = {};          // number: outside is reported by the kind
     // number: the rule for a literal too big even for a double (RapidJSON stops reading there)
     RuleId too_big = RuleId::not_json;
-    const TextPattern* pattern = nullptr;           // text: what is written without a warning
-    std::string_view key_description = {};          // map: what its keys are
-    const TextPattern* key_pattern = nullptr;       // map: keys written without a problem
-    std::optional<NumberRange> key_range = {};      // map: keys that are numbers, their range
+    const TextPattern* pattern = nullptr;                 // text: what is written without a warning
+    std::string_view key_description = {};                // map: what its keys are
+    const TextPattern* key_pattern = nullptr;             // map: keys written without a problem
+    std::optional<NumberRange> key_range = {};            // map: keys that are numbers, their range
     DuplicateKeys duplicates = DuplicateKeys::last_wins;  // object and map
     // Gson 2.8.0 builds this value as a tree, recursively: very deep nesting below it overflows
     // the stack (rule S008). Values bound by streaming are skipped without recursion.
@@ -119,7 +119,7 @@ struct Grammar {
     std::string_view kind;  // "armature", "block model", ...
     std::span<const NodeSpec> nodes;
     NodeId root;
-    NodeId ignored;  // the node of a value nobody reads (an unknown key's value)
+    NodeId ignored;                   // the node of a value nobody reads (an unknown key's value)
     std::string_view null_note = {};  // what Forge does with a null where no node says
 
     const NodeSpec& node(NodeId id) const { return nodes[id]; }

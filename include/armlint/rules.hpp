@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace armlint {
@@ -91,7 +92,21 @@ struct Rule {
     std::string_view fix;          // how to fix it, in general
     std::string_view bad;          // a bad example (a JSON fragment)
     std::string_view good;         // the same fragment, fixed
+    // Where the fragments go in kExampleArmature: they replace this text of it (its first
+    // occurrence). A `...` in it stands for the text in between, which a `...` in a fragment
+    // keeps. Empty: the fragments are whole files. See example_document().
+    std::string_view example_target;
 };
+
+// The armature every rule's example is an edit of: no rule fires on it.
+inline constexpr std::string_view kExampleArmature =
+    R"({"joints": {"lid": {"0": [1.0]}}, "clips": {"open": {"loop": true, "joint_clips": {"lid": )"
+    R"([{"variable": "axis_x", "type": "uniform", "interpolation": "nearest", "samples": [1]}, )"
+    R"({"variable": "angle", "type": "uniform", "interpolation": "linear", "samples": [0, 90]}]}, )"
+    R"("events": {"0.5": "opened"}}}})";
+
+// The whole file a rule's example fragment (its `bad` or `good`) stands for.
+std::string example_document(const Rule& rule, std::string_view fragment);
 
 std::span<const Rule> all_rules();
 const Rule& rule_info(RuleId id);

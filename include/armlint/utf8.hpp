@@ -21,6 +21,11 @@ std::string valid_utf8(std::string_view text);
 // diagnostic is made, so that every reporter prints it as it is.
 std::string printable(std::string_view text);
 
+// A source line to show under a diagnostic: like valid_utf8, and each control character but tab
+// becomes its visible symbol (U+2400 and up), so the line cannot move the terminal's cursor and
+// every character still takes the one column the caret line counts.
+std::string printable_excerpt(std::string_view line);
+
 // A piece of input text to format into a message: `fmt::format("key `{}`", shown(key))`.
 struct Shown {
     std::string_view text;

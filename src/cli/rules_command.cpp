@@ -4,7 +4,11 @@
 #include <cstdio>
 #include <memory>
 
+#include <rapidjson/prettywriter.h>
+#include <rapidjson/stringbuffer.h>
+
 #include "armlint/rules.hpp"
+#include "armlint/utf8.hpp"
 #include "cli/commands.hpp"
 
 namespace armlint::cli {
@@ -18,7 +22,40 @@ std::string cell(std::string_view text) {
     return out;
 }
 
+// Every rule with its texts and its examples as whole documents (invalid UTF-8 as U+FFFD), for
+// tools: tests/schema_validate.py runs the examples through the JSON Schema.
+std::string rules_json() {
+    rapidjson::StringBuffer buffer;
+    rapidjson::PrettyWriter<rapidjson::StringBuffer> w(buffer);
+    w.SetIndent(' ', 2);
+    auto member = [&](std::string_view key, std::string_view value) {
+        w.Key(key.data(), static_cast<rapidjson::SizeType>(key.size()));
+        const std::string text = valid_utf8(value);
+        w.String(text.data(), static_cast<rapidjson::SizeType>(text.size()));
+    };
+    w.StartArray();
+    for (const Rule& r : all_rules()) {
+        w.StartObject();
+        member("code", r.code);
+        member("name", r.name);
+        member("severity", severity_name(r.severity));
+        member("kind", r.kind == RuleKind::syntax ? "syntax" : "value");
+        member("summary", r.summary);
+        member("description", r.description);
+        member("forge", r.forge);
+        member("fix", r.fix);
+        member("bad", r.bad);
+        member("good", r.good);
+        member("bad_document", example_document(r, r.bad));
+        member("good_document", example_document(r, r.good));
+        w.EndObject();
+    }
+    w.EndArray();
+    return std::string(buffer.GetString(), buffer.GetSize()) + "\n";
+}
+
 std::string rules_table(const std::string& format) {
+    if (format == "json") return rules_json();
     std::string out;
     if (format == "markdown") {
         out += "| code | name | severity | summary |\n|---|---|---|---|\n";
@@ -41,7 +78,7 @@ Runner add_rules_command(CLI::App& app) {
     CLI::App* cmd =
         app.add_subcommand("rules", "List every rule: code, name, default severity and summary");
     cmd->add_option("--format", *format, "Output format")
-        ->check(CLI::IsMember({"text", "markdown"}))
+        ->check(CLI::IsMember({"text", "markdown", "json"}))
         ->capture_default_str();
     return [format] {
         write_stdout(rules_table(*format));
@@ -64,7 +101,7 @@ Runner add_explain_command(CLI::App& app) {
             "{} {} ({})\n\n{}\n\n{}\n\nWhat Forge does:\n  {}\n\nHow to fix it:\n  {}\n\n"
             "Bad:\n  {}\n\nGood:\n  {}\n",
             r->code, r->name, severity_name(r->severity), r->summary, r->description, r->forge,
-            r->fix, r->bad.empty() ? "(an empty file)" : r->bad, r->good));
+            r->fix, r->bad.empty() ? "(an empty file)" : printable(r->bad), printable(r->good)));
         return kExitClean;
     };
 }

@@ -23,7 +23,8 @@ std::pair<std::uint32_t, bool> KeySet::insert(std::string_view key) {
     for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
         Slot& slot = slots_[i];
         if (slot.entry == 0) {
-            slot = {hash, arena_.size(), key.size(), static_cast<std::uint32_t>(entries_.size() + 1)};
+            slot = {hash, arena_.size(), key.size(),
+                    static_cast<std::uint32_t>(entries_.size() + 1)};
             arena_.append(key);
             entries_.emplace_back();
             return {slot.entry - 1, true};

@@ -160,8 +160,9 @@ void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
                 break;
             case kParseErrorStringEscapeInvalid:
                 message = "invalid escape in a string";
-                help = "JSON escapes are `\\\"`, `\\\\`, `\\/`, `\\b`, `\\f`, `\\n`, `\\r`, `\\t` "
-                       "and `\\uXXXX`";
+                help =
+                    "JSON escapes are `\\\"`, `\\\\`, `\\/`, `\\b`, `\\f`, `\\n`, `\\r`, `\\t` "
+                    "and `\\uXXXX`";
                 break;
             case kParseErrorNumberMissFraction:
                 message = "a number needs digits after its `.`";

@@ -21,10 +21,10 @@ namespace armlint::json {
 class KindHandler {
   public:
     explicit KindHandler(WalkerCore& walker) : walker_(walker) {}
-    void open(Frame&) {}                    // a grammar container opened (it is on top)
-    void close(const Frame&) {}             // it is about to close (still on top)
-    void too_few(const Frame&) {}           // a list closes with fewer than min_items
-    void too_many(const Frame&, Span) {}    // the element after max_items
+    void open(Frame&) {}                  // a grammar container opened (it is on top)
+    void close(const Frame&) {}           // it is about to close (still on top)
+    void too_few(const Frame&) {}         // a list closes with fewer than min_items
+    void too_many(const Frame&, Span) {}  // the element after max_items
     void field(Frame&, const Field&, bool /*duplicate*/) {}
     void unknown_field(Frame&, std::string_view /*key*/) {}
     // A key of a map; `key_ok`: it matches the node's key pattern.
@@ -32,7 +32,7 @@ class KindHandler {
     void scalar(NodeId, const Scalar&) {}
     void list_number(Frame&, float) {}  // an in-range number of a number list (fast path)
     bool null_value(NodeId, Span) { return false; }  // true: reported; false: the generic K104
-    void end_document() {}                            // the whole file was read as JSON
+    void end_document() {}                           // the whole file was read as JSON
     // How a missing-key message names this object ("clip `open`"); empty: its label.
     std::string name_of(const Frame&) { return {}; }
 
@@ -149,9 +149,9 @@ class Walker : public WalkerCore {
         const Slot slot = next_slot(kind, span);
         check_too_many(span);
         if (slot.kind == SlotKind::pair_key) {
-            take_map_key(top(), kind == JsonKind::number ? scalar_text_before(span.end)
-                                                         : std::string(text),
-                         true);
+            take_map_key(
+                top(), kind == JsonKind::number ? scalar_text_before(span.end) : std::string(text),
+                true);
         } else if (slot.kind == SlotKind::value) {
             deliver(slot.node, kind, text, value, span);
         }

@@ -44,9 +44,9 @@ Slot WalkerCore::next_slot(JsonKind kind, Span span) {
                     kind == JsonKind::boolean) {
                     return {SlotKind::pair_key, 0};
                 }
-                report(RuleId::wrong_kind, span, value_pointer(),
-                       fmt::format("the key of a pair must be a string, found {}",
-                                   kind_name(kind)));
+                report(
+                    RuleId::wrong_kind, span, value_pointer(),
+                    fmt::format("the key of a pair must be a string, found {}", kind_name(kind)));
                 return {SlotKind::value, grammar_.ignored};
             }
             if (frame.count == 2) return {SlotKind::value, frame.child};
@@ -201,8 +201,7 @@ const Field* WalkerCore::object_key(Frame& frame, std::string_view key, bool& du
     return field;
 }
 
-KeyEntry& WalkerCore::map_key(Frame& frame, std::string_view key, bool pair_form,
-                              bool& duplicate) {
+KeyEntry& WalkerCore::map_key(Frame& frame, std::string_view key, bool pair_form, bool& duplicate) {
     close_member(frame);
     if (!pair_form) set_key(frame, key);
     const std::size_t key_end = stream_.Tell();
@@ -237,11 +236,12 @@ bool WalkerCore::key_matches(const Frame& frame, std::string_view key) const {
 void WalkerCore::close_member(Frame& frame) {
     if (frame.mode == FrameMode::object) {
         if (frame.field >= 0) {
-            field_slots_[frame.first_field_slot + static_cast<std::size_t>(frame.field)]
-                .diag_end = sink_.mark();
+            field_slots_[frame.first_field_slot + static_cast<std::size_t>(frame.field)].diag_end =
+                sink_.mark();
         }
     } else if (frame.mode == FrameMode::map || frame.mode == FrameMode::pair_entry) {
-        if (frame.entry != kNoEntry) key_sets_[frame.key_set].entry(frame.entry).diag_end = sink_.mark();
+        if (frame.entry != kNoEntry)
+            key_sets_[frame.key_set].entry(frame.entry).diag_end = sink_.mark();
     }
 }
 

@@ -21,11 +21,11 @@ namespace armlint::json {
 // point into its own storage).
 struct Scalar {
     JsonKind kind = JsonKind::null;
-    std::string_view text;  // a string's content, or a number's literal text where read as text
-    double number = 0;      // a number, or a numeric string read with Double.parseDouble
-    bool quoted = false;    // a number written as a string (K108 already reported)
-    bool in_range = true;   // number: inside the node's range
-    int value_index = -1;   // enumeration: the index in the node's values, -1 if none
+    std::string_view text;   // a string's content, or a number's literal text where read as text
+    double number = 0;       // a number, or a numeric string read with Double.parseDouble
+    bool quoted = false;     // a number written as a string (K108 already reported)
+    bool in_range = true;    // number: inside the node's range
+    int value_index = -1;    // enumeration: the index in the node's values, -1 if none
     bool pattern_ok = true;  // text: matches the node's pattern
     Span span;
     std::string storage;  // backs `text` when it is not in the stream
@@ -131,9 +131,9 @@ class WalkerCore {
     const Grammar& grammar_;
     DiagnosticSink& sink_;
     std::vector<Frame> frames_;
-    std::string keys_;                    // the current key of every open object, back to back
-    std::vector<KeyEntry> field_slots_;   // one per field of every open fixed object
-    std::vector<KeySet> key_sets_;        // one per open map, reused
+    std::string keys_;                   // the current key of every open object, back to back
+    std::vector<KeyEntry> field_slots_;  // one per field of every open fixed object
+    std::vector<KeySet> key_sets_;       // one per open map, reused
     std::uint32_t open_maps_ = 0;
     std::size_t last_token_end_ = 0;
     std::size_t comment_gap_ = SIZE_MAX;  // token end before the last reported comment

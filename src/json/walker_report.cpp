@@ -90,8 +90,8 @@ void WalkerCore::report_unknown_key(const NodeSpec& s, std::string_view key, Spa
 
 void WalkerCore::report_duplicate_key(const NodeSpec& s, std::string_view key, Span span,
                                       std::size_t first_key_end) {
-    Diagnostic* d =
-        report(RuleId::duplicate_key, span, value_pointer(), fmt::format("duplicate key `{}`", shown(key)));
+    Diagnostic* d = report(RuleId::duplicate_key, span, value_pointer(),
+                           fmt::format("duplicate key `{}`", shown(key)));
     if (d == nullptr) return;
     d->related.push_back({Span::string_token(first_key_end), "first defined here", {}});
     switch (s.duplicates) {

@@ -42,8 +42,9 @@ std::vector<Diagnostic> take_in_file_order(DiagnosticSink& sink, Tally& tally) {
     auto offset = [](const Diagnostic& d) {
         return d.span.start == SpanStart::exact ? d.span.begin : d.span.end;
     };
-    std::stable_sort(diagnostics.begin(), diagnostics.end(),
-                     [&](const Diagnostic& a, const Diagnostic& b) { return offset(a) < offset(b); });
+    std::stable_sort(
+        diagnostics.begin(), diagnostics.end(),
+        [&](const Diagnostic& a, const Diagnostic& b) { return offset(a) < offset(b); });
     return diagnostics;
 }
 

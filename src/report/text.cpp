@@ -59,7 +59,7 @@ void render_diagnostic(std::string& out, const std::string& path, const Diagnost
     if (!loc.line_text.empty()) {
         out += fmt::format("{}{} |{}\n", p.blue, gutter, p.reset);
         out += fmt::format("{}{} |{} {}\n", p.blue, loc.start.line, p.reset,
-                           valid_utf8(loc.line_text));
+                           printable_excerpt(loc.line_text));
         out += fmt::format("{}{} |{} {}{}{} {}\n", p.blue, gutter, p.reset, color, caret_line(loc),
                            p.reset, rule.name);
     }

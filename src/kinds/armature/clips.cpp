@@ -18,13 +18,13 @@ void Handler::on_clip_name(std::string_view name, json::KeyEntry& entry, bool du
     clip_.name = name;
     if (!duplicate) {
         entry.user = facts_.clips.size();
-        facts_.clips.push_back({std::string(name), Span::string_token(entry.key_end), {}});
-        if (build_) model_.clips.push_back(Clip{std::string(name), false, {}, {}});
+        facts_.clips.push_back({valid_utf8(name), Span::string_token(entry.key_end), {}});
+        if (build_) model_.clips.push_back(Clip{valid_utf8(name), false, {}, {}});
     }
     current_clip_index_ = entry.user;
     facts_.clips[entry.user].events.clear();  // Forge keeps the last value of a duplicate
     current_clip_ = build_ ? &model_.clips[entry.user] : nullptr;
-    if (current_clip_) *current_clip_ = Clip{std::string(name), false, {}, {}};
+    if (current_clip_) *current_clip_ = Clip{valid_utf8(name), false, {}, {}};
 }
 
 void Handler::start_clip() {
@@ -56,23 +56,25 @@ void Handler::end_clip(const json::Frame& frame) {
         for (Diagnostic& d : clip_.pending_single_sample_linear)
             walker_.add(std::move(d));
         if (clip_.event_times.size() >= 2) {
-            Diagnostic* d = walker_.report(
-                RuleId::non_looping_events_hang,
-                Span::exact_range(clip_.events_begin, clip_.events_begin + 1),
-                walker_.container_pointer() + "/events",
-                fmt::format("clip `{}` does not loop but has {} events", shown(clip_.name),
-                            clip_.event_times.size()));
+            Diagnostic* d =
+                walker_.report(RuleId::non_looping_events_hang,
+                               Span::exact_range(clip_.events_begin, clip_.events_begin + 1),
+                               walker_.container_pointer() + "/events",
+                               fmt::format("clip `{}` does not loop but has {} events",
+                                           shown(clip_.name), clip_.event_times.size()));
             if (d && !clip_.loop) d->help = "add `\"loop\": true`, or keep one event";
         }
     }
     clip_.pending_single_sample_linear.clear();
     const auto& g = grammar();
-    const bool complete = frame.has_field(g.field_index(id(Node::clip), id(Node::joint_clip_map))) &&
-                          frame.has_field(g.field_index(id(Node::clip), id(Node::event_map)));
+    const bool complete =
+        frame.has_field(g.field_index(id(Node::clip), id(Node::joint_clip_map))) &&
+        frame.has_field(g.field_index(id(Node::clip), id(Node::event_map)));
     if (complete && clip_.track_count == 0 && clip_.event_entries == 0) {
-        walker_.report(RuleId::empty_clip, Span::exact_range(frame.begin, frame.begin + 1),
-                       walker_.container_pointer(),
-                       fmt::format("clip `{}` animates nothing and has no events", shown(clip_.name)));
+        walker_.report(
+            RuleId::empty_clip, Span::exact_range(frame.begin, frame.begin + 1),
+            walker_.container_pointer(),
+            fmt::format("clip `{}` animates nothing and has no events", shown(clip_.name)));
     }
     current_clip_ = nullptr;
 }

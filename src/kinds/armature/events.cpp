@@ -64,9 +64,9 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
         walker_.report(RuleId::event_time_out_of_range, span, walker_.value_pointer(),
                        fmt::format("the event time `{}` is outside [0, 1]", shown(key)));
     } else if (!plain) {
-        if (Diagnostic* d = walker_.report(
-                RuleId::unusual_event_time, span, walker_.value_pointer(),
-                fmt::format("the event time is written as `\"{}\"`", shown(key)))) {
+        if (Diagnostic* d =
+                walker_.report(RuleId::unusual_event_time, span, walker_.value_pointer(),
+                               fmt::format("the event time is written as `\"{}\"`", shown(key)))) {
             d->help = fmt::format("write `\"{}\"`", plain_time(*time));
         }
     }
@@ -90,8 +90,9 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
             d->related.push_back(
                 {Span::string_token(clip_.event_key_ends[same]), "the earlier event time", {}});
             if (!collapses) {
-                d->note = "Forge keeps both events (the Float keys -0 and 0 differ) and fires "
-                          "both at the same time.";
+                d->note =
+                    "Forge keeps both events (the Float keys -0 and 0 differ) and fires "
+                    "both at the same time.";
             }
         }
     }
@@ -119,9 +120,9 @@ void Handler::on_event_text(const json::Scalar& value) {
     // Gson keeps a number's literal text, except that it reads `-0` as the long 0.
     if (value.kind == json::JsonKind::number && text == "-0") text = "0";
     if (value.kind != json::JsonKind::string) {
-        if (Diagnostic* d = walker_.report(
-                RuleId::event_not_string, value.span, walker_.value_pointer(),
-                fmt::format("the event text is {}", json::kind_name(value.kind)))) {
+        if (Diagnostic* d =
+                walker_.report(RuleId::event_not_string, value.span, walker_.value_pointer(),
+                               fmt::format("the event text is {}", json::kind_name(value.kind)))) {
             d->help = fmt::format("write `\"{}\"`", shown(text));
         }
     } else if (!value.pattern_ok) {
@@ -133,6 +134,8 @@ void Handler::on_event_text(const json::Scalar& value) {
             }
         }
     }
+    // Gson decodes invalid UTF-8 as U+FFFD: that is the text Forge stores.
+    text = valid_utf8(text);
     if (current_clip_index_ < facts_.clips.size()) {
         auto& events = facts_.clips[current_clip_index_].events;
         if (current_event_ < events.size()) events[current_event_] = {text, value.span};

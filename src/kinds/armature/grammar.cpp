@@ -196,7 +196,8 @@ constexpr NodeSpec kNodes[] = {
      .description = "How much this joint contributes to the element (0-1).",
      .range = kWeightRange,
      .too_big = RuleId::non_finite_weight,
-     .null_note = "Gson cannot store null in a float array: IllegalArgumentException, the model fails to load.",
+     .null_note = "Gson cannot store null in a float array: IllegalArgumentException, the model "
+                  "fails to load.",
      .markdown = "When several joints move one element, Forge averages their transforms "
                  "weighted by this number (joints at rest do not count). Use `1.0` unless the "
                  "element is shared. A weight of 0 or less leaves the element untransformed. "
@@ -310,7 +311,8 @@ constexpr NodeSpec kNodes[] = {
      .description = "A keyframe value.",
      .range = kFloatRange,
      .too_big = RuleId::sample_out_of_range,
-     .null_note = "Gson cannot store null in a float array: IllegalArgumentException, the model fails to load.",
+     .null_note = "Gson cannot store null in a float array: IllegalArgumentException, the model "
+                  "fails to load.",
      .markdown = "In blocks for `offset_*` and `origin_*`, a factor for `scale*`, an axis "
                  "component for `axis_*`, degrees for `angle`. Forge stores it as a float: a "
                  "number beyond float range becomes infinite and the whole transform NaN.",
@@ -354,8 +356,9 @@ constexpr Grammar kGrammar = {
     .nodes = kNodes,
     .root = +root,
     .ignored = +ignored,
-    .null_note = "Guava's immutable collections reject null: NullPointerException, the model "
-                 "fails to load.",
+    .null_note =
+        "Guava's immutable collections reject null: NullPointerException, the model "
+        "fails to load.",
 };
 
 }  // namespace

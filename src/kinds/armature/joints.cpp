@@ -13,8 +13,8 @@ void Handler::on_joint_name(std::string_view name, json::KeyEntry& entry, bool d
     declared_joints_.try_emplace(std::string(name), entry.key_end);
     if (!duplicate) {
         entry.user = facts_.joints.size();
-        facts_.joints.push_back({std::string(name), Span::string_token(entry.key_end), {}});
-        if (build_) model_.joints.push_back(Joint{std::string(name), {}});
+        facts_.joints.push_back({valid_utf8(name), Span::string_token(entry.key_end), {}});
+        if (build_) model_.joints.push_back(Joint{valid_utf8(name), {}});
     }
     current_joint_index_ = entry.user;
     facts_.joints[entry.user].elements.clear();  // Forge keeps the last value of a duplicate
@@ -49,17 +49,18 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
             walker_.report(
                 RuleId::unusual_element_index, span, walker_.value_pointer(),
                 fmt::format("negative element index `{}` never names a model element", key));
-        } else if (Diagnostic* d = walker_.report(
-                       RuleId::unusual_element_index, span, walker_.value_pointer(),
-                       fmt::format("element index written as `{}`", key))) {
+        } else if (Diagnostic* d =
+                       walker_.report(RuleId::unusual_element_index, span, walker_.value_pointer(),
+                                      fmt::format("element index written as `{}`", key))) {
             d->help = fmt::format("write `\"{}\"`", *index);
             d->note = fmt::format("Integer.parseInt reads it as element {}.", *index);
         }
     }
     auto [first, inserted] = element_indices_.try_emplace(*index, span.end);
     if (!inserted) {
-        Diagnostic* d = walker_.report(RuleId::colliding_element_index, span, walker_.value_pointer(),
-                                       fmt::format("`{}` names element {} a second time", key, *index));
+        Diagnostic* d =
+            walker_.report(RuleId::colliding_element_index, span, walker_.value_pointer(),
+                           fmt::format("`{}` names element {} a second time", key, *index));
         if (d) d->related.push_back({Span::string_token(first->second), "first named here", {}});
     }
     if (current_joint_index_ < facts_.joints.size()) {
@@ -88,7 +89,8 @@ void Handler::on_weight(const json::Scalar& value) {
         value.quoted ? fmt::format("{}", value.number) : walker_.scalar_text_before(value.span.end);
     const Span span = value.span;
     if (std::isnan(weight)) {
-        walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(), "the weight is NaN");
+        walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(),
+                       "the weight is NaN");
     } else if (std::isinf(weight)) {
         walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(),
                        std::isinf(value.number)

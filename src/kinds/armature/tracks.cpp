@@ -37,7 +37,7 @@ void Handler::on_joint_clip_name(std::string_view name, json::KeyEntry& entry, b
     if (!current_clip_) return;
     if (!duplicate) {
         entry.user = current_clip_->joint_clips.size();
-        current_clip_->joint_clips.push_back(JointClip{std::string(name), {}});
+        current_clip_->joint_clips.push_back(JointClip{valid_utf8(name), {}});
     }
     current_joint_clip_ = &current_clip_->joint_clips[entry.user];
     current_joint_clip_->tracks.clear();
@@ -67,11 +67,11 @@ void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
         track_.interpolation = static_cast<Interpolation>(value.value_index);
     }
     if (value.value_index >= 0) return;
-    Diagnostic* d = walker_.report(
-        is_variable ? RuleId::unknown_variable : RuleId::unknown_interpolation, value.span,
-        walker_.value_pointer(),
-        fmt::format("unknown {} `{}`", is_variable ? "variable" : "interpolation",
-                    shown(value.text)));
+    Diagnostic* d =
+        walker_.report(is_variable ? RuleId::unknown_variable : RuleId::unknown_interpolation,
+                       value.span, walker_.value_pointer(),
+                       fmt::format("unknown {} `{}`", is_variable ? "variable" : "interpolation",
+                                   shown(value.text)));
     if (d != nullptr) d->help = did_you_mean(value.text, walker_.spec(slot).values, "use one of: ");
 }
 
@@ -88,8 +88,9 @@ void Handler::on_sample(const json::Scalar& value) {
     if (build_) track_.samples.push_back(sample);
     if (value.in_range) return;
     if (!std::isfinite(value.number)) {
-        walker_.report(RuleId::non_finite_sample, value.span, walker_.value_pointer(),
-                       fmt::format("the sample is {}", std::isnan(value.number) ? "NaN" : "infinite"));
+        walker_.report(
+            RuleId::non_finite_sample, value.span, walker_.value_pointer(),
+            fmt::format("the sample is {}", std::isnan(value.number) ? "NaN" : "infinite"));
     } else {
         walker_.report(RuleId::sample_out_of_range, value.span, walker_.value_pointer(),
                        fmt::format("the sample `{}` is beyond float range",

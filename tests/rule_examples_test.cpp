@@ -1,0 +1,53 @@
+// Every rule's own examples, as `armlint explain` and the SARIF help show them: the bad one makes
+// the rule fire, the good one does not, and the armature they are edits of is clean.
+// tests/schema_validate.py runs the same documents through the JSON Schema.
+#include <gtest/gtest.h>
+
+#include "armlint/rules.hpp"
+#include "support/checking.hpp"
+
+namespace armlint {
+namespace {
+
+using testing::check_text;
+
+TEST(RuleExamples, TheBaseArmatureIsClean) {
+    const auto checked = check_text(std::string(kExampleArmature));
+    EXPECT_TRUE(checked.diagnostics.empty()) << checked.describe();
+}
+
+class RuleExample : public ::testing::TestWithParam<Rule> {};
+
+TEST_P(RuleExample, BadFiresAndGoodDoesNot) {
+    const Rule& rule = GetParam();
+    // A thousand levels of nesting do not fit an example; samples/bad/deep-nesting.json has them.
+    if (rule.id == RuleId::deep_nesting) GTEST_SKIP() << "the example only sketches the nesting";
+    const std::string bad = example_document(rule, rule.bad);
+    const std::string good = example_document(rule, rule.good);
+    ASSERT_NE(bad, good) << rule.code << ": the target `" << rule.example_target
+                         << "` is not in the base armature";
+    const auto bad_checked = check_text(bad);
+    EXPECT_FALSE(bad_checked.with_code(rule.code).empty())
+        << rule.code << " does not fire on its bad example:\n"
+        << bad << "\n"
+        << bad_checked.describe();
+    const auto good_checked = check_text(good);
+    EXPECT_TRUE(good_checked.with_code(rule.code).empty())
+        << rule.code << " fires on its good example:\n"
+        << good << "\n"
+        << good_checked.describe();
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRules, RuleExample,
+                         ::testing::ValuesIn(all_rules().begin(), all_rules().end()),
+                         [](const auto& info) { return std::string(info.param.code); });
+
+TEST(RuleExamples, FragmentsWithAGapAreSpliced) {
+    const Rule& c304 = rule_info(RuleId::non_looping_events_hang);
+    const std::string doc = example_document(c304, c304.bad);
+    EXPECT_NE(doc.find(R"("loop": false, "joint_clips": {"lid": [)"), std::string::npos) << doc;
+    EXPECT_NE(doc.find(R"("events": {"0.25": "a", "0.75": "b"}}}})"), std::string::npos) << doc;
+}
+
+}  // namespace
+}  // namespace armlint
