@@ -66,6 +66,14 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
+# The file that instantiates RapidJSON's reader with each kind's walker: GCC's default budget for
+# inlining into one translation unit stops short of RapidJSON's own whitespace skipper once the
+# walker's callbacks are inlined into its parse loop, which costs the checker about 7 % of its
+# instructions on a big file (callgrind, bench/README.md).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/check_file.cpp
+    PROPERTIES COMPILE_OPTIONS "--param=inline-unit-growth=80")
+endif()
 target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(armlint_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(armlint_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})

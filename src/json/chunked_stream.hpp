@@ -46,6 +46,13 @@ class ChunkedStream {
         }
         return byte_at_previous(offset, out);
     }
+    // The bytes [begin, end) if the active chunk holds all of them, else nullptr.
+    const char* bytes_in_active(std::size_t begin, std::size_t end) const {
+        if (begin < active_offset_ || end < begin || end - active_offset_ > data_size_[active_]) {
+            return nullptr;
+        }
+        return active_start_ + (begin - active_offset_);
+    }
     // Bytes of the file read so far (the file's size once the end is reached).
     std::size_t bytes_loaded() const { return base_[active_] + data_size_[active_]; }
     bool at_end() const { return eof_ && current_ == last_; }

@@ -46,8 +46,11 @@ struct Frame {
     std::uint32_t key_set = kNoEntry;
     std::uint32_t entry = kNoEntry;
     bool entry_is_duplicate = false;
-    // list of plain numbers without a length limit: in-range numbers take the fast path
-    const NumberRange* fast_range = nullptr;
+    // A list of plain numbers without a length limit: numbers inside the element's range take
+    // the walker's fast path. The range as two inclusive bounds (NaN is inside neither).
+    bool fast_numbers = false;
+    double fast_lowest = 0;
+    double fast_highest = 0;
 
     bool has_field(int index) const { return index >= 0 && (present >> index) & 1u; }
 };

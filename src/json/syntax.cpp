@@ -70,6 +70,12 @@ void WalkerCore::check_trailing_comma(std::size_t close_offset) {
                 comma = i;
             }
         }
+    } else if (const char* gap = stream_.bytes_in_active(last_token_end_, close_offset)) {
+        // The usual case, the whole gap in the chunk at hand: scan it in place.
+        for (std::size_t i = close_offset - last_token_end_; i-- > 0;) {
+            if (gap[i] == ',') comma = last_token_end_ + i;
+            if (!is_space(gap[i])) break;
+        }
     } else {
         std::size_t i = close_offset;
         while (i > last_token_end_ && stream_.byte_at(i - 1, c)) {

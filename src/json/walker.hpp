@@ -30,7 +30,7 @@ class KindHandler {
     // A key of a map; `key_ok`: it matches the node's key pattern.
     void map_key(Frame&, std::string_view, KeyEntry&, bool /*duplicate*/, bool /*key_ok*/) {}
     void scalar(NodeId, const Scalar&) {}
-    void list_number(Frame&, float) {}  // an in-range number of a number list (fast path)
+    void list_number(Frame&, double) {}  // an in-range number of a number list (fast path)
     bool null_value(NodeId, Span) { return false; }  // true: reported; false: the generic K104
     void end_document() {}                           // the whole file was read as JSON
     // How a missing-key message names this object ("clip `open`"); empty: its label.
@@ -120,17 +120,23 @@ class Walker : public WalkerCore {
     }
 
   private:
-    bool number(double value, bool is_double) {
-        begin_token();
-        if (!frames().empty()) [[likely]] {
+    // The hot path of a big file: a number in `samples`. Not inlined into RapidJSON's number
+    // parser, whose own inlining (of the whitespace skipper) is worth more.
+    [[gnu::noinline]] bool number(double value, bool is_double) {
+        if (!frames().empty() && !slashes_pending()) [[likely]] {
             Frame& frame = top();
-            if (frame.fast_range && frame.fast_range->contains(value)) [[likely]] {
+            if (frame.fast_numbers && value >= frame.fast_lowest && value <= frame.fast_highest)
+                [[likely]] {
                 ++frame.count;
-                handler_.list_number(frame, java_double_to_float(value));
-                end_token();
-                return true;
+                handler_.list_number(frame, value);
+                return true;  // no end_token(): see last_token_end_
             }
         }
+        return number_slow(value, is_double);
+    }
+
+    [[gnu::noinline]] bool number_slow(double value, bool is_double) {
+        begin_token();
         const Span span = Span::scalar_token(offset());
         // RapidJSON only hands out non-finite doubles for the bare NaN/Infinity literals.
         if (is_double && !std::isfinite(value)) {

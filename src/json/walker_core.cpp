@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "armlint/utf8.hpp"
 
 namespace armlint::json {
@@ -117,7 +119,14 @@ void WalkerCore::push(NodeId node, FrameMode mode, std::size_t begin) {
         frame.key_set = open_maps_++;
     } else if (mode == FrameMode::list && s.max_items == kUnbounded) {
         const NodeSpec& element = spec(s.element);
-        if (element.shape == Shape::number && element.range) frame.fast_range = &*element.range;
+        if (element.shape == Shape::number && element.range) {
+            const NumberRange& r = *element.range;
+            frame.fast_numbers = true;
+            frame.fast_lowest =
+                r.minimum_exclusive ? std::nextafter(r.minimum, INFINITY) : r.minimum;
+            frame.fast_highest =
+                r.maximum_exclusive ? std::nextafter(r.maximum, -INFINITY) : r.maximum;
+        }
     }
     frames_.push_back(frame);
     check_depth();

@@ -88,6 +88,7 @@ class WalkerCore {
         if (stream_.has_pending_slashes()) scan_comments(stream_.Tell(), is_string);
     }
     void end_token() { last_token_end_ = stream_.Tell(); }
+    bool slashes_pending() const { return stream_.has_pending_slashes(); }
     void after_bracket() { last_token_end_ = bracket_end(); }
     Slot next_slot(JsonKind kind, Span span);
     // Opens the container of a value at `slot`; false when it is skipped (unread or wrong kind).
@@ -135,6 +136,10 @@ class WalkerCore {
     std::vector<KeyEntry> field_slots_;  // one per field of every open fixed object
     std::vector<KeySet> key_sets_;       // one per open map, reused
     std::uint32_t open_maps_ = 0;
+    // Where the last token ended: the lower bound of the gap a comment or a trailing comma is in.
+    // It may lag behind over a run of plain numbers (the fast path does not update it), which
+    // every use tolerates: the trailing-comma look-back stops at the first byte that is not
+    // space, and while any '/' is pending every token takes the slow path and updates it.
     std::size_t last_token_end_ = 0;
     std::size_t comment_gap_ = SIZE_MAX;  // token end before the last reported comment
     bool nesting_reported_ = false;

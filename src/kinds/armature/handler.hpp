@@ -42,9 +42,12 @@ class Handler : public json::KindHandler {
     void map_key(json::Frame& frame, std::string_view key, json::KeyEntry& entry, bool duplicate,
                  bool key_ok);
     void scalar(NodeId slot, const json::Scalar& value);
-    void list_number(json::Frame&, float sample) {
+    // A sample inside float range: counted, and kept when building (out of line, so that the
+    // walker's fast path makes no call).
+    void list_number(json::Frame&, double sample) {
         ++track_.sample_count;
-        if (build_) track_.samples.push_back(sample);
+        if (build_) [[unlikely]]
+            keep_sample(sample);
     }
     bool null_value(NodeId slot, Span span);
     std::string name_of(const json::Frame& frame);
@@ -114,6 +117,7 @@ class Handler : public json::KindHandler {
     void on_enum_value(NodeId slot, const json::Scalar& value);
     void start_samples(const json::Frame& frame);
     void on_sample(const json::Scalar& value);
+    [[gnu::noinline]] void keep_sample(double sample);
     void end_samples(const json::Frame& frame);
     void end_track();
     void end_track_list();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "armlint/java_numbers.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
 #include "kinds/armature/handler.hpp"
@@ -97,6 +98,10 @@ void Handler::on_sample(const json::Scalar& value) {
                                    value.quoted ? fmt::format("{}", value.number)
                                                 : walker_.scalar_text_before(value.span.end)));
     }
+}
+
+void Handler::keep_sample(double sample) {
+    track_.samples.push_back(java_double_to_float(sample));
 }
 
 void Handler::end_samples(const json::Frame& frame) {
