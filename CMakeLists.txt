@@ -43,6 +43,8 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/check/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/pack/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
 target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -20,6 +20,8 @@ Runner add_rules_command(CLI::App& app);
 Runner add_explain_command(CLI::App& app);
 Runner add_sample_command(CLI::App& app);
 Runner add_schema_command(CLI::App& app);
+Runner add_plot_command(CLI::App& app);
+Runner add_preview_command(CLI::App& app);
 
 // Writes all of `text` to standard output.
 void write_stdout(const std::string& text);

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     add(add_explain_command);
     add(add_sample_command);
     add(add_schema_command);
+    add(add_plot_command);
+    add(add_preview_command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,155 @@
+#include "cli/preview_assets.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/render_io.hpp"
+#include "pack/resource_location.hpp"
+
+namespace armlint::cli {
+
+namespace {
+
+std::optional<std::string> read_whole_file(const std::string& path) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+// The PNG's size from its IHDR chunk, or nothing when the bytes are not a PNG.
+std::optional<std::pair<unsigned, unsigned>> png_size(const std::string& png) {
+    if (png.size() < 24 || png.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 ||
+        png.compare(12, 4, "IHDR") != 0) {
+        return std::nullopt;
+    }
+    const auto big_endian = [&](std::size_t at) {
+        unsigned value = 0;
+        for (std::size_t i = 0; i < 4; ++i)
+            value = value << 8 | static_cast<unsigned char>(png[at + i]);
+        return value;
+    };
+    return std::pair{big_endian(16), big_endian(20)};
+}
+
+struct TextureLoader {
+    const std::string& pack_root;
+    PreviewAssets& assets;
+    std::map<std::string, int> by_location;  // location -> index or -1
+    std::set<std::string> missing, undefined;
+
+    int load(const std::string& location) {
+        if (auto it = by_location.find(location); it != by_location.end()) return it->second;
+        const std::string path = pack::texture_path(pack_root, location);
+        const std::optional<std::string> png = read_whole_file(path);
+        const auto size = png ? png_size(*png) : std::nullopt;
+        int index = -1;
+        if (!size || size->first == 0) {
+            missing.insert(location);
+        } else {
+            // An animated texture (with a .mcmeta) is a strip of square frames; UV 0..16 is
+            // its first frame.
+            const bool strip = std::filesystem::exists(path + ".mcmeta") &&
+                               size->second > size->first && size->second % size->first == 0;
+            const double height = strip ? 16.0 * size->second / size->first : 16.0;
+            assets.textures.push_back({*png, height});
+            index = static_cast<int>(assets.textures.size()) - 1;
+        }
+        by_location[location] = index;
+        return index;
+    }
+
+    void assign_faces() {
+        for (const render::ModelElement& element : assets.model.elements) {
+            std::array<int, 6> faces{-1, -1, -1, -1, -1, -1};
+            for (std::size_t f = 0; f < 6; ++f) {
+                if (!element.faces[f]) continue;
+                const std::string& variable = element.faces[f]->texture;
+                const auto location = render::resolve_texture(assets.model, variable);
+                if (!location) {
+                    undefined.insert("#" + variable);
+                } else {
+                    faces[f] = load(*location);
+                }
+            }
+            assets.face_texture.push_back(faces);
+        }
+    }
+
+    void add_notes() const {
+        const auto list = [](const std::set<std::string>& names) {
+            return name_list({names.begin(), names.end()});
+        };
+        if (!missing.empty()) {
+            assets.notes.push_back("textures not in the pack, drawn in flat joint colours: " +
+                                   list(missing));
+        }
+        if (!undefined.empty()) {
+            assets.notes.push_back(
+                "texture variables the model never defines (vanilla draws "
+                "the missing texture): " +
+                list(undefined));
+        }
+    }
+};
+
+std::optional<std::string> find_model(const std::string& armature_path,
+                                      const std::string& model_option, int& exit_status) {
+    if (!model_option.empty()) return model_option;
+    std::optional<std::string> path = pack::model_path_for_armature(armature_path);
+    if (!path) {
+        print_error(armature_path +
+                    " is not at assets/<modid>/armatures/<path>.json, so its model cannot be "
+                    "found; give it with --model");
+        exit_status = kExitUsage;
+    }
+    return path;
+}
+
+}  // namespace
+
+std::optional<PreviewAssets> load_preview_assets(const std::string& armature_path,
+                                                 const std::string& model_option,
+                                                 int& exit_status) {
+    const std::optional<std::string> model_path =
+        find_model(armature_path, model_option, exit_status);
+    if (!model_path) return std::nullopt;
+    const auto model_file = pack::split_asset_path(*model_path, "models", ".json");
+    const std::string pack_root = model_file ? model_file->pack_root : "";
+    render::ModelResolution resolution =
+        render::resolve_model(*model_path, pack_root, read_whole_file);
+    if (!resolution.model) {
+        print_error(resolution.error + (model_option.empty()
+                                            ? " (the model Forge reads for " + armature_path +
+                                                  "; give another with --model)"
+                                            : ""));
+        exit_status = kExitUsage;
+        return std::nullopt;
+    }
+    PreviewAssets assets;
+    assets.model_path = *model_path;
+    assets.model = std::move(*resolution.model);
+    assets.notes = assets.model.notes;
+    if (model_file && !pack::forge_can_find(*model_file)) {
+        assets.notes.push_back("Forge looks models up lower-cased, so it never finds " +
+                               *model_path + " in a mod jar");
+    }
+    if (assets.model.elements.empty()) {
+        assets.notes.push_back("the model has no elements this pack can see: nothing to draw");
+    } else if (assets.model.elements_file != *model_path) {
+        assets.notes.push_back("elements from the parent " + assets.model.elements_file);
+    }
+    TextureLoader loader{pack_root, assets, {}, {}, {}};
+    loader.assign_faces();
+    loader.add_notes();
+    return assets;
+}
+
+}  // namespace armlint::cli

@@ -1,0 +1,226 @@
+// `armlint preview ARMATURE`: the model's cuboids moved by the evaluator's element transforms,
+// one frame as SVG or every frame of every clip as an interactive offline page.
+#include <algorithm>
+#include <memory>
+
+#include "armlint/java_numbers.hpp"
+#include "cli/commands.hpp"
+#include "cli/preview_assets.hpp"
+#include "cli/render_io.hpp"
+#include "render/preview_data.hpp"
+#include "render/preview_html.hpp"
+
+namespace armlint::cli {
+
+namespace {
+
+struct PreviewSettings {
+    std::string file;
+    std::string model;
+    std::string clip;
+    std::string at;  // float32 as Java reads it; default 0
+    std::string view = "iso";
+    int frames = 60;
+    bool highlight_moving = false;
+    std::string format;
+    std::string output;
+};
+
+// Tableau's ten colours without its grey, which is kept for elements no joint holds.
+constexpr std::array<const char*, 9> kJointColours = {"#4e79a7", "#f28e2b", "#e15759",
+                                                      "#76b7b2", "#59a14f", "#edc948",
+                                                      "#b07aa1", "#ff9da7", "#9c755f"};
+constexpr const char* kNoJointColour = "#bab0ac";
+
+render::PreviewStyle base_style(const Armature& armature, const PreviewAssets& assets,
+                                render::ViewKind view) {
+    render::PreviewStyle style;
+    style.view = view;
+    style.textures = assets.textures;
+    const std::size_t count = assets.model.elements.size();
+    const auto owners = render::element_joints(armature, count);
+    std::vector<bool> in_legend(armature.joints.size() + 1, false);
+    for (std::size_t i = 0; i < count; ++i) {
+        render::ElementLook look;
+        look.face_texture = assets.face_texture[i];
+        const std::size_t slot = owners[i] ? *owners[i] : armature.joints.size();
+        look.colour = owners[i] ? kJointColours[*owners[i] % kJointColours.size()] : kNoJointColour;
+        if (owners[i]) look.joint = armature.joints[*owners[i]].name;
+        const auto& faces = assets.model.elements[i].faces;
+        for (std::size_t f = 0; f < faces.size(); ++f) {
+            if (faces[f] && look.face_texture[f] < 0) in_legend[slot] = true;  // a flat face
+        }
+        style.elements.push_back(look);
+    }
+    for (std::size_t j = 0; j < in_legend.size(); ++j) {
+        if (!in_legend[j]) continue;
+        style.legend.push_back(j < armature.joints.size()
+                                   ? render::LegendEntry{armature.joints[j].name,
+                                                         kJointColours[j % kJointColours.size()]}
+                                   : render::LegendEntry{"no joint", kNoJointColour});
+    }
+    return style;
+}
+
+struct RenderedClip {
+    render::ClipFrames frames;
+    std::vector<render::Scene> scenes;
+};
+
+RenderedClip render_clip(const Armature& armature, const Clip* clip, const PreviewAssets& assets,
+                         const std::vector<float>& times, const render::View& view) {
+    RenderedClip out;
+    const std::size_t count = assets.model.elements.size();
+    if (clip) {
+        out.frames = render::clip_frames(armature, *clip, count, times);
+    } else {
+        out.frames.frames.push_back({0, std::vector<std::optional<Matrix4>>(count)});
+    }
+    for (const render::PreviewFrame& frame : out.frames.frames)
+        out.scenes.push_back(render::build_scene(assets.model.elements, frame.transforms, view));
+    return out;
+}
+
+render::PreviewStyle clip_style(render::PreviewStyle style, const RenderedClip& clip,
+                                bool highlight_moving) {
+    if (!highlight_moving) return style;
+    const auto moved = render::moved_elements(clip.frames, style.elements.size());
+    for (std::size_t i = 0; i < style.elements.size(); ++i)
+        style.elements[i].greyed = !moved[i];
+    return style;
+}
+
+// Every frame fits one frame size, so that the model does not jump from frame to frame.
+render::PreviewStyle fitted(render::PreviewStyle style, const std::vector<RenderedClip>& clips,
+                            const render::Scene& rest) {
+    style.bounds = rest.bounds;
+    for (const RenderedClip& clip : clips) {
+        for (const render::Scene& scene : clip.scenes)
+            style.bounds.merge(scene.bounds);
+    }
+    return render::fit_style(style, 560);
+}
+
+bool report_errors(const std::vector<RenderedClip>& clips) {
+    bool any = false;
+    for (const RenderedClip& clip : clips) {
+        for (const EvalError& error : clip.frames.errors)
+            print_error(error.message()), any = true;
+    }
+    return any;
+}
+
+std::optional<render::ViewKind> parse_view(const std::string& name) {
+    for (std::size_t v = 0; v < render::kViewNames.size(); ++v) {
+        if (render::kViewNames[v] == name) return static_cast<render::ViewKind>(v);
+    }
+    return std::nullopt;
+}
+
+const Clip* find_clip(const Armature& armature, const std::string& name) {
+    auto it = std::find_if(armature.clips.begin(), armature.clips.end(),
+                           [&](const Clip& c) { return c.name == name; });
+    return it == armature.clips.end() ? nullptr : &*it;
+}
+
+std::string render_html(const Armature& armature, const PreviewAssets& assets,
+                        const PreviewSettings& s, render::PreviewStyle style, bool& failed) {
+    const render::View view = render::make_view(style.view);
+    const std::vector<float> times = render::cycle_times(s.frames);
+    std::vector<const Clip*> chosen;
+    for (const Clip& clip : armature.clips) {
+        if (s.clip.empty() || clip.name == s.clip) chosen.push_back(&clip);
+    }
+    if (chosen.empty()) chosen.push_back(nullptr);  // no clips: the rest pose alone
+    std::vector<RenderedClip> clips;
+    for (const Clip* clip : chosen)
+        clips.push_back(render_clip(armature, clip, assets, times, view));
+    failed = report_errors(clips);
+    style = fitted(style, clips, render_clip(armature, nullptr, assets, times, view).scenes[0]);
+    render::HtmlPreview page{s.file, {"model: " + assets.model_path}, {}};
+    page.notes.insert(page.notes.end(), assets.notes.begin(), assets.notes.end());
+    std::string out;
+    for (RenderedClip& clip : clips) {
+        page.clips.push_back({clip.frames.name, clip.frames.loop, clip.frames.events, {}, {}});
+        for (const render::PreviewFrame& frame : clip.frames.frames)
+            page.clips.back().times.push_back(frame.t);
+        page.clips.back().frames = std::move(clip.scenes);
+    }
+    // One style for the page; greyed elements follow the first clip's motion.
+    return render::render_preview_html(clip_style(style, clips[0], s.highlight_moving), page);
+}
+
+std::string render_svg(const Armature& armature, const PreviewAssets& assets,
+                       const PreviewSettings& s, float t, render::PreviewStyle style,
+                       bool& failed) {
+    const render::View view = render::make_view(style.view);
+    const Clip* clip = s.clip.empty() ? (armature.clips.empty() ? nullptr : &armature.clips[0])
+                                      : find_clip(armature, s.clip);
+    // The frame fits the whole cycle's frame size, as the same frame of the HTML page does.
+    std::vector<RenderedClip> cycle{
+        render_clip(armature, clip, assets, render::cycle_times(s.frames), view)};
+    RenderedClip frame = render_clip(armature, clip, assets, {t}, view);
+    failed = report_errors({frame});
+    cycle.push_back(frame);
+    style = fitted(style, cycle, render_clip(armature, nullptr, assets, {0}, view).scenes[0]);
+    style = clip_style(style, cycle[0], s.highlight_moving);
+    return render::render_preview_frame(style, frame.scenes[0], {clip ? clip->name : "", t}, true);
+}
+
+int run_preview(const PreviewSettings& s) {
+    int status = kExitClean;
+    const std::optional<Armature> armature = load_checked_armature(s.file, status);
+    if (!armature) return status;
+    const std::optional<float> t = s.at.empty() ? std::optional<float>(0) : java_parse_float(s.at);
+    if (!t) return print_error("--at: `" + s.at + "` is not a number"), kExitUsage;
+    if (!s.clip.empty() && !find_clip(*armature, s.clip)) {
+        std::vector<std::string> names;
+        for (const Clip& clip : armature->clips)
+            names.push_back(clip.name);
+        print_error("no clip `" + s.clip + "` in " + s.file +
+                    "; its clips are: " + name_list(names));
+        return kExitUsage;
+    }
+    const std::optional<PreviewAssets> assets = load_preview_assets(s.file, s.model, status);
+    if (!assets) return status;
+    print_note("model " + assets->model_path);
+    for (const std::string& note : assets->notes)
+        print_note(note);
+    for (const std::string& note :
+         render::out_of_range_indices(*armature, assets->model.elements.size()))
+        print_note(note);
+    const render::PreviewStyle style = base_style(*armature, *assets, *parse_view(s.view));
+    bool failed = false;
+    const std::string text = picture_format(s.format, s.output) == "html"
+                                 ? render_html(*armature, *assets, s, style, failed)
+                                 : render_svg(*armature, *assets, s, *t, style, failed);
+    const int written = write_picture(s.output, text);
+    return written != kExitClean ? written : failed ? kExitErrors : kExitClean;
+}
+
+}  // namespace
+
+Runner add_preview_command(CLI::App& app) {
+    auto s = std::make_shared<PreviewSettings>();
+    CLI::App* cmd = app.add_subcommand(
+        "preview", "Draw the model moved by a clip, as Forge moves it (SVG frame, HTML player)");
+    cmd->add_option("armature", s->file, "The armature file")->required();
+    cmd->add_option("--model", s->model,
+                    "The model JSON (default: models/<P>.json for armatures/<P>.json)");
+    cmd->add_option("--clip", s->clip, "The clip (default: the first; HTML: every clip)");
+    cmd->add_option("--at", s->at, "SVG: the clip time of the frame (default 0)");
+    cmd->add_option("--view", s->view, "Camera")
+        ->check(CLI::IsMember({"iso", "front", "side", "top"}))
+        ->capture_default_str();
+    cmd->add_option("--frames", s->frames, "HTML: frames per cycle")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    cmd->add_flag("--highlight-moving", s->highlight_moving,
+                  "Grey out the elements the clip never moves");
+    cmd->add_option("--format", s->format, "svg (default) or html (default when -o ends in .html)")
+        ->check(CLI::IsMember({"svg", "html"}));
+    cmd->add_option("-o,--output", s->output, "Write to this file instead of standard output");
+    return [s] { return run_preview(*s); };
+}
+
+}  // namespace armlint::cli

@@ -1,0 +1,79 @@
+#include "cli/render_io.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "armlint/check.hpp"
+#include "armlint/report.hpp"
+#include "cli/commands.hpp"
+#include "render/markup.hpp"
+
+namespace armlint::cli {
+
+std::optional<Armature> load_checked_armature(const std::string& path, int& exit_status) {
+    std::string open_error;
+    auto source = FileSource::open(path, open_error);
+    if (!source) {
+        print_error("cannot read " + path + ": " + open_error);
+        exit_status = kExitUsage;
+        return std::nullopt;
+    }
+    CheckOptions options;
+    options.build_armature = true;
+    CheckResult checked = check_source(*source, options);
+    if (checked.has_errors() || !checked.armature) {
+        locate(*source, checked.diagnostics);
+        std::vector<FileReport> reports(1);
+        reports[0].path = path;
+        reports[0].diagnostics = std::move(checked.diagnostics);
+        std::fputs(render_text(reports, {isatty(STDERR_FILENO) != 0, false}).c_str(), stderr);
+        print_error(path + " has errors; Forge would not play it, so it is not drawn");
+        exit_status = kExitErrors;
+        return std::nullopt;
+    }
+    exit_status = kExitClean;
+    return std::move(checked.armature);
+}
+
+std::string picture_format(const std::string& format, const std::string& output_path) {
+    if (!format.empty()) return format;
+    const auto ends_with = [&](const std::string& suffix) {
+        return output_path.size() >= suffix.size() &&
+               output_path.compare(output_path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    return ends_with(".html") || ends_with(".htm") ? "html" : "svg";
+}
+
+int write_picture(const std::string& output_path, const std::string& text) {
+    if (output_path.empty() || output_path == "-") {
+        write_stdout(text);
+        return kExitClean;
+    }
+    std::ofstream out(output_path, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+        print_error("cannot write " + output_path);
+        return kExitUsage;
+    }
+    return kExitClean;
+}
+
+std::string name_list(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& name : names)
+        out += (out.empty() ? "" : ", ") + render::printable(name);
+    return out.empty() ? "(none)" : out;
+}
+
+void print_error(const std::string& message) {
+    std::fprintf(stderr, "armlint: %s\n", render::printable(message).c_str());
+}
+
+void print_note(const std::string& message) {
+    std::fprintf(stderr, "note: %s\n", render::printable(message).c_str());
+}
+
+}  // namespace armlint::cli

@@ -1,0 +1,95 @@
+#include "pack/resource_location.hpp"
+
+#include <algorithm>
+
+namespace armlint::pack {
+
+namespace {
+
+std::string lower_ascii(std::string_view text) {
+    std::string out(text);
+    std::transform(out.begin(), out.end(), out.begin(), [](char c) {
+        return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+    });
+    return out;
+}
+
+bool ends_with(std::string_view text, std::string_view suffix) {
+    return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
+}
+
+}  // namespace
+
+ResourceLocation parse_resource_location(std::string_view text) {
+    ResourceLocation location{"minecraft", std::string(text)};
+    const std::size_t colon = text.find(':');
+    if (colon != std::string_view::npos) {
+        location.path = std::string(text.substr(colon + 1));
+        // ResourceLocation.splitObjectName keeps "minecraft" for a colon at index 0 or 1.
+        if (colon > 1) location.domain = std::string(text.substr(0, colon));
+    }
+    location.domain = lower_ascii(location.domain);
+    location.path = lower_ascii(location.path);
+    return location;
+}
+
+std::string to_string(const ResourceLocation& location) {
+    return location.domain + ":" + location.path;
+}
+
+std::optional<AssetFile> split_asset_path(std::string_view file_path, std::string_view folder,
+                                          std::string_view extension) {
+    if (!ends_with(file_path, extension)) return std::nullopt;
+    const std::string_view marker = "assets/";
+    // The last "assets/" that starts the path or follows a '/'.
+    for (std::size_t at = file_path.rfind(marker); at != std::string_view::npos;
+         at = at == 0 ? std::string_view::npos : file_path.rfind(marker, at - 1)) {
+        if (at != 0 && file_path[at - 1] != '/') continue;
+        const std::string_view rest = file_path.substr(at + marker.size());
+        const std::size_t slash = rest.find('/');
+        if (slash == std::string_view::npos || slash == 0) continue;
+        const std::string_view after_domain = rest.substr(slash + 1);
+        if (after_domain.substr(0, folder.size()) != folder ||
+            after_domain.substr(folder.size(), 1) != "/") {
+            continue;
+        }
+        const std::string_view sub_path = after_domain.substr(folder.size() + 1);
+        if (sub_path.size() <= extension.size()) continue;
+        return AssetFile{std::string(file_path.substr(0, at)),
+                         std::string(folder),
+                         {std::string(rest.substr(0, slash)),
+                          std::string(sub_path.substr(0, sub_path.size() - extension.size()))}};
+    }
+    return std::nullopt;
+}
+
+std::string asset_path(const AssetFile& file, std::string_view extension) {
+    return file.pack_root + "assets/" + file.location.domain + "/" + file.folder + "/" +
+           file.location.path + std::string(extension);
+}
+
+std::optional<std::string> model_path_for_armature(std::string_view armature_path) {
+    std::optional<AssetFile> armature = split_asset_path(armature_path, "armatures", ".json");
+    if (!armature) return std::nullopt;
+    armature->folder = "models";
+    return asset_path(*armature, ".json");
+}
+
+std::optional<std::string> parent_model_path(std::string_view pack_root, std::string_view parent) {
+    const ResourceLocation location = parse_resource_location(parent);
+    // ModelLoaderRegistry.getActualLocation leaves builtin/ models alone: they are code.
+    if (location.path.rfind("builtin/", 0) == 0) return std::nullopt;
+    return asset_path({std::string(pack_root), "models", location}, ".json");
+}
+
+std::string texture_path(std::string_view pack_root, std::string_view texture) {
+    return asset_path({std::string(pack_root), "textures", parse_resource_location(texture)},
+                      ".png");
+}
+
+bool forge_can_find(const AssetFile& file) {
+    return lower_ascii(file.location.domain) == file.location.domain &&
+           lower_ascii(file.location.path) == file.location.path;
+}
+
+}  // namespace armlint::pack

@@ -1,0 +1,57 @@
+// Forge 1.12.2's resource locations ("ns:path") and the pack files they name. The one place that
+// knows these rules (asm-behaviour.md §1); pure string functions, no file system access.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace armlint::pack {
+
+struct ResourceLocation {
+    std::string domain;  // the namespace, "minecraft" when none is given
+    std::string path;
+
+    bool operator==(const ResourceLocation&) const = default;
+};
+
+// new ResourceLocation(text) in 1.12.2: the namespace is the text before the first ':' only when
+// that colon is at index 2 or later (":x" and "z:x" both mean minecraft:x); both parts are
+// lower-cased (ASCII only: Java's Locale.ROOT also lower-cases other letters, which resource
+// paths do not use in practice). Nothing is trimmed or validated.
+ResourceLocation parse_resource_location(std::string_view text);
+
+std::string to_string(const ResourceLocation& location);
+
+// A file inside a pack: `<pack_root>assets/<domain>/<folder>/<path><extension>`. pack_root is
+// empty or ends with '/'.
+struct AssetFile {
+    std::string pack_root;
+    std::string folder;  // "armatures", "models", "textures", ...
+    ResourceLocation location;
+};
+
+// Splits a file path at its last "assets/<domain>/<folder>/" part; `extension` (".json") must end
+// it. The domain and path are kept as written on disk (not lower-cased).
+std::optional<AssetFile> split_asset_path(std::string_view file_path, std::string_view folder,
+                                          std::string_view extension);
+
+std::string asset_path(const AssetFile& file, std::string_view extension);
+
+// VanillaLoader reads the armature `armatures/<P>.json` for the model `models/<P>.json` (same
+// domain and sub-path). The model file an armature file belongs to, or nothing when the path is
+// not `.../assets/<ns>/armatures/<P>.json`.
+std::optional<std::string> model_path_for_armature(std::string_view armature_path);
+
+// The file a model's `parent` names, in the same pack: `ns:p` is `assets/ns/models/p.json`.
+// Nothing for `builtin/...` parents, which are not files.
+std::optional<std::string> parent_model_path(std::string_view pack_root, std::string_view parent);
+
+// The PNG a texture location names: `ns:p` is `assets/ns/textures/p.png`.
+std::string texture_path(std::string_view pack_root, std::string_view texture);
+
+// Forge looks files up by lower-cased locations, so on a case-sensitive file system (a mod jar)
+// it never finds a file whose domain or sub-path has upper-case letters.
+bool forge_can_find(const AssetFile& file);
+
+}  // namespace armlint::pack

@@ -1,0 +1,39 @@
+// A model as vanilla bakes it: its elements (its own non-empty list, otherwise its parent's,
+// recursively: ModelBlock.getElements) and its texture variables (the child's entry wins, `#`
+// references resolved from the top of the chain: ModelBlock.resolveTextureName). Parents are
+// followed within one pack; the caller supplies the file reading.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/model_geometry.hpp"
+
+namespace armlint::render {
+
+// The bytes of a file, or nothing when it does not exist or cannot be read.
+using ReadFile = std::function<std::optional<std::string>(const std::string& path)>;
+
+struct ResolvedModel {
+    std::vector<std::string> chain;  // model files read, the model first
+    std::vector<ModelElement> elements;
+    std::string elements_file;  // where the elements came from (empty: none found)
+    std::vector<std::pair<std::string, std::string>> textures;  // variable -> value, merged
+    std::vector<std::string> notes;  // parents outside the pack, vanilla's objections, ...
+};
+
+struct ModelResolution {
+    std::optional<ResolvedModel> model;
+    std::string error;  // the model file itself is missing or not JSON
+};
+
+ModelResolution resolve_model(const std::string& model_path, const std::string& pack_root,
+                              const ReadFile& read_file);
+
+// The texture location a face's variable ends at ("ns:path" or "path"), or nothing when the
+// chain does not define it (vanilla then draws the missing texture).
+std::optional<std::string> resolve_texture(const ResolvedModel& model, std::string variable);
+
+}  // namespace armlint::render
