@@ -11,7 +11,8 @@ file(GLOB ARMLINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
   ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(armlint_tests ${ARMLINT_TEST_SOURCES})
 target_link_libraries(armlint_tests PRIVATE armlint_core GTest::gtest GTest::gtest_main)
-target_include_directories(armlint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The picture commands' pure parts (src/render, src/pack) are tested directly.
+target_include_directories(armlint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 # End-to-end tests run the real binary on the project's samples/ and golden files.
 target_compile_definitions(armlint_tests PRIVATE
   ARMLINT_BINARY="$<TARGET_FILE:armlint>"

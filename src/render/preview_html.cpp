@@ -16,13 +16,14 @@ body{margin:0;font:14px/1.4 system-ui,sans-serif;color:#222;background:#e9e6e0}
 main{max-width:980px;margin:0 auto;padding:16px}
 h1{font-size:17px;margin:0 0 4px;word-break:break-all}
 .notes{margin:0 0 10px;padding-left:18px;color:#555;font-size:13px}
+#player{display:inline-block;min-width:min(100%,600px)}
 #stage{background:#f4f2ee;border:1px solid #c9c3b8;border-radius:6px;display:inline-block}
 #stage svg{display:block}
 .controls{display:flex;gap:10px;align-items:center;margin:10px 0 4px;flex-wrap:wrap}
-.controls input[type=range]{flex:1;min-width:240px}
+#time{display:block;width:100%;margin:6px 0 0}
 button{font:inherit;padding:3px 14px;min-width:72px}
 output{font-variant-numeric:tabular-nums;min-width:150px}
-.timeline{position:relative;height:38px;margin:0 0 8px;border-top:2px solid #8a8274}
+.timeline{position:relative;height:38px;margin:0 8px 8px;border-top:2px solid #8a8274}
 .timeline .event{position:absolute;top:0;transform:translateX(-1px);border-left:2px solid #c0392b;
   height:12px;padding:12px 0 0 3px;font-size:12px;color:#c0392b;white-space:nowrap}
 .timeline .seam{position:absolute;top:-2px;font-size:11px;color:#6b6458}
@@ -105,9 +106,11 @@ void render_controls(std::string& out, const HtmlPreview& page) {
                            : clip.loop       ? " (loops)"
                                              : " (plays once)");
     }
+    // The slider and the timeline below it share one width, so that an event marker sits
+    // under the slider position of its time (the inset is half the slider's thumb).
     out += R"(</select></label><button id="play" type="button" aria-pressed="false">Play</button>)"
-           R"(<input id="time" type="range" min="0" max="0" step="1" value="0" )"
-           R"(aria-label="time"><output id="readout"></output></div>)";
+           R"(<output id="readout"></output></div><input id="time" type="range" min="0" )"
+           R"(max="0" step="1" value="0" aria-label="time">)";
 }
 
 // The clip's events where they fire, and what happens at t = 1 (time wraps for every clip).
@@ -155,9 +158,10 @@ std::string render_preview_html(const PreviewStyle& style, const HtmlPreview& pa
     out += "</ul>";
     out += R"(<svg width="0" height="0" style="position:absolute" aria-hidden="true"><defs>)" +
            texture_defs(style) + "</defs></svg>";
-    out += R"(<div id="stage"></div>)";
+    out += R"(<div id="player"><div id="stage"></div>)";
     render_controls(out, page);
     render_timelines(out, page);
+    out += "</div>";
     render_legend(out, style);
     for (std::size_t c = 0; c < page.clips.size(); ++c) {
         const HtmlClip& clip = page.clips[c];
