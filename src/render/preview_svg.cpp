@@ -177,11 +177,16 @@ std::string render_preview_frame(const PreviewStyle& style, const Scene& scene,
     const double model_height =
         (style.bounds.max_y - style.bounds.min_y) * style.scale + 2 * kMargin;
     const double height = model_height + (standalone ? 2.5 * kLegendRow : 0);
+    // Pixels per block and where the block's centre is: a point p of the block is drawn at
+    // centre + scale * (p - 0.5) along the view's right and down.
+    const Point2 centre = to_px({0, 0});
     std::string out = fmt::format(
         R"(<svg xmlns="http://www.w3.org/2000/svg" class="armlint-preview" width="{0}" )"
-        R"(height="{1}" viewBox="0 0 {0} {1}" data-t="{2}" data-clip="{3}" data-view="{4}">)",
+        R"(height="{1}" viewBox="0 0 {0} {1}" data-t="{2}" data-clip="{3}" data-view="{4}" )"
+        R"(data-scale="{5}" data-centre="{6} {7}">)",
         number(std::ceil(width)), number(std::ceil(height)), format_float(label.t),
-        escape_markup(label.clip), kViewNames[static_cast<std::size_t>(style.view)]);
+        escape_markup(label.clip), kViewNames[static_cast<std::size_t>(style.view)],
+        number(style.scale, 4), number(centre[0], 4), number(centre[1], 4));
     if (standalone) {
         out += "<style>" + preview_css() + "</style><defs>" + texture_defs(style) + "</defs>";
         out += fmt::format(R"(<rect width="100%" height="100%" fill="#f4f2ee"/>)");

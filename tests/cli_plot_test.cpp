@@ -1,0 +1,145 @@
+// End-to-end tests of `armlint plot` through the real binary.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "armlint/utf8.hpp"
+#include "support/checking.hpp"
+#include "support/process.hpp"
+#include "support/temp_pack.hpp"
+
+namespace armlint {
+namespace {
+
+using testing::count_of;
+using testing::run_armlint;
+
+const std::string kPress = "samples/pack/assets/armlint_demo/armatures/block/press.json";
+
+TEST(PlotCli, EveryClipHasItsCurvesSamplesAndEvents) {
+    const auto run = run_armlint({"plot", "samples/good/piston.json"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.out.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+    // One curve per clip for head's offset_y (extend and retract).
+    EXPECT_EQ(count_of(run.out, R"(data-joint="head" data-variable="offset_y" )"
+                                R"(data-interpolation="linear")"),
+              2u);
+    EXPECT_EQ(count_of(run.out, R"(<path class="curve" data-clip="extend")"), 3u);
+    EXPECT_NE(run.out.find(R"(<g class="event" data-event="extended" data-time="0.95">)"),
+              std::string::npos);
+    // extend's head: samples [0, 0.5, 1] at t = 0 and 0.5; the last one (t = 1) is only
+    // approached, and t = 1 itself shows sample 0.
+    EXPECT_NE(run.out.find(R"(data-joint="head" data-variable="offset_y" data-sample="1" )"
+                           R"(data-t="0.5" data-value="0.5")"),
+              std::string::npos);
+    EXPECT_EQ(run.out.find(R"(data-joint="head" data-variable="offset_y" data-sample="2")"),
+              std::string::npos);
+    EXPECT_NE(run.out.find(R"(class="at-one" data-joint="head" data-variable="offset_y" )"
+                           R"(data-value="0")"),
+              std::string::npos);
+    EXPECT_NE(run.out.find(R"(class="approached")"), std::string::npos);
+}
+
+// The x of each point of a path's d, in order, with whether it starts a new run (M).
+std::vector<std::pair<double, double>> path_points(const std::string& d) {
+    std::vector<std::pair<double, double>> points;
+    const std::regex point(R"([ML](-?[0-9.]+) (-?[0-9.]+))");
+    for (auto it = std::sregex_iterator(d.begin(), d.end(), point); it != std::sregex_iterator();
+         ++it) {
+        points.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+    }
+    return points;
+}
+
+std::string curve_d(const std::string& svg, const std::string& joint, const std::string& variable) {
+    const std::regex curve("data-joint=\"" + joint + "\" data-variable=\"" + variable +
+                           "\"[^>]* d=\"([^\"]*)\"");
+    std::smatch match;
+    return std::regex_search(svg, match, curve) ? match[1].str() : "";
+}
+
+TEST(PlotCli, NearestIsDrawnAsStepsWithRisers) {
+    const auto run = run_armlint({"plot", kPress, "--clip", "work", "--joint", "gauge"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto points = path_points(curve_d(run.out, "gauge", "scale"));
+    ASSERT_GT(points.size(), 4u);
+    // scale [1, 1.2, 1.4, 1.2] looping: four jumps, at t = 1/8, 3/8, 5/8 and 7/8, each a
+    // vertical riser (the same x, another y); flat in between.
+    int risers = 0;
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        const bool same_x = std::abs(points[i].first - points[i - 1].first) < 0.02;
+        if (same_x && points[i].second != points[i - 1].second) ++risers;
+        if (!same_x) {
+            EXPECT_EQ(points[i].second, points[i - 1].second) << i;
+        }
+    }
+    EXPECT_EQ(risers, 4);
+    EXPECT_EQ(run.out.find(R"(data-joint="piston")"), std::string::npos);  // --joint filters
+    EXPECT_EQ(run.out.find(R"(data-clip="open")"), std::string::npos);     // --clip filters
+    EXPECT_NE(run.out.find(R"(data-event="piston_out" data-time="0.25")"), std::string::npos);
+}
+
+TEST(PlotCli, UnknownNamesAreUsageErrors) {
+    const auto clip = run_armlint({"plot", kPress, "--clip", "shut"});
+    EXPECT_EQ(clip.exit_code, 2);
+    EXPECT_NE(clip.err.find("no clip `shut`"), std::string::npos) << clip.err;
+    EXPECT_NE(clip.err.find("open, work"), std::string::npos) << clip.err;
+    const auto joint = run_armlint({"plot", kPress, "--joint", "hinge"});
+    EXPECT_EQ(joint.exit_code, 2);
+    EXPECT_NE(joint.err.find("gauge, lid, piston"), std::string::npos) << joint.err;
+    EXPECT_EQ(run_armlint({"plot", "no/such/file.json"}).exit_code, 2);
+    EXPECT_EQ(run_armlint({"plot", kPress, "--format", "png"}).exit_code, 2);
+}
+
+TEST(PlotCli, FilesWithErrorsAreRefused) {
+    const auto run = run_armlint({"plot", "samples/bad/unknown-variable.json"});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_TRUE(run.out.empty());
+    EXPECT_NE(run.err.find("V401"), std::string::npos) << run.err;
+}
+
+TEST(PlotCli, HtmlPageIsOfflineAndHasEveryClip) {
+    const testing::TempPack dir("plot-html");
+    const std::string page = dir.path("press.html");
+    const auto run = run_armlint({"plot", kPress, "-o", page});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(run.out.empty());
+    const std::string html = testing::read_file(page);
+    EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+    EXPECT_NE(html.find(R"(<svg xmlns="http://www.w3.org/2000/svg" class="armlint-plot")"),
+              std::string::npos);
+    EXPECT_NE(html.find(R"(data-clip="open")"), std::string::npos);
+    EXPECT_NE(html.find(R"(data-clip="work")"), std::string::npos);
+    EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
+    // Nothing to fetch: the only URL is the SVG namespace.
+    EXPECT_EQ(count_of(html, "http:"), count_of(html, "http://www.w3.org/2000/svg"));
+    EXPECT_EQ(count_of(html, "https:"), 0u);
+    EXPECT_EQ(html.find("src="), std::string::npos);
+}
+
+TEST(PlotCli, UserTextIsEscapedAndPrintable) {
+    const testing::TempPack dir("plot-escape");
+    const std::string file = dir.write("a.json", R"({
+  "joints": {"<j&\"'>": {"0": [1]}},
+  "clips": {"c<1>": {"loop": true,
+    "joint_clips": {"<j&\"'>": [{"variable": "offset_x", "type": "uniform",
+      "interpolation": "linear", "samples": [0, 1]}]},
+    "events": {"0.5": "\u0001<b>\u0085 )"
+                                                 "\xFF"
+                                                 R"(&"}}}
+})");
+    const auto run = run_armlint({"plot", file});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(is_valid_utf8(run.out));
+    for (char c : run.out) {
+        EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 && c != '\n') << int(c);
+    }
+    EXPECT_NE(run.out.find(R"(data-joint="&lt;j&amp;&quot;&#39;&gt;" data-variable="offset_x")"),
+              std::string::npos);
+    EXPECT_NE(run.out.find(R"(data-clip="c&lt;1&gt;")"), std::string::npos);
+    EXPECT_NE(run.out.find(R"(data-event="\x01&lt;b&gt;\u0085 )"), std::string::npos) << run.out;
+    EXPECT_EQ(run.out.find("<b>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace armlint
