@@ -38,3 +38,12 @@ set_tests_properties(PreCommitHookFailsOnBadAndPassesOnFixed PROPERTIES SKIP_RET
 add_test(NAME SchemaValidatesSamples
   COMMAND ${ARMLINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_validate.py ${PROJECT_SOURCE_DIR}
     $<TARGET_FILE:armlint>)
+
+# The picture commands' pages in Debian's Chromium, driven by playwright-core (tests/browser;
+# skipped without them).
+foreach(page preview plot)
+  add_test(NAME BrowserShows_${page}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-test ${page}_page_test.js
+            $<TARGET_FILE:armlint> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser-${page})
+  set_tests_properties(BrowserShows_${page} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endforeach()
