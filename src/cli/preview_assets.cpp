@@ -52,7 +52,7 @@ struct TextureLoader {
         const auto size = png ? png_size(*png) : std::nullopt;
         int index = -1;
         if (!size || size->first == 0) {
-            missing.insert(location);
+            missing.insert(pack::to_string(pack::parse_resource_location(location)));
         } else {
             // An animated texture (with a .mcmeta) is a strip of square frames; UV 0..16 is
             // its first frame.

@@ -1,6 +1,9 @@
 // `armlint preview ARMATURE`: the model's cuboids moved by the evaluator's element transforms,
 // one frame as SVG or every frame of every clip as an interactive offline page.
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 
 #include "armlint/java_numbers.hpp"
@@ -32,6 +35,22 @@ constexpr std::array<const char*, 9> kJointColours = {"#4e79a7", "#f28e2b", "#e1
                                                       "#b07aa1", "#ff9da7", "#9c755f"};
 constexpr const char* kNoJointColour = "#bab0ac";
 
+// Joint j's colour: the palette, then darker, then lighter, so that up to 27 joints differ.
+std::string joint_colour(std::size_t joint) {
+    const std::string base = kJointColours[joint % kJointColours.size()];
+    const std::size_t round = joint / kJointColours.size() % 3;
+    if (round == 0) return base;
+    unsigned rgb = 0;
+    std::sscanf(base.c_str() + 1, "%6x", &rgb);
+    std::string out = "#";
+    for (int shift : {16, 8, 0}) {
+        const unsigned c = rgb >> shift & 0xFF;
+        const unsigned mixed = round == 1 ? c * 6 / 10 : c + (255 - c) / 2;
+        out += fmt::format("{:02x}", mixed);
+    }
+    return out;
+}
+
 render::PreviewStyle base_style(const Armature& armature, const PreviewAssets& assets,
                                 render::ViewKind view) {
     render::PreviewStyle style;
@@ -44,7 +63,7 @@ render::PreviewStyle base_style(const Armature& armature, const PreviewAssets& a
         render::ElementLook look;
         look.face_texture = assets.face_texture[i];
         const std::size_t slot = owners[i] ? *owners[i] : armature.joints.size();
-        look.colour = owners[i] ? kJointColours[*owners[i] % kJointColours.size()] : kNoJointColour;
+        look.colour = owners[i] ? joint_colour(*owners[i]) : kNoJointColour;
         if (owners[i]) look.joint = armature.joints[*owners[i]].name;
         const auto& faces = assets.model.elements[i].faces;
         for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -55,8 +74,7 @@ render::PreviewStyle base_style(const Armature& armature, const PreviewAssets& a
     for (std::size_t j = 0; j < in_legend.size(); ++j) {
         if (!in_legend[j]) continue;
         style.legend.push_back(j < armature.joints.size()
-                                   ? render::LegendEntry{armature.joints[j].name,
-                                                         kJointColours[j % kJointColours.size()]}
+                                   ? render::LegendEntry{armature.joints[j].name, joint_colour(j)}
                                    : render::LegendEntry{"no joint", kNoJointColour});
     }
     return style;

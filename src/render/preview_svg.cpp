@@ -110,21 +110,40 @@ void render_floor(std::string& out, const PreviewStyle& style, const Pixels& to_
     out += "</g>";
 }
 
-void render_legend(std::string& out, const PreviewStyle& style, const FrameLabel& label,
-                   double top) {
+// Where each legend entry goes: rows that fit `width` pixels. Text width is estimated at 7.5
+// pixels a character (13px sans-serif), enough to keep entries apart.
+std::vector<Point2> legend_positions(const PreviewStyle& style, double width) {
+    std::vector<Point2> positions;
+    double x = 0, y = kLegendRow;
+    for (const LegendEntry& entry : style.legend) {
+        const double entry_width = 28 + 7.5 * static_cast<double>(printable(entry.label).size());
+        if (x > 0 && x + entry_width > width) x = 0, y += kLegendRow;
+        positions.push_back({x, y});
+        x += entry_width;
+    }
+    return positions;
+}
+
+double legend_height(const PreviewStyle& style, double width) {
+    const std::vector<Point2> positions = legend_positions(style, width);
+    return (positions.empty() ? kLegendRow : positions.back()[1]) + kLegendRow;
+}
+
+void render_legend(std::string& out, const PreviewStyle& style, const FrameLabel& label, double top,
+                   double width) {
     out +=
         fmt::format(R"~(<g class="legend" transform="translate({} {})">)~", kMargin, number(top));
     out +=
         fmt::format(R"(<text class="caption" y="0">{}t = {} · {} view</text>)",
                     label.clip.empty() ? "no clip · " : "clip " + escape_markup(label.clip) + " · ",
                     format_float(label.t), kViewNames[static_cast<std::size_t>(style.view)]);
-    double x = 0;
-    for (const LegendEntry& entry : style.legend) {
-        const std::string text = escape_markup(entry.label);
+    const std::vector<Point2> positions = legend_positions(style, width);
+    for (std::size_t i = 0; i < style.legend.size(); ++i) {
+        const auto [x, y] = positions[i];
         out += fmt::format(
             R"(<rect x="{}" y="{}" width="12" height="12" fill="{}"/><text x="{}" y="{}">{}</text>)",
-            number(x), kLegendRow - 10, entry.colour, number(x + 16), kLegendRow, text);
-        x += 28 + 7.5 * static_cast<double>(printable(entry.label).size());
+            number(x), number(y - 10), style.legend[i].colour, number(x + 16), number(y),
+            escape_markup(style.legend[i].label));
     }
     out += "</g>";
 }
@@ -176,7 +195,9 @@ std::string render_preview_frame(const PreviewStyle& style, const Scene& scene,
     const double width = (style.bounds.max_x - style.bounds.min_x) * style.scale + 2 * kMargin;
     const double model_height =
         (style.bounds.max_y - style.bounds.min_y) * style.scale + 2 * kMargin;
-    const double height = model_height + (standalone ? 2.5 * kLegendRow : 0);
+    const double legend_width = std::max(width - 2 * kMargin, 240.0);
+    const double height =
+        model_height + (standalone ? legend_height(style, legend_width) + kLegendRow / 2 : 0);
     // Pixels per block and where the block's centre is: a point p of the block is drawn at
     // centre + scale * (p - 0.5) along the view's right and down.
     const Point2 centre = to_px({0, 0});
@@ -201,7 +222,7 @@ std::string render_preview_frame(const PreviewStyle& style, const Scene& scene,
             render_face(out, face, look, element.index, to_px);
         out += "</g>";
     }
-    if (standalone) render_legend(out, style, label, model_height + 4);
+    if (standalone) render_legend(out, style, label, model_height + 4, legend_width);
     return out + "</svg>\n";
 }
 

@@ -48,8 +48,9 @@ struct FrameLabel {
 };
 
 // One frame: the root <svg data-t data-clip data-view data-scale data-centre> (pixels per block,
-// the block centre's pixel position). `standalone`: a complete SVG file with its textures, style, caption and legend;
-// otherwise a frame for the HTML page, which holds those once (textures as #armlint-tex-K).
+// the block centre's pixel position). `standalone`: a complete SVG file with its textures, style,
+// caption and legend; otherwise a frame for the HTML page, which holds those once (textures as
+// #armlint-tex-K).
 std::string render_preview_frame(const PreviewStyle& style, const Scene& scene,
                                  const FrameLabel& label, bool standalone);
 
