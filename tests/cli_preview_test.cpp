@@ -144,7 +144,7 @@ TEST(PreviewCli, HtmlHasEveryFrameOfEveryClipOffline) {
     EXPECT_EQ(count_of(html, "<template data-clip="), 24u);
     EXPECT_NE(html.find(R"(<template data-clip="1" data-frame="11" data-t="0.9166667">)"),
               std::string::npos);
-    EXPECT_NE(html.find(R"(data-event="creak" data-time="0.5" style="left:50%")"),
+    EXPECT_NE(html.find(R"(data-event="creak" data-time="0.5" style="left:54.545%")"),
               std::string::npos);
     EXPECT_NE(html.find(R"(<option value="1" data-name="work">work (loops)</option>)"),
               std::string::npos);

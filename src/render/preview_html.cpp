@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "armlint/float_format.hpp"
@@ -16,7 +17,7 @@ body{margin:0;font:14px/1.4 system-ui,sans-serif;color:#222;background:#e9e6e0}
 main{max-width:980px;margin:0 auto;padding:16px}
 h1{font-size:17px;margin:0 0 4px;word-break:break-all}
 .notes{margin:0 0 10px;padding-left:18px;color:#555;font-size:13px}
-#player{display:inline-block;min-width:min(100%,600px)}
+#player{display:inline-block;min-width:420px}
 #stage{background:#f4f2ee;border:1px solid #c9c3b8;border-radius:6px;display:inline-block}
 #stage svg{display:block}
 .controls{display:flex;gap:10px;align-items:center;margin:10px 0 4px;flex-wrap:wrap}
@@ -119,13 +120,17 @@ void render_timelines(std::string& out, const HtmlPreview& page) {
         const HtmlClip& clip = page.clips[c];
         out +=
             fmt::format(R"(<div class="timeline" data-clip="{}"{}>)", c, c == 0 ? "" : " hidden");
+        // The slider's thumb is at k / (n - 1) of its width for frame k, t = k / n.
+        const double n = static_cast<double>(clip.times.size());
+        const double stretch = n > 1 ? n / (n - 1) : 1;
         for (const StoredEvent& event : clip.events) {
             const bool on_line = std::isfinite(event.time) && event.time >= 0 && event.time <= 1;
             out +=
                 fmt::format(R"(<span class="event" data-event="{}" data-time="{}" )"
                             R"(style="left:{}%">{}{}</span>)",
                             escape_markup(event.text), format_float(event.time),
-                            on_line ? number(event.time * 100, 3) : "0", escape_markup(event.text),
+                            on_line ? number(std::min(100.0, event.time * stretch * 100), 3) : "0",
+                            escape_markup(event.text),
                             on_line ? "" : " (t = " + format_float(event.time) + ")");
         }
         out += fmt::format(R"(<span class="seam" style="right:0">{}</span></div>)",

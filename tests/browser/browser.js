@@ -15,8 +15,9 @@ async function openPage(url, viewport = { width: 1000, height: 900 }) {
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push('console error: ' + m.text()); });
   page.on('pageerror', (e) => problems.push('page error: ' + e.message));
+  const own = url.split('#')[0];
   page.on('request', (r) => {
-    if (r.url() !== url && !r.url().startsWith('data:')) problems.push('request: ' + r.url());
+    if (r.url() !== own && !r.url().startsWith('data:')) problems.push('request: ' + r.url());
   });
   page.on('requestfailed', (r) => { if (!r.url().startsWith('data:')) problems.push('failed: ' + r.url()); });
   await page.goto(url, { waitUntil: 'load' });

@@ -60,6 +60,14 @@ async function checkPlayer() {
   await only.evaluate((style) => style.remove());
   await page.locator('#time').fill('15');
 
+  // open's event creak (t = 0.5) sits under the slider's thumb at frame 10 of 20; the thumb's
+  // centre runs from half a thumb in to half a thumb before the end (16px thumb).
+  const slider = await page.locator('#time').boundingBox();
+  const creak = await page.locator('[data-event="creak"][data-time="0.5"]').boundingBox();
+  const thumb = slider.x + 8 + (10 / 19) * (slider.width - 16);
+  check(Math.abs(creak.x + 1 - thumb) < 4, `the creak marker (x ${creak.x.toFixed(0)}) is under ` +
+    `the slider at t = 0.5 (x ${thumb.toFixed(0)})`);
+
   await page.click('#play');
   await page.waitForTimeout(700);
   const playing = await frameInfo(page);
