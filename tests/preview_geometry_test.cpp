@@ -33,7 +33,7 @@ ModelElement cube(std::array<float, 3> from, std::array<float, 3> to) {
     return e;
 }
 
-const FaceQuad& face_of(const std::vector<FaceQuad>& faces, Facing facing) {
+FaceQuad face_of(const std::vector<FaceQuad>& faces, Facing facing) {
     for (const FaceQuad& f : faces) {
         if (f.facing == facing) return f;
     }
@@ -46,7 +46,7 @@ const FaceQuad& face_of(const std::vector<FaceQuad>& faces, Facing facing) {
 TEST(PreviewGeometry, VanillaRotationTurnsAboutTheOrigin) {
     ModelElement e = cube({4, 0, 4}, {12, 8, 12});
     e.rotation = ElementRotation{{8, 8, 8}, 1, 45, false};
-    const FaceQuad& up = face_of(element_faces(e), Facing::up);
+    const FaceQuad up = face_of(element_faces(e), Facing::up);
     expect_near(up.corners[0], {0.5 - std::sqrt(0.125), 0.5, 0.5});
     // The second vertex (west, south) goes to the south corner of the diamond.
     expect_near(up.corners[1], {0.5, 0.5, 0.5 + std::sqrt(0.125)});
@@ -62,11 +62,11 @@ TEST(PreviewGeometry, VanillaRotationTurnsAboutTheOrigin) {
 TEST(PreviewGeometry, VanillaRescaleStretchesTheOtherAxes) {
     ModelElement e = cube({4, 0, 4}, {12, 8, 12});
     e.rotation = ElementRotation{{8, 8, 8}, 1, 45, true};
-    const FaceQuad& up = face_of(element_faces(e), Facing::up);
+    const FaceQuad up = face_of(element_faces(e), Facing::up);
     expect_near(up.corners[0], {0, 0.5, 0.5});
     // 22.5° uses 1/cos 22.5°; y (the axis) is never stretched.
     e.rotation = ElementRotation{{8, 0, 8}, 1, 22.5f, true};
-    const FaceQuad& up2 = face_of(element_faces(e), Facing::up);
+    const FaceQuad up2 = face_of(element_faces(e), Facing::up);
     const double a = 22.5 * M_PI / 180, k = 1 / std::cos(a);
     const double x = -0.25 * std::cos(a) - 0.25 * std::sin(a);
     expect_near(up2.corners[0],
@@ -87,7 +87,7 @@ TEST(PreviewGeometry, ForgeScaleFromTheEvaluatorMovesCorners) {
     ASSERT_TRUE(m.has_value()) << m.error().message();
     ASSERT_TRUE(m->has_value());
     const ModelElement slab = cube({0, 0, 0}, {16, 8, 16});
-    const FaceQuad& north = face_of(element_faces(slab), Facing::north);
+    const FaceQuad north = face_of(element_faces(slab), Facing::north);
     // Vertex 0 of the north face is (east, up, north) = (1, 0.5, 0).
     expect_near(north.corners[0], {1, 0.5, 0});
     const Vec3 moved = transform_point(**m, north.corners[0]);
@@ -110,7 +110,7 @@ TEST(PreviewGeometry, DefaultUvFollowsTheBox) {
     // Vertex 0 of the north face (east, up) takes (u1, v1); a 90° face rotation moves it on.
     ModelElement r = e;
     r.faces[2] = ModelFace{"all", std::array<float, 4>{0, 0, 16, 8}, 90};
-    const FaceQuad& north = face_of(element_faces(r), Facing::north);
+    const FaceQuad north = face_of(element_faces(r), Facing::north);
     EXPECT_EQ(north.uv[0], (Uv{0, 8}));
     EXPECT_EQ(north.uv[1], (Uv{16, 8}));
     EXPECT_EQ(north.uv[3], (Uv{0, 0}));
