@@ -134,6 +134,45 @@ TEST(PreviewCli, HighlightMovingGreysWhatTheClipNeverMoves) {
     EXPECT_EQ(element_group(run.out, 3).find(R"(class="greyed")"), std::string::npos);
 }
 
+// Each clip of the page greys what that clip never moves: open moves only the lid.
+TEST(PreviewCli, HtmlGreysPerClip) {
+    const testing::TempPack dir("preview-grey");
+    const std::string page = dir.path("press.html");
+    const auto run =
+        run_armlint({"preview", kPress, "--frames", "2", "--highlight-moving", "-o", page});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::string html = testing::read_file(page);
+    const auto frame = [&](int clip) {
+        const std::size_t at = html.find("<template data-clip=\"" + std::to_string(clip) + "\"");
+        return html.substr(at, html.find("</template>", at) - at);
+    };
+    EXPECT_EQ(element_group(frame(0), 1).find("greyed"), std::string::npos);  // open: the lid
+    EXPECT_NE(element_group(frame(0), 2).find("greyed"), std::string::npos);
+    EXPECT_NE(element_group(frame(1), 1).find("greyed"), std::string::npos);  // work: not it
+    EXPECT_EQ(element_group(frame(1), 2).find("greyed"), std::string::npos);
+}
+
+// Without clips there is still the rest pose to look at.
+TEST(PreviewCli, AnArmatureWithoutClipsShowsTheRestPose) {
+    const testing::TempPack pack("preview-noclips");
+    const std::string armature = pack.write("assets/demo/armatures/block/still.json",
+                                            R"({"joints": {"j": {"0": [1]}}, "clips": {}})");
+    pack.write("assets/demo/models/block/still.json", R"({"elements": [{"from": [0, 0, 0],
+      "to": [16, 8, 16], "faces": {"up": {"texture": "#a"}, "north": {"texture": "#a"}}}]})");
+    const auto svg = run_armlint({"preview", armature});
+    ASSERT_EQ(svg.exit_code, 0) << svg.err;
+    EXPECT_NE(svg.out.find(R"(data-t="0" data-clip="")"), std::string::npos);
+    EXPECT_NE(svg.out.find(R"(<g data-element="0" data-joint="j" data-moved="false")"),
+              std::string::npos);
+    const auto html = run_armlint({"preview", armature, "--format", "html"});
+    ASSERT_EQ(html.exit_code, 0) << html.err;
+    EXPECT_EQ(count_of(html.out, "<template data-clip="), 1u);
+    EXPECT_NE(html.out.find("(rest pose)"), std::string::npos);
+    const auto plot = run_armlint({"plot", armature});
+    EXPECT_EQ(plot.exit_code, 0);
+    EXPECT_NE(plot.err.find("no clips"), std::string::npos);
+}
+
 TEST(PreviewCli, HtmlHasEveryFrameOfEveryClipOffline) {
     const testing::TempPack dir("preview-html");
     const std::string page = dir.path("press.html");

@@ -157,15 +157,16 @@ std::string render_html(const Armature& armature, const PreviewAssets& assets,
     style = fitted(style, clips, render_clip(armature, nullptr, assets, times, view).scenes[0]);
     render::HtmlPreview page{s.file, {"model: " + assets.model_path}, {}};
     page.notes.insert(page.notes.end(), assets.notes.begin(), assets.notes.end());
-    std::string out;
     for (RenderedClip& clip : clips) {
-        page.clips.push_back({clip.frames.name, clip.frames.loop, clip.frames.events, {}, {}});
+        page.clips.push_back({clip.frames.name, clip.frames.loop, clip.frames.events, {}, {}, {}});
         for (const render::PreviewFrame& frame : clip.frames.frames)
             page.clips.back().times.push_back(frame.t);
+        // Each clip greys what it never moves.
+        for (const render::ElementLook& look : clip_style(style, clip, s.highlight_moving).elements)
+            page.clips.back().greyed.push_back(look.greyed);
         page.clips.back().frames = std::move(clip.scenes);
     }
-    // One style for the page; greyed elements follow the first clip's motion.
-    return render::render_preview_html(clip_style(style, clips[0], s.highlight_moving), page);
+    return render::render_preview_html(style, page);
 }
 
 std::string render_svg(const Armature& armature, const PreviewAssets& assets,

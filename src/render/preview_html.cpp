@@ -170,10 +170,14 @@ std::string render_preview_html(const PreviewStyle& style, const HtmlPreview& pa
     render_legend(out, style);
     for (std::size_t c = 0; c < page.clips.size(); ++c) {
         const HtmlClip& clip = page.clips[c];
+        PreviewStyle clip_style = style;
+        for (std::size_t i = 0; i < clip.greyed.size() && i < clip_style.elements.size(); ++i)
+            clip_style.elements[i].greyed = clip.greyed[i];
         for (std::size_t f = 0; f < clip.frames.size(); ++f) {
             out += fmt::format(R"(<template data-clip="{}" data-frame="{}" data-t="{}">)", c, f,
                                format_float(clip.times[f]));
-            out += render_preview_frame(style, clip.frames[f], {clip.name, clip.times[f]}, false);
+            out +=
+                render_preview_frame(clip_style, clip.frames[f], {clip.name, clip.times[f]}, false);
             out += "</template>\n";
         }
     }

@@ -18,6 +18,7 @@ struct HtmlClip {
     std::vector<StoredEvent> events;
     std::vector<float> times;   // of the frames
     std::vector<Scene> frames;  // same length as times
+    std::vector<bool> greyed;   // by element index: drawn greyed in this clip's frames
 };
 
 struct HtmlPreview {
