@@ -43,9 +43,9 @@ std::string colour_of(Variable v) {
     }
 }
 
-// 1, 2, 2.5 or 5 times a power of ten, about a quarter of the range.
+// 1, 2, 2.5 or 5 times a power of ten, about a fifth of the range (four to six ticks).
 double tick_step(double range) {
-    const double rough = range / 4;
+    const double rough = range / 5;
     const double power = std::pow(10, std::floor(std::log10(rough)));
     for (double m : {1.0, 2.0, 2.5, 5.0}) {
         if (m * power >= rough) return m * power;
@@ -154,8 +154,18 @@ void render_chart_legend(std::string& out, const PlotChart& chart, double top) {
 }
 
 double clip_height(const PlotClip& clip) {
-    return kHeaderHeight +
-           std::max<double>(1, static_cast<double>(clip.charts.size())) * kChartHeight;
+    if (clip.charts.empty()) return kHeaderHeight;  // one line saying why
+    return kHeaderHeight + static_cast<double>(clip.charts.size()) * kChartHeight;
+}
+
+// A long path keeps its end (the pack-relative part), which says most.
+std::string shortened(const std::string& text, std::size_t keep) {
+    const std::string shown = printable(text);
+    if (shown.size() <= keep) return shown;
+    std::size_t from = shown.size() - keep;
+    while (from < shown.size() && (static_cast<unsigned char>(shown[from]) & 0xC0) == 0x80)
+        ++from;  // not inside a UTF-8 sequence
+    return "\u2026" + shown.substr(from);
 }
 
 void render_events(std::string& out, const PlotClip& clip) {
@@ -187,24 +197,24 @@ void render_events(std::string& out, const PlotClip& clip) {
 
 std::string clip_summary(const PlotClip& clip) {
     if (clip.loop) return "loops: the last sample interpolates back to sample 0 at t = 1";
-    return "plays once: Forge wraps t at 1 too, so t = 1 shows sample 0 again and the last "
-           "sample is only approached";
+    return "plays once: Forge wraps t at 1 too, so t = 1 is sample 0 again";
 }
 
 // One clip's charts, drawn from y = 0 down (clip_height tall).
 void render_clip(std::string& out, const PlotClip& clip) {
     const std::string name = escape_markup(clip.name);
     out += fmt::format(R"(<text class="clip-title" x="{}" y="18">clip {}</text>)", kLeft, name);
-    out += fmt::format(R"(<text class="summary" x="{}" y="{}">{}</text>)",
-                       kLeft + 10 + 7.8 * static_cast<double>(printable(clip.name).size() + 5), 18,
-                       clip_summary(clip));
+    // 15px bold runs at about 9px a character.
+    const double title_width = 9.2 * static_cast<double>(printable(clip.name).size() + 5);
+    out += fmt::format(R"(<text class="summary" x="{}" y="18">{}</text>)",
+                       number(kLeft + title_width + 10), clip_summary(clip));
     if (clip.error) {
         out += fmt::format(
             R"(<text class="error" x="{}" y="{}">Forge fails to start this clip: {}</text>)", kLeft,
-            kHeaderHeight + 20, escape_markup(clip.error->detail));
+            kHeaderHeight - 22, escape_markup(clip.error->detail));
     } else if (clip.charts.empty()) {
         out += fmt::format(R"(<text class="summary" x="{}" y="{}">no animated variable</text>)",
-                           kLeft, kHeaderHeight + 20);
+                           kLeft, kHeaderHeight - 22);
     }
     double top = kHeaderHeight;
     for (const PlotChart& chart : clip.charts) {
@@ -253,7 +263,7 @@ std::string render_plot_svg(const std::string& title, const std::vector<PlotClip
     out += "<style>" + std::string(kPlotCss) + "</style>";
     out += R"(<rect width="100%" height="100%" fill="#fff"/>)";
     out += fmt::format(R"(<text class="file-title" x="{}" y="22">armlint plot · {}</text>)", kLeft,
-                       escape_markup(title));
+                       escape_markup(shortened(title, 80)));
     double top = kTitleHeight;
     for (const PlotClip& clip : clips) {
         out += fmt::format(R"~(<g data-clip="{}" transform="translate(0 {})">)~",
