@@ -64,6 +64,7 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
 # The file that instantiates RapidJSON's reader with each kind's walker: GCC's default budget for

@@ -11,7 +11,8 @@ file(GLOB ARMLINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
   ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(armlint_tests ${ARMLINT_TEST_SOURCES})
 target_link_libraries(armlint_tests PRIVATE armlint_core GTest::gtest GTest::gtest_main)
-target_include_directories(armlint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The picture commands' pure parts (src/render, src/pack) are tested directly.
+target_include_directories(armlint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 # End-to-end tests run the real binary on the project's samples/ and golden files.
 target_compile_definitions(armlint_tests PRIVATE
   ARMLINT_BINARY="$<TARGET_FILE:armlint>"
@@ -37,3 +38,12 @@ set_tests_properties(PreCommitHookFailsOnBadAndPassesOnFixed PROPERTIES SKIP_RET
 add_test(NAME SchemaValidatesSamples
   COMMAND ${ARMLINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_validate.py ${PROJECT_SOURCE_DIR}
     $<TARGET_FILE:armlint>)
+
+# The picture commands' pages in Debian's Chromium, driven by playwright-core (tests/browser;
+# skipped without them).
+foreach(page preview plot)
+  add_test(NAME BrowserShows_${page}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run-test ${page}_page_test.js
+            $<TARGET_FILE:armlint> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser-${page})
+  set_tests_properties(BrowserShows_${page} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endforeach()

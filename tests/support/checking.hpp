@@ -1,10 +1,16 @@
 // Helpers shared by the tests: check a JSON text or a file and get located diagnostics.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "armlint/check.hpp"
+
+namespace armlint {
+// How GoogleTest names a Rule parameter (defined in rule_samples_test.cpp).
+void PrintTo(const Rule& rule, std::ostream* os);
+}  // namespace armlint
 
 namespace armlint::testing {
 
