@@ -161,12 +161,15 @@ TEST(CheckCli, DirectoryWalkChecksArmaturesFoldersInSortedOrder) {
     EXPECT_NE(first, std::string::npos) << run.out;
     EXPECT_NE(second, std::string::npos) << run.out;
     EXPECT_LT(first, second);
-    EXPECT_EQ(run.out.find("models"), std::string::npos);
-    // No PATH means the current directory; an explicit file is checked wherever it is.
+    EXPECT_EQ(run.out.find("\nassets/mod/models/"), std::string::npos) << run.out;
+    // No PATH means the current directory; an explicit file is checked wherever it is, as what
+    // its path says it is: a model is read as a model, not linted as an armature.
     EXPECT_EQ(run_armlint({"check", "-q"}, "", {}, dir.string()).out, run.out);
     const auto model =
-        run_armlint({"check", "-q", "assets/mod/models/block/b.json"}, "", {}, dir.string());
-    EXPECT_NE(model.out.find("error[V401]"), std::string::npos);
+        run_armlint({"check", "assets/mod/models/block/b.json"}, "", {}, dir.string());
+    EXPECT_EQ(model.exit_code, 0) << model.out;
+    EXPECT_NE(model.out.find("0 errors, 0 warnings in 0 of 1 file"), std::string::npos)
+        << model.out;
     fs::remove_all(dir);
 }
 

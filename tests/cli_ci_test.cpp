@@ -85,8 +85,8 @@ TEST(Formats, GithubUsesNoticeForInfos) {
 
 TEST(Formats, JunitHasOneTestcasePerFileAndFailuresForErrors) {
     TempDir dir("junit");
-    dir.write("assets/m/armatures/a.json", kMixed);
-    dir.write("assets/m/armatures/b.json", kWarningOnly);
+    dir.write("packs/m/armatures/a.json", kMixed);
+    dir.write("packs/m/armatures/b.json", kWarningOnly);
     const auto run = run_armlint({"check", "--format", "junit", "."}, "", {}, dir.path().string());
     EXPECT_EQ(run.exit_code, 1);
     EXPECT_EQ(run.out.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites", 0), 0u);
@@ -139,8 +139,8 @@ TEST(Gating, StatisticsCountPerRule) {
 TEST(Config, RulesSeveritiesSelectionAndPerFileIgnores) {
     TempDir dir("config");
     dir.write(".git/HEAD", "ref: refs/heads/main\n");
-    dir.write("assets/m/armatures/a.json", kMixed);
-    dir.write("assets/legacy/armatures/b.json", kMixed);
+    dir.write("packs/m/armatures/a.json", kMixed);
+    dir.write("packs/legacy/armatures/b.json", kMixed);
     dir.write("armlint.toml", R"(# armlint configuration
 fail-on = "warning"
 
@@ -149,15 +149,15 @@ V401 = "warning"      # a code
 unknown-key = "off"   # a name
 
 [per-file-ignores]
-"assets/legacy/**" = ["C301", "V4"]
+"packs/legacy/**" = ["C301", "V4"]
 )");
     dir.write("sub/x.txt", "");
     // Found from a sub-folder by walking up; V401 is now a warning, K102 off.
     const auto run = run_armlint({"check", "--format", "concise", "-q", ".."}, "", {},
                                  (dir.path() / "sub").string());
     EXPECT_EQ(run.out,
-              "../assets/m/armatures/a.json:1:51: warning[C301]: the clip `open` has no `loop`\n"
-              "../assets/m/armatures/a.json:2:40: warning[V401]: unknown variable `offset_q`\n")
+              "../packs/m/armatures/a.json:1:51: warning[C301]: the clip `open` has no `loop`\n"
+              "../packs/m/armatures/a.json:2:40: warning[V401]: unknown variable `offset_q`\n")
         << run.out << run.err;
     EXPECT_EQ(run.exit_code, 1);  // fail-on = "warning"
     const auto ignoring = run_armlint({"check", "--format", "concise", "-q", "--no-config", "."},
@@ -168,15 +168,15 @@ unknown-key = "off"   # a name
 
 TEST(Config, IncludeAndExcludeGlobsForTheWalk) {
     TempDir dir("globs");
-    dir.write("assets/m/armatures/a.json", kMixed);
-    dir.write("assets/m/armatures/old/b.json", kMixed);
+    dir.write("packs/m/armatures/a.json", kMixed);
+    dir.write("packs/m/armatures/old/b.json", kMixed);
     dir.write("extra/c.json", kMixed);
     dir.write(".armlint.toml", "include = [\"extra/*.json\"]\nexclude = [\"**/old/**\"]\n");
     const auto run = run_armlint({"check", "--format", "concise", "-q", "--select", "V401"}, "", {},
                                  dir.path().string());
     EXPECT_EQ(run.out,
-              "assets/m/armatures/a.json:2:40: error[V401]: unknown variable `offset_q`\n"
-              "extra/c.json:2:40: error[V401]: unknown variable `offset_q`\n")
+              "extra/c.json:2:40: error[V401]: unknown variable `offset_q`\n"
+              "packs/m/armatures/a.json:2:40: error[V401]: unknown variable `offset_q`\n")
         << run.out << run.err;
 }
 
@@ -202,7 +202,7 @@ TEST(Config, MistakesAreErrorsWithTheirPositionAndExitTwo) {
 TEST(Parallel, SameOutputWithAnyNumberOfJobs) {
     TempDir dir("jobs");
     for (int i = 0; i < 40; ++i) {
-        dir.write("assets/m/armatures/f" + std::to_string(i) + ".json",
+        dir.write("packs/m/armatures/f" + std::to_string(i) + ".json",
                   i % 3 ? kMixed : kWarningOnly);
     }
     const auto one = run_armlint({"check", "-j", "1", "."}, "", {}, dir.path().string());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <rapidjson/document.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -34,9 +35,11 @@ class Corpus : public ::testing::Test {
                          << " is not here (a clone without ../shared)";
         }
     }
-    // path suffix -> findings, from one run over the whole corpus
-    std::map<std::string, std::vector<Finding>> findings(int& exit_code) {
-        const auto run = run_armlint({"check", "--format", "json", corpus_dir()});
+    // path suffix -> findings, from one run over the whole corpus (or a jar of it)
+    std::map<std::string, std::vector<Finding>> findings(int& exit_code,
+                                                         const std::string& target = "") {
+        const auto run =
+            run_armlint({"check", "--format", "json", target.empty() ? corpus_dir() : target});
         exit_code = run.exit_code;
         rapidjson::Document doc;
         doc.Parse(run.out.c_str());
@@ -44,7 +47,9 @@ class Corpus : public ::testing::Test {
         if (doc.HasParseError()) return out;
         for (const auto& file : doc["files"].GetArray()) {
             std::string path = file["path"].GetString();
-            path = path.substr(path.find("corpus/") + 7);
+            const std::size_t jar = path.find(".jar!/");
+            path = jar != std::string::npos ? path.substr(jar + 6)
+                                            : path.substr(path.find("corpus/") + 7);
             for (const auto& d : file["diagnostics"].GetArray()) {
                 out[path].push_back({d["code"].GetString(), d["line"].GetInt(),
                                      d["column"].GetInt(), d["pointer"].GetString()});
@@ -76,7 +81,8 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
         for (const Finding& f : list) {
             ++counts[f.code];
             if (f.code[0] == 'C' && f.code == "C303") continue;
-            if (f.code == "J210" || f.code == "J211" || f.code == "S011") continue;
+            if (f.code == "J210" || f.code == "J211" || f.code == "S011" || f.code == "M603")
+                continue;
             problems.push_back(path.substr(path.rfind('/') + 1) + " " + f.code + " " +
                                std::to_string(f.line) + ":" + std::to_string(f.column) + " " +
                                f.pointer);
@@ -89,7 +95,27 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
     EXPECT_EQ(counts["C301"], 1);
     EXPECT_EQ(counts["J208"], 2);
     EXPECT_EQ(counts["E507"], 17);
-    EXPECT_EQ(problems.size(), 21u) << ::testing::PrintToString(problems);
+    // Across files: 6 armatures without a model (Forge never loads them), 6 element indices
+    // past the end of the model's elements in 5 armatures (the joint moves nothing), and one
+    // armature path with upper-case letters (never found in a jar). tests/pack_test.cpp has
+    // the small versions; the README lists them.
+    EXPECT_EQ(counts["M601"], 6);
+    EXPECT_EQ(counts["M602"], 6);
+    EXPECT_EQ(counts["M606"], 1);
+    EXPECT_EQ(counts["M603"],
+              3);  // infos: parents outside the pack (block/cube_all, builtin/entity)
+    EXPECT_EQ(counts["M604"] + counts["M605"], 0);
+    EXPECT_EQ(problems.size(), 34u) << ::testing::PrintToString(problems);
+    for (const char* expected :
+         {"myanim_arm.json M602 4:18 ", "myanim_arm.json M602 5:18 ",
+          "harvesterarm.json M602 33:13 ", "harvesterarm.json M602 46:13 ",
+          "jimplayer.json M602 5:7 ", "compressor.json M602 5:7 ", "simple_chest.json M601 1:1 ",
+          "harvesterarm_old.json M601 1:1 ", "lexicon_firstperson.json M601 1:1 ",
+          "inversion_pillar.json M601 1:1 ", "anidemo.json M601 1:1 ", "pump_head.json M601 1:1 ",
+          "blockCrusher.json M606 1:1 "}) {
+        EXPECT_NE(std::find(problems.begin(), problems.end(), expected), problems.end())
+            << expected;
+    }
     EXPECT_NE(std::find(problems.begin(), problems.end(),
                         "simple_chest.json V408 19:18 /clips/moving/joint_clips/lit/0/samples"),
               problems.end());
@@ -100,6 +126,37 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
               problems.end());
     // The two state machines kept under armatures/ are recognised, not misreported.
     EXPECT_EQ(counts["S011"], 2);
+}
+
+// The same files zipped into one jar give the same findings (paths aside): the archive is read
+// in place, the models found through it.
+TEST_F(Corpus, AJarOfTheCorpusGivesTheSameFindings) {
+    const fs::path jar =
+        fs::temp_directory_path() / ("armlint-corpus-" + std::to_string(::getpid()) + ".jar");
+    const std::string zip =
+        "cd '" + corpus_dir() +
+        "' && python3 -c \"import sys, zipfile, os\n"
+        "with zipfile.ZipFile(sys.argv[1], 'w', zipfile.ZIP_DEFLATED) as z:\n"
+        "    for d, _, fs in os.walk('.'):\n"
+        "        for f in fs: z.write(os.path.join(d, f), os.path.join(d, f)[2:])\" '" +
+        jar.string() + "'";
+    ASSERT_EQ(std::system(zip.c_str()), 0) << zip;
+    int folder_exit = -1, jar_exit = -1;
+    const auto from_folder = findings(folder_exit);
+    const auto from_jar = findings(jar_exit, jar.string());
+    fs::remove(jar);
+    EXPECT_EQ(folder_exit, jar_exit);
+    ASSERT_EQ(from_folder.size(), from_jar.size());
+    for (const auto& [path, list] : from_folder) {
+        auto it = from_jar.find(path);
+        ASSERT_NE(it, from_jar.end()) << path;
+        ASSERT_EQ(it->second.size(), list.size()) << path;
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            EXPECT_EQ(it->second[i].code, list[i].code) << path;
+            EXPECT_EQ(it->second[i].line, list[i].line) << path;
+            EXPECT_EQ(it->second[i].column, list[i].column) << path;
+        }
+    }
 }
 
 }  // namespace

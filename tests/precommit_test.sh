@@ -15,9 +15,14 @@ git config --global user.name test
 git config --global init.defaultBranch main
 git config --global --add safe.directory '*'
 repo="$work/mod"
-mkdir -p "$repo/assets/mod/armatures/block"
+mkdir -p "$repo/assets/mod/armatures/block" "$repo/assets/mod/models/block"
 cp "$project/samples/good/chest_lid.json" "$repo/assets/mod/armatures/block/good.json"
 cp "$project/samples/bad/unknown-variable.json" "$repo/assets/mod/armatures/block/bad.json"
+# Their models (pre-commit passes only the armatures; armlint reads the models from disk).
+cube='{"from": [0, 0, 0], "to": [16, 16, 16]}'
+for name in good bad; do
+  echo "{\"elements\": [$cube, $cube, $cube, $cube]}" > "$repo/assets/mod/models/block/$name.json"
+done
 cd "$repo"
 git init -q
 git add .

@@ -22,6 +22,9 @@ TEST_P(RuleExample, BadFiresAndGoodDoesNot) {
     const Rule& rule = GetParam();
     // A thousand levels of nesting do not fit an example; samples/bad/deep-nesting.json has them.
     if (rule.id == RuleId::deep_nesting) GTEST_SKIP() << "the example only sketches the nesting";
+    if (rule.kind == RuleKind::pack) {
+        GTEST_SKIP() << "a pack rule needs several files: tests/pack_test.cpp runs samples/pack";
+    }
     const std::string bad = example_document(rule, rule.bad);
     const std::string good = example_document(rule, rule.good);
     ASSERT_NE(bad, good) << rule.code << ": the target `" << rule.example_target

@@ -60,8 +60,16 @@ TEST_P(RuleSample, FiresAtTheOffendingToken) {
     EXPECT_EQ(found.front()->severity, rule.severity);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllRules, RuleSample,
-                         ::testing::ValuesIn(all_rules().begin(), all_rules().end()),
+// Rules of one file; the pack rules have their samples in samples/pack (tests/pack_test.cpp).
+std::vector<Rule> file_rules() {
+    std::vector<Rule> out;
+    for (const Rule& r : all_rules()) {
+        if (r.kind != RuleKind::pack) out.push_back(r);
+    }
+    return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRules, RuleSample, ::testing::ValuesIn(file_rules()),
                          [](const auto& info) {
                              std::string name(info.param.code);
                              return name;
@@ -98,10 +106,10 @@ TEST(BadSamples, SameDiagnosticsWithAnyChunkSize) {
 
 TEST(BadSamples, OneFilePerRuleAndNoStrays) {
     std::size_t files = testing::json_files_in(source_dir() + "/samples/bad").size();
-    EXPECT_EQ(files, all_rules().size());
-    for (const Rule& r : all_rules())
+    EXPECT_EQ(files, file_rules().size());
+    for (const Rule& r : file_rules())
         EXPECT_NE(case_for(r.code), nullptr) << r.code;
-    EXPECT_EQ(std::size(kRuleCases), all_rules().size());
+    EXPECT_EQ(std::size(kRuleCases), file_rules().size());
 }
 
 }  // namespace

@@ -95,8 +95,19 @@ ACCEPTED = {
     "empty-clip": "an empty clip is allowed",
 }
 
+# Cross-file rules: about the files around an armature, which one file's schema cannot see. They
+# have no sample in samples/bad (tests/pack_test.cpp checks them on samples/pack).
+PACK = {
+    "missing-model": "whether another file exists",
+    "element-index-past-end": "the element count of another file",
+    "element-count-unknown": "the element count of another file",
+    "parent-cycle": "a property of model files",
+    "unreadable-model": "a property of model files",
+    "uppercase-path": "the file's own path",
+}
+
 GROUPS = {"structural": STRUCTURAL, "syntax": SYNTAX, "beyond schema": BEYOND_SCHEMA,
-          "accepted": ACCEPTED}
+          "accepted": ACCEPTED, "pack": PACK}
 
 BASE = """{"joints": {"lid": {"0": [1.0]}},
  "clips": {"open": {"loop": true,
@@ -225,6 +236,8 @@ def check_bad(root, validator, report):
     grouped = {name: group for group, rules in GROUPS.items() for name in rules}
     for name in sorted(set(samples) | set(grouped)):
         group = grouped.get(name)
+        if group == "pack":
+            continue
         if group is None or name not in samples:
             report.line(False, f"{name}: " + ("in no group of this script" if group is None
                                               else "has no sample in samples/bad"))
@@ -292,6 +305,8 @@ def check_examples(validator, binary, report):
     with tempfile.TemporaryDirectory() as cwd:
         for rule in rules:
             name, group = rule["name"], grouped.get(rule["name"])
+            if group == "pack":
+                continue  # its examples describe several files
             good = rule["good_document"].encode()
             try:
                 flagged = bool(armlint_severities(binary, good, cwd) & {"error", "warning"})

@@ -44,6 +44,17 @@ constexpr std::string_view variable_name(Variable v) {
 }
 std::optional<Variable> variable_from_name(std::string_view name);
 
+// The Forge versions armlint can check for (--forge). Only the variables differ between them
+// (../shared/asm-behaviour.md §4): origin_x/y/z exist from Forge 13.20.1 for Minecraft 1.11.2
+// and from late 14.23.0 builds for 1.12.2, and every 14.23.1 to 14.23.5 build.
+enum class ForgeTarget : std::uint8_t { mc1_10, mc1_11, mc1_11_2, mc1_12, mc1_12_2 };
+inline constexpr ForgeTarget kDefaultForgeTarget = ForgeTarget::mc1_12_2;
+// "1.10", "1.10.2", "1.11", "1.11.2", "1.12", "1.12.1", "1.12.2".
+std::optional<ForgeTarget> forge_target_from_name(std::string_view name);
+std::string_view forge_target_name(ForgeTarget target);
+// Whether Forge for that Minecraft version knows the variable (the origin variables are later).
+bool forge_has_variable(ForgeTarget target, Variable variable);
+
 enum class Interpolation : std::uint8_t { nearest, linear };
 inline constexpr std::array<std::string_view, 2> kInterpolationNames = {"nearest", "linear"};
 

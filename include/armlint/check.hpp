@@ -16,8 +16,9 @@
 namespace armlint {
 
 struct CheckOptions {
-    bool build_armature = false;  // keep joints, clips and samples for `armlint sample`
-    FileRules rules;              // the policy for this file (default: every rule, as shipped)
+    bool build_armature = false;              // keep joints, clips and samples for `armlint sample`
+    ForgeTarget forge = kDefaultForgeTarget;  // --forge: the variables Forge knows
+    FileRules rules;  // the policy for this file (default: every rule, as shipped)
     std::size_t max_diagnostics = kDefaultDiagnosticCap;  // warnings and infos kept per file
     std::size_t chunk_size = 64 * 1024;                   // bytes read at a time
 };

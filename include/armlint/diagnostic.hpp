@@ -50,11 +50,15 @@ struct Location {
     std::uint32_t text_column = 1;  // column in line_text that corresponds to line_text[0]
 };
 
-// A second place that belongs to the same problem ("first defined here").
+// A second place that belongs to the same problem ("first defined here"), maybe in another
+// file (span.file), which `path` then names (filled when it is placed).
 struct Related {
     Span span;
     std::string message;
     Location location;
+    std::string path;
+
+    static Related at(Span span, std::string message) { return {span, std::move(message), {}, {}}; }
 };
 
 struct Diagnostic {

@@ -15,9 +15,10 @@ enum class Severity : std::uint8_t { info, warning, error };
 std::string_view severity_name(Severity s);
 std::optional<Severity> severity_from_name(std::string_view name);
 
-// Syntax rules describe the bytes; the others describe values Forge binds. A value that a later
-// duplicate key discards is never bound, so only its syntax diagnostics stay.
-enum class RuleKind : std::uint8_t { syntax, value };
+// Syntax rules describe the bytes; value rules the values Forge binds (a value that a later
+// duplicate key discards is never bound, so only its syntax diagnostics stay); pack rules need
+// other files too, and run on the facts of a whole pack (src/pack/).
+enum class RuleKind : std::uint8_t { syntax, value, pack };
 
 enum class RuleId : std::uint16_t {
     // S: syntax and encoding
@@ -78,7 +79,15 @@ enum class RuleId : std::uint16_t {
     duplicate_event_time,
     event_not_string,
     unknown_special_event,
+    // M: the files around an armature (models), checked across the pack
+    missing_model,
+    element_index_past_end,
+    element_count_unknown,
+    parent_cycle,
+    unreadable_model,
+    uppercase_path,
 };
+inline constexpr std::size_t kRuleCount = static_cast<std::size_t>(RuleId::uppercase_path) + 1;
 
 struct Rule {
     RuleId id;

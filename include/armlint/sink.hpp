@@ -62,6 +62,11 @@ class DiagnosticSink {
     Diagnostic& kept(std::size_t i) { return kept_[i]; }
     bool has_errors() const;
 
+    // After the file's walk (no more discards): the kept diagnostics without the discarded ones,
+    // to be placed at line:column in place while the file is still open. Diagnostics added
+    // later (the pack rules) come after them.
+    std::vector<Diagnostic>& settled();
+
     // The kept diagnostics (discarded ones removed, in the order kept) and the tally.
     std::vector<Diagnostic> take_diagnostics(Tally& tally);
 

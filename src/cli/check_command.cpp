@@ -10,10 +10,10 @@
 
 #include "armlint/policy.hpp"
 #include "armlint/report.hpp"
-#include "cli/check_files.hpp"
 #include "cli/commands.hpp"
 #include "cli/config.hpp"
-#include "pack/discover.hpp"
+#include "cli/progress.hpp"
+#include "pack/pipeline.hpp"
 
 namespace armlint::cli {
 
@@ -35,6 +35,9 @@ struct CheckSettings {
     bool statistics = false;
     bool no_ignore = false;
     bool force_exclude = false;
+    std::uint64_t max_file_size = 64ull << 20;
+    std::vector<std::string> asset_folders;
+    std::string forge;
 };
 
 bool use_color(const std::string& choice) {
@@ -109,6 +112,20 @@ std::string render(const CheckSettings& settings, const std::vector<FileReport>&
     return render_text(reports, {use_color(settings.color), settings.quiet});
 }
 
+// After the summary, what the run read of the packs, when it read more than armatures.
+std::string pack_line(const PackSummary& pack) {
+    if (pack.models_read == 0 && pack.archives == 0 && pack.matched == 0) return {};
+    auto count = [](std::size_t n, const char* word) {
+        return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+    };
+    std::string line = "pack: " + count(pack.armatures - pack.state_machines, "armature");
+    if (pack.state_machines > 0) line += ", " + count(pack.state_machines, "state machine");
+    line += ", " + count(pack.models_read, "model") + " read; " + std::to_string(pack.matched) +
+            " checked against their model";
+    if (pack.archives > 0) line += "; " + count(pack.archives, "archive") + " read in place";
+    return line + "\n";
+}
+
 int exit_status(const Summary& summary, Severity fail_on, std::optional<std::size_t> max_warnings) {
     if (summary.unreadable > 0) return kExitUsage;
     if (summary.errors > 0) return kExitErrors;
@@ -123,34 +140,43 @@ int run_check(const CheckSettings& settings) {
     if (!read_config(settings, config) || !build_policy(settings, config, policy)) {
         return kExitUsage;
     }
-    std::vector<std::string> paths = settings.paths;
-    if (paths.empty()) paths.push_back(".");
-    const Discovery found = discover(paths, settings.stdin_filename,
-                                     {config.base_dir, config.include, config.exclude,
-                                      !settings.no_ignore, settings.force_exclude});
-    for (const std::string& warning : found.warnings)
-        std::fprintf(stderr, "armlint: warning: %s\n", warning.c_str());
-    std::vector<FileReport> reports;
-    for (const Unreadable& u : found.unreadable) {
-        FileReport r;
-        r.path = u.display;
-        r.unreadable = true;
-        r.read_error = u.reason;
-        reports.push_back(std::move(r));
+    RunOptions run;
+    run.paths = settings.paths;
+    if (run.paths.empty()) run.paths.push_back(".");
+    run.stdin_name = settings.stdin_filename;
+    std::string stdin_bytes;
+    if (std::find(run.paths.begin(), run.paths.end(), "-") != run.paths.end()) {
+        stdin_bytes = read_stream(stdin, settings.stdin_filename)->bytes();
+        run.stdin_bytes = &stdin_bytes;
     }
+    run.discovery = {config.base_dir,     config.include,         config.exclude,
+                     !settings.no_ignore, settings.force_exclude, settings.max_file_size};
     const bool per_file = !policy.per_file_ignores.empty();
-    auto rules_for = [&](const Input& input) {
-        return policy.for_file(per_file ? relative_to(input.display, config.base_dir) : "");
+    run.rules_for = [&](const Input& input) {
+        return policy.for_file(per_file ? relative_to(input.path, config.base_dir) : "");
     };
-    for (FileReport& report : check_in_parallel(found.inputs, settings.jobs, rules_for)) {
-        reports.push_back(std::move(report));
+    run.jobs = settings.jobs;
+    run.asset_folders = settings.asset_folders;
+    run.forge = *forge_target_from_name(settings.forge.empty() ? config.forge : settings.forge);
+    RunResult result;
+    {
+        Progress progress;
+        if (progress.enabled()) {
+            run.progress = [&](std::size_t done, std::size_t total) {
+                progress.update(done, total);
+            };
+        }
+        result = run_check(run);
     }
-    // Unreadable paths take their place in path order with the rest.
-    std::stable_sort(reports.begin(), reports.end(),
-                     [](const FileReport& a, const FileReport& b) { return a.path < b.path; });
+    for (const std::string& warning : result.discovery.warnings)
+        std::fprintf(stderr, "armlint: warning: %s\n", warning.c_str());
+    const std::vector<FileReport>& reports = result.reports;
     Severity fail_on = config.fail_on.value_or(Severity::error);
     if (!settings.fail_on.empty()) fail_on = *severity_from_name(settings.fail_on);
-    write_stdout(render(settings, reports, fail_on));
+    std::string out = render(settings, reports, fail_on);
+    const bool for_people = settings.format == "text" || settings.format == "concise";
+    if (for_people && !settings.quiet) out += pack_line(result.pack);
+    write_stdout(out);
     if (settings.statistics) {
         const std::string table = render_statistics(reports);
         const bool for_people = settings.format == "text" || settings.format == "concise";
@@ -204,6 +230,17 @@ Runner add_check_command(CLI::App& app) {
                   "bin/, run/)");
     cmd->add_flag("--force-exclude", s->force_exclude,
                   "Apply exclude globs and ignore rules to files named on the command line too");
+    cmd->add_option("--max-file-size", s->max_file_size,
+                    "Largest archive member (or standard input) read, in bytes")
+        ->capture_default_str();
+    cmd->add_option("--assets", s->asset_folders,
+                    "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
+                    "outside the pack are looked up; repeatable")
+        ->allow_extra_args(false);
+    cmd->add_option("--forge", s->forge,
+                    "The Minecraft version whose Forge the files are for: 1.10, 1.11, 1.11.2, "
+                    "1.12 or 1.12.2 (default; configuration key `forge`)")
+        ->check(CLI::IsMember({"1.10", "1.10.2", "1.11", "1.11.2", "1.12", "1.12.1", "1.12.2"}));
     return [s] { return run_check(*s); };
 }
 

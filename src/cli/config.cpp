@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 #include <filesystem>
 
+#include "armlint/armature.hpp"
 #include "armlint/suggest.hpp"
 
 namespace armlint::cli {
@@ -13,8 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::string_view kTopLevelKeys[] = {"select",  "ignore",  "fail-on", "max-warnings",
-                                              "include", "exclude", "rules",   "per-file-ignores"};
+constexpr std::string_view kTopLevelKeys[] = {"select",       "ignore",           "fail-on",
+                                              "max-warnings", "include",          "exclude",
+                                              "rules",        "per-file-ignores", "forge"};
 
 class Reader {
   public:
@@ -52,6 +54,15 @@ class Reader {
                 config_.max_warnings = static_cast<std::size_t>(*value);
             } else {
                 error(node.source(), "`max-warnings` must be a non-negative integer");
+            }
+        } else if (name == "forge") {
+            auto value = node.value<std::string>();
+            if (value && forge_target_from_name(*value)) {
+                config_.forge = *value;
+            } else {
+                error(node.source(),
+                      "`forge` is a Minecraft version: \"1.10\", \"1.11\", \"1.11.2\", "
+                      "\"1.12\" or \"1.12.2\"");
             }
         } else if (name == "rules") {
             read_rules(node);

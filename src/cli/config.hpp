@@ -35,6 +35,7 @@ struct Config {
     std::vector<std::string> exclude;
     std::optional<Severity> fail_on;
     std::optional<std::size_t> max_warnings;
+    std::string forge = "1.12.2";  // the Minecraft version whose Forge the files are for
 };
 
 // The nearest armlint.toml or .armlint.toml from `start` upwards, stopping at the repository

@@ -39,7 +39,9 @@ std::string rules_json() {
         member("code", r.code);
         member("name", r.name);
         member("severity", severity_name(r.severity));
-        member("kind", r.kind == RuleKind::syntax ? "syntax" : "value");
+        member("kind", r.kind == RuleKind::syntax  ? "syntax"
+                       : r.kind == RuleKind::value ? "value"
+                                                   : "pack");
         member("summary", r.summary);
         member("description", r.description);
         member("forge", r.forge);

@@ -118,6 +118,7 @@ void locate(Source& source, std::vector<Diagnostic>& diagnostics) {
         targets.push_back(d.span.begin);
         targets.push_back(d.span.end);
         for (Related& r : d.related) {
+            if (r.span.file != kThisFile) continue;  // another file's: locate_related
             resolve_begin(source, r.span);
             targets.push_back(r.span.begin);
             targets.push_back(r.span.end);
@@ -132,8 +133,9 @@ void locate(Source& source, std::vector<Diagnostic>& diagnostics) {
     };
     for (Diagnostic& d : diagnostics) {
         place(d.span, d.location, true);
-        for (Related& r : d.related)
-            place(r.span, r.location, false);
+        for (Related& r : d.related) {
+            if (r.span.file == kThisFile) place(r.span, r.location, false);
+        }
     }
     std::stable_sort(diagnostics.begin(), diagnostics.end(),
                      [](const Diagnostic& a, const Diagnostic& b) {

@@ -113,6 +113,11 @@ bool DiagnosticSink::has_errors() const {
     return false;
 }
 
+std::vector<Diagnostic>& DiagnosticSink::settled() {
+    std::erase_if(kept_, [](const Diagnostic& d) { return d.discarded; });
+    return kept_;
+}
+
 std::vector<Diagnostic> DiagnosticSink::take_diagnostics(Tally& tally) {
     tally = Tally{};
     tally.cap = cap_;

@@ -126,7 +126,7 @@ void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
         message = fmt::format("the file ends inside the {}: its `{}` is never closed",
                               spec(open.node).label, close == "}" ? "{" : "[");
         help = fmt::format("the file is cut short: restore its end, or close it with `{}`", close);
-        related = Related{Span::exact_range(open.begin, open.begin + 1), "opened here", {}};
+        related = Related::at(Span::exact_range(open.begin, open.begin + 1), "opened here");
     } else if (code == kParseErrorStringEscapeInvalid && (c == '\n' || c == '\r')) {
         // A raw line break inside a string: in practice a string whose closing quote is missing.
         auto byte_at = [this](std::size_t at, char& ch) { return stream_.byte_at(at, ch); };

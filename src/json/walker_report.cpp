@@ -93,7 +93,7 @@ void WalkerCore::report_duplicate_key(const NodeSpec& s, std::string_view key, S
     Diagnostic* d = report(RuleId::duplicate_key, span, value_pointer(),
                            fmt::format("duplicate key `{}`", shown(key)));
     if (d == nullptr) return;
-    d->related.push_back({Span::string_token(first_key_end), "first defined here", {}});
+    d->related.push_back(Related::at(Span::string_token(first_key_end), "first defined here"));
     switch (s.duplicates) {
         case DuplicateKeys::last_wins:
             d->note = s.shape == Shape::map

@@ -3,9 +3,11 @@
 
 #include "armlint/armature_grammar.hpp"
 #include "armlint/check.hpp"
+#include "armlint/model_grammar.hpp"
 #include "json/chunked_stream.hpp"
 #include "json/walker.hpp"
 #include "kinds/armature/handler.hpp"
+#include "kinds/model/handler.hpp"
 
 namespace armlint {
 
@@ -15,9 +17,10 @@ FileCheck check_armature(Source& source, const CheckOptions& options) {
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}};
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<armature::Handler> walker(stream, armature::grammar(), out.sink,
-                                           options.build_armature);
+                                           options.build_armature, options.forge);
     walker.run(stream);
-    out.facts.kind = FileKind::armature;
+    out.facts.kind =
+        walker.handler().is_state_machine() ? FileKind::state_machine : FileKind::armature;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.armature = walker.handler().take_facts();
     if (options.build_armature && walker.syntax_ok() && !walker.handler().is_state_machine()) {
@@ -26,10 +29,44 @@ FileCheck check_armature(Source& source, const CheckOptions& options) {
     return out;
 }
 
+// The errors that make Minecraft refuse a model: the model's own diagnostics are not reported
+// (armlint lints armatures), but the first of these says why its elements cannot be counted.
+FileRules model_errors() {
+    FileRules rules;
+    for (const Rule& r : all_rules())
+        rules.turn_off(r.id);
+    for (RuleId id : {RuleId::not_json, RuleId::empty_document, RuleId::top_level_not_object,
+                      RuleId::comment_after_value, RuleId::trailing_comma, RuleId::null_value,
+                      RuleId::wrong_kind, RuleId::deep_nesting, RuleId::non_standard_literal}) {
+        rules.set(id, Severity::error);
+    }
+    return rules;
+}
+
+FileCheck check_model(Source& source, const CheckOptions& options) {
+    DiagnosticSink errors(model_errors(), 1);
+    json::ChunkedStream stream(source, options.chunk_size);
+    json::Walker<model::Handler> walker(stream, model::grammar(), errors);
+    walker.run(stream);
+    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}};
+    out.facts.kind = FileKind::block_model;
+    out.facts.syntax_ok = walker.syntax_ok();
+    out.facts.model = walker.handler().take_facts();
+    Tally tally;
+    const std::vector<Diagnostic> found = take_in_file_order(errors, tally);
+    if (out.facts.model.problem.empty() && !found.empty()) {
+        out.facts.model.problem = found.front().message;
+        out.facts.model.problem_span = found.front().span;
+    }
+    return out;
+}
+
 }  // namespace
 
 FileCheck check_file(Source& source, FileKind kind, const CheckOptions& options) {
     switch (kind) {
+        case FileKind::block_model:
+            return check_model(source, options);
         case FileKind::armature:
         default:
             return check_armature(source, options);

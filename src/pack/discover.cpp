@@ -1,13 +1,17 @@
 #include "pack/discover.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <system_error>
 
 #include "armlint/glob.hpp"
 #include "armlint/utf8.hpp"
+#include "pack/archive.hpp"
 #include "pack/git_ignore.hpp"
 
 namespace armlint {
@@ -59,6 +63,28 @@ bool matches_any(const std::vector<std::string>& globs, const std::string& relat
                        [&](const std::string& g) { return glob_match(g, relative); });
 }
 
+// What a walked file is, from the folders it is in ('/'-separated, starting and ending with
+// '/'); false when walks do not read it. A file's content can still say it is something else
+// (an animation state machine kept under armatures/).
+bool kind_by_folder(std::string_view folders, FileKind& kind) {
+    // Inside a pack, the folder after assets/<ns>/ says it; elsewhere, any armatures/ folder.
+    const std::size_t assets = folders.rfind("/assets/");
+    if (assets != std::string_view::npos) {
+        const std::string_view rest = folders.substr(assets + 8);
+        const std::size_t slash = rest.find('/');
+        const std::string_view folder =
+            slash == std::string_view::npos
+                ? std::string_view()
+                : rest.substr(slash + 1, rest.find('/', slash + 1) - slash - 1);
+        if (folder == "armatures") return kind = FileKind::armature, true;
+        if (folder == "models") return kind = FileKind::block_model, true;
+    }
+    if (folders.find("/armatures/") != std::string_view::npos) {
+        return kind = FileKind::armature, true;
+    }
+    return false;
+}
+
 // Git's rules per repository, opened once per run for every root inside it.
 class IgnoreRules {
   public:
@@ -84,15 +110,62 @@ class IgnoreRules {
     std::map<fs::path, std::unique_ptr<GitIgnore>> repositories_;
 };
 
-// One directory given on the command line, walked for *.json files. The per-file work is
-// string work only (a pack has thousands of files), plus libgit2's answer inside a repository.
+// Registers files as discovery finds them.
+class Collector {
+  public:
+    Collector(const DiscoveryOptions& options, SourceManager& sources, Discovery& out)
+        : options_(options), sources_(sources), out_(out) {}
+
+    // A walked file: models are only noted; `checked` files (named explicitly) are inputs.
+    void file(const fs::path& path, std::string display, FileKind kind, bool named = false) {
+        const FileId id = sources_.add_file(path.string(), display);
+        Input input{id, kind, std::move(display), path.string()};
+        const bool noted = kind == FileKind::block_model && !named;
+        (noted ? out_.models : out_.inputs).push_back(std::move(input));
+    }
+
+    // A .jar or .zip: its members below assets/ are read in place, as a walk reads folders.
+    void archive(const fs::path& path, const std::string& display) {
+        std::string error;
+        std::unique_ptr<Archive> archive =
+            Archive::open(path.string(), {options_.max_file_size, 100}, error);
+        if (!archive) {
+            out_.unreadable.push_back({display, error});
+            return;
+        }
+        ++out_.archives;
+        for (const ArchiveMember& m : archive->members()) {
+            if (!m.name.ends_with(".json")) continue;
+            const std::string folders = "/" + m.name.substr(0, m.name.rfind('/') + 1);
+            FileKind kind = FileKind::armature;
+            if (!kind_by_folder(folders, kind)) continue;
+            const std::string shown = member_display_name(display, printable(m.name));
+            if (!m.refused.empty()) {
+                out_.unreadable.push_back({shown, m.refused});
+                continue;
+            }
+            const FileId id = sources_.add_member(path.string(), m.name, shown);
+            Input input{id, kind, shown, path.string()};
+            (kind == FileKind::block_model ? out_.models : out_.inputs).push_back(input);
+        }
+    }
+
+  private:
+    const DiscoveryOptions& options_;
+    SourceManager& sources_;
+    Discovery& out_;
+};
+
+// One directory given on the command line, walked for *.json files and archives. The per-file
+// work is string work only (a pack has thousands of files), plus libgit2's answer inside a
+// repository.
 class DirectoryWalk {
   public:
     DirectoryWalk(const fs::path& root, const DiscoveryOptions& options, IgnoreRules& ignores,
-                  Discovery& out)
-        : root_(root), options_(options), out_(out) {
+                  Collector& collect, Discovery& out)
+        : root_(root), options_(options), collect_(collect), out_(out) {
         const fs::path absolute = absolute_path(root);
-        root_in_armatures_ = has_folder(absolute, "armatures");
+        root_folders_ = "/" + absolute.generic_string() + "/";
         root_in_assets_ = has_folder(absolute, "assets");
         if (options.use_ignores) git_ = ignores.for_directory(absolute);
         root_text_ = display_name(root);
@@ -110,7 +183,7 @@ class DirectoryWalk {
                     it.disable_recursion_pending();
                     ++out_.skipped_folders;
                 }
-            } else if (entry.path().native().ends_with(".json")) {
+            } else {
                 visit_file(entry);
             }
         }
@@ -138,22 +211,31 @@ class DirectoryWalk {
     }
 
     void visit_file(const fs::directory_entry& entry) {
-        std::error_code ec;
         const fs::path& path = entry.path();
+        const std::string& native = path.native();
+        const bool archive = is_archive_path(native);
+        if (!archive && !native.ends_with(".json")) return;
         const std::string rest = below(path);
-        const std::string folders = rest.substr(0, rest.rfind('/') + 1);
-        const bool in_armatures =
-            root_in_armatures_ || folders.find("/armatures/") != std::string::npos;
+        // The root's own folders count: `armlint check assets/mod/armatures` reads armatures.
+        const std::string folders = root_folders_ + rest.substr(1, rest.rfind('/'));
+        FileKind kind = FileKind::armature;
+        const bool by_folder = !archive && kind_by_folder(folders, kind);
         const bool any_globs = !options_.include.empty() || !options_.exclude.empty();
         std::string relative;
         if (any_globs) relative = relative_to(path.string(), options_.base_dir);
-        if (!in_armatures && !(any_globs && matches_any(options_.include, relative))) return;
+        const bool included = any_globs && matches_any(options_.include, relative);
+        if (!archive && !by_folder && !included) return;
         if (any_globs && matches_any(options_.exclude, relative)) return;
         if (git_ && git_->ignores(absolute_path(path))) return;
         const std::string display =
             root_text_ == "." ? printable(rest.substr(1)) : root_text_ + printable(rest);
+        std::error_code ec;
         if (entry.is_regular_file(ec)) {
-            out_.inputs.push_back({path.string(), display});
+            if (archive) {
+                collect_.archive(path, display);
+            } else {
+                collect_.file(path, display, kind);
+            }
         } else if (entry.is_symlink(ec) && !fs::exists(entry.status(ec))) {
             out_.unreadable.push_back({display, "dangling symbolic link"});
         }
@@ -161,9 +243,10 @@ class DirectoryWalk {
 
     fs::path root_;
     const DiscoveryOptions& options_;
+    Collector& collect_;
     Discovery& out_;
     const GitIgnore* git_ = nullptr;
-    bool root_in_armatures_ = false;
+    std::string root_folders_;
     bool root_in_assets_ = false;
     std::string root_text_;
 };
@@ -183,6 +266,23 @@ bool force_excluded(const fs::path& path, const DiscoveryOptions& options, Ignor
     return git && git->ignores(absolute);
 }
 
+// A file named on the command line: a model under models/ is read only for the armatures that
+// need it; anything else is checked (as an armature, unless its content says otherwise).
+FileKind explicit_kind(const fs::path& path) {
+    const std::string folders = "/" + absolute_path(path).parent_path().generic_string() + "/";
+    FileKind kind = FileKind::armature;
+    kind_by_folder(folders, kind);
+    return kind;
+}
+
+void sort_unique(std::vector<Input>& inputs) {
+    std::stable_sort(inputs.begin(), inputs.end(),
+                     [](const Input& a, const Input& b) { return a.display < b.display; });
+    inputs.erase(std::unique(inputs.begin(), inputs.end(),
+                             [](const Input& a, const Input& b) { return a.display == b.display; }),
+                 inputs.end());
+}
+
 }  // namespace
 
 std::string relative_to(const std::string& path, const std::string& base_dir) {
@@ -193,12 +293,23 @@ std::string relative_to(const std::string& path, const std::string& base_dir) {
 }
 
 Discovery discover(const std::vector<std::string>& paths, const std::string& stdin_name,
-                   const DiscoveryOptions& options) {
+                   const DiscoveryOptions& options, SourceManager& sources,
+                   const std::string* stdin_bytes) {
     Discovery out;
     IgnoreRules ignores(out);
+    Collector collect(options, sources, out);
     for (const std::string& path : paths) {
         if (path == "-") {
-            out.inputs.push_back({"", printable(stdin_name), true});
+            const std::string display = printable(stdin_name);
+            if (stdin_bytes == nullptr) continue;
+            if (stdin_bytes->size() > options.max_file_size) {
+                out.unreadable.push_back(
+                    {display, fmt::format("{} bytes, more than --max-file-size {}",
+                                          stdin_bytes->size(), options.max_file_size)});
+                continue;
+            }
+            const FileId id = sources.add_bytes(display, *stdin_bytes);
+            out.inputs.push_back({id, FileKind::armature, display, stdin_name});
             continue;
         }
         std::error_code ec;
@@ -210,18 +321,17 @@ Discovery discover(const std::vector<std::string>& paths, const std::string& std
                                                        : ec     ? ec.message()
                                                                 : "No such file or directory"});
         } else if (fs::is_directory(status)) {
-            DirectoryWalk(path, options, ignores, out).run();
-        } else if (!options.force_exclude || !force_excluded(path, options, ignores)) {
-            out.inputs.push_back({path, display_name(path)});
+            DirectoryWalk(path, options, ignores, collect, out).run();
+        } else if (options.force_exclude && force_excluded(path, options, ignores)) {
+            continue;
+        } else if (is_archive_path(path)) {
+            collect.archive(path, display_name(path));
+        } else {
+            collect.file(path, display_name(path), explicit_kind(path), true);
         }
     }
-    std::stable_sort(out.inputs.begin(), out.inputs.end(),
-                     [](const Input& a, const Input& b) { return a.display < b.display; });
-    out.inputs.erase(std::unique(out.inputs.begin(), out.inputs.end(),
-                                 [](const Input& a, const Input& b) {
-                                     return a.display == b.display && a.is_stdin == b.is_stdin;
-                                 }),
-                     out.inputs.end());
+    sort_unique(out.inputs);
+    sort_unique(out.models);
     std::sort(out.unreadable.begin(), out.unreadable.end(),
               [](const Unreadable& a, const Unreadable& b) { return a.display < b.display; });
     return out;

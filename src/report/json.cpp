@@ -45,6 +45,7 @@ void write_diagnostic(Writer& w, const Diagnostic& d) {
         write_uint(w, "end_line", r.location.end.line);
         write_uint(w, "end_column", r.location.end.column);
         write_string(w, "message", r.message);
+        if (!r.path.empty()) write_string(w, "path", r.path);
         w.EndObject();
     }
     w.EndArray();

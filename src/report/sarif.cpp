@@ -93,6 +93,17 @@ void write_region(Writer& w, const Location& at) {
     w.EndObject();
 }
 
+void write_physical_location(Writer& w, const std::string& path, const Location& at) {
+    key(w, "physicalLocation");
+    w.StartObject();
+    key(w, "artifactLocation");
+    w.StartObject();
+    string(w, "uri", path_uri(path));
+    w.EndObject();
+    if (at.start.line > 0) write_region(w, at);
+    w.EndObject();
+}
+
 void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
     const Rule& r = rule_info(d.rule);
     w.StartObject();
@@ -106,16 +117,23 @@ void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
     key(w, "locations");
     w.StartArray();
     w.StartObject();
-    key(w, "physicalLocation");
-    w.StartObject();
-    key(w, "artifactLocation");
-    w.StartObject();
-    string(w, "uri", path_uri(path));
-    w.EndObject();
-    write_region(w, d.location);
-    w.EndObject();
+    write_physical_location(w, path, d.location);
     w.EndObject();
     w.EndArray();
+    if (!d.related.empty()) {
+        key(w, "relatedLocations");
+        w.StartArray();
+        for (std::size_t i = 0; i < d.related.size(); ++i) {
+            const Related& rel = d.related[i];
+            w.StartObject();
+            key(w, "id");
+            w.Uint(static_cast<unsigned>(i + 1));
+            write_physical_location(w, rel.path.empty() ? path : rel.path, rel.location);
+            text_object(w, "message", rel.message);
+            w.EndObject();
+        }
+        w.EndArray();
+    }
     key(w, "partialFingerprints");
     w.StartObject();
     string(w, "armlint/v1", fingerprint(path, d));

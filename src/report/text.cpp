@@ -1,6 +1,8 @@
 // The text reporter: what a person reads in a terminal, an editor's build log or CI.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "armlint/report.hpp"
 
 namespace armlint {
@@ -64,8 +66,26 @@ void render_diagnostic(std::string& out, const std::string& path, const Diagnost
                            p.reset, rule.name);
     }
     for (const Related& r : d.related) {
-        out += fmt::format("{}{} = {}{}:{}:{}: {}\n", p.blue, gutter, p.reset, path,
-                           r.location.start.line, r.location.start.column, r.message);
+        if (r.path.empty()) {
+            out += fmt::format("{}{} = {}{}:{}:{}: {}\n", p.blue, gutter, p.reset, path,
+                               r.location.start.line, r.location.start.column, r.message);
+            continue;
+        }
+        // A place in another file: its own excerpt, under its path.
+        const Location& at = r.location;
+        const std::string line_number = std::to_string(at.start.line);
+        const std::string pad(std::max(gutter.size(), line_number.size()), ' ');
+        out += fmt::format("{}{}::: {}{}:{}:{}\n", p.blue, pad, p.reset, r.path, at.start.line,
+                           at.start.column);
+        if (at.line_text.empty()) {
+            out += fmt::format("{}{} = {}{}\n", p.blue, pad, p.reset, r.message);
+            continue;
+        }
+        out += fmt::format("{}{} |{}\n", p.blue, pad, p.reset);
+        out += fmt::format("{}{:>{}} |{} {}\n", p.blue, line_number, pad.size(), p.reset,
+                           printable_excerpt(at.line_text));
+        out += fmt::format("{}{} |{} {}{}{} {}\n", p.blue, pad, p.reset, p.blue, caret_line(at),
+                           p.reset, r.message);
     }
     if (!d.help.empty()) {
         out += fmt::format("{}{} = {}help{}: {}\n", p.blue, gutter, p.bold, p.reset,

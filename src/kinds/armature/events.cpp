@@ -87,8 +87,8 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
                           : fmt::format("the event time `{}` fires at the same instant as an "
                                         "earlier one",
                                         shown(key)))) {
-            d->related.push_back(
-                {Span::string_token(clip_.event_key_ends[same]), "the earlier event time", {}});
+            d->related.push_back(Related::at(Span::string_token(clip_.event_key_ends[same]),
+                                             "the earlier event time"));
             if (!collapses) {
                 d->note =
                     "Forge keeps both events (the Float keys -0 and 0 differ) and fires "

@@ -7,8 +7,8 @@
 
 namespace armlint::armature {
 
-Handler::Handler(json::WalkerCore& walker, bool build_armature)
-    : json::KindHandler(walker), build_(build_armature) {}
+Handler::Handler(json::WalkerCore& walker, bool build_armature, ForgeTarget forge)
+    : json::KindHandler(walker), build_(build_armature), forge_(forge) {}
 
 bool Handler::root_has(Node field_value) const {
     if (!walker_.root_is_object()) return false;

@@ -31,7 +31,7 @@ using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
 
 class Handler : public json::KindHandler {
   public:
-    Handler(json::WalkerCore& walker, bool build_armature);
+    Handler(json::WalkerCore& walker, bool build_armature, ForgeTarget forge);
 
     // ---- the walker's hooks (handler.cpp) ---------------------------------------------------
     void open(json::Frame& frame);
@@ -127,6 +127,7 @@ class Handler : public json::KindHandler {
     void check_unused_joints();
 
     const bool build_;
+    const ForgeTarget forge_;
     std::uint32_t root_fields_ = 0;  // which root fields the file has, once the root closed
     bool state_machine_ = false;
     int asm_keys_ = 0;  // top-level keys that only animation state machines have

@@ -61,7 +61,9 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
         Diagnostic* d =
             walker_.report(RuleId::colliding_element_index, span, walker_.value_pointer(),
                            fmt::format("`{}` names element {} a second time", key, *index));
-        if (d) d->related.push_back({Span::string_token(first->second), "first named here", {}});
+        if (d)
+            d->related.push_back(
+                Related::at(Span::string_token(first->second), "first named here"));
     }
     if (current_joint_index_ < facts_.joints.size()) {
         facts_.joints[current_joint_index_].elements.push_back({*index, span});

@@ -61,6 +61,22 @@ void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
         return;
     }
     const bool is_variable = node == Node::variable;
+    if (is_variable && value.value_index >= 0 &&
+        !forge_has_variable(forge_, static_cast<Variable>(value.value_index))) {
+        track_.variable_span = value.span;
+        if (Diagnostic* d =
+                walker_.report(RuleId::unknown_variable, value.span, walker_.value_pointer(),
+                               fmt::format("`{}` is not a variable in Forge for Minecraft {}",
+                                           shown(value.text), forge_target_name(forge_)))) {
+            d->help =
+                "move the pivot with offset variables, or target a Forge with origin_x/y/z "
+                "(1.11.2 from 13.20.1, 1.12.2 from 14.23.0)";
+            d->note =
+                "That Forge has no origin variables: Gson turns the name into null, and "
+                "the clip throws NullPointerException when it is first used.";
+        }
+        return;
+    }
     if (is_variable) {
         track_.variable_span = value.span;
         if (value.value_index >= 0) track_.variable = static_cast<Variable>(value.value_index);
@@ -119,7 +135,8 @@ void Handler::end_track() {
                 walker_.container_pointer() + "/variable",
                 fmt::format("`{}` is animated twice for joint `{}`",
                             variable_name(*track_.variable), shown(current_joint_clip_name_)));
-            if (d) d->related.push_back({track_list_.first_span[v], "first animated here", {}});
+            if (d)
+                d->related.push_back(Related::at(track_list_.first_span[v], "first animated here"));
         } else {
             track_list_.variables |= bit(*track_.variable);
             track_list_.first_span[v] = track_.variable_span;

@@ -1,0 +1,53 @@
+// Every file a run reads, by FileId: where its bytes come from (a path, an archive member,
+// standard input) and how messages name it. Spans carry a FileId, so a diagnostic in one file
+// can point into another (the model an armature needs); files are opened again only to place
+// such spans, as in clang's SourceManager.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "armlint/diagnostic.hpp"
+#include "armlint/source.hpp"
+
+namespace armlint {
+
+class SourceManager {
+  public:
+    // Ids start at 1: kThisFile (0) means "the file the diagnostic belongs to".
+    FileId add_file(std::string path, std::string display);
+    FileId add_member(std::string archive_path, std::string member, std::string display);
+    FileId add_bytes(std::string display, std::string bytes);  // standard input
+
+    const std::string& display(FileId id) const { return entry(id).display; }
+    // The path on disk (for an archive member: the archive's), for configuration globs.
+    const std::string& path(FileId id) const { return entry(id).path; }
+    bool in_archive(FileId id) const { return !entry(id).member.empty(); }
+    const std::string& member(FileId id) const { return entry(id).member; }
+    std::size_t size() const { return entries_.size(); }
+
+    // The file's bytes; nullptr and `error` when it cannot be read (any more).
+    std::unique_ptr<Source> open(FileId id, std::string& error) const;
+
+    // Archive members are read into memory, and refused above this size (--max-file-size).
+    void set_max_member_size(std::uint64_t bytes) { max_member_size_ = bytes; }
+    std::uint64_t max_member_size() const { return max_member_size_; }
+
+  private:
+    struct Entry {
+        std::string display;
+        std::string path;                          // a file, or the archive holding the member
+        std::string member;                        // the member's name; empty for a file
+        std::shared_ptr<const std::string> bytes;  // standard input, read once
+    };
+    const Entry& entry(FileId id) const { return entries_.at(id - 1); }
+    std::vector<Entry> entries_;
+    std::uint64_t max_member_size_ = 64ull << 20;
+};
+
+// Places every related span that points into another file (span.file != kThisFile), reading
+// each such file once; files that cannot be read leave their spans unplaced (line 0).
+void locate_related(const SourceManager& sources, std::vector<Diagnostic>& diagnostics);
+
+}  // namespace armlint

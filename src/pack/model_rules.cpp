@@ -1,0 +1,256 @@
+#include "pack/model_rules.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "armlint/suggest.hpp"
+#include "armlint/utf8.hpp"
+
+namespace armlint::pack {
+
+namespace {
+
+std::string lower(std::string_view text) {
+    std::string out(text);
+    for (char& c : out) {
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    }
+    return out;
+}
+
+std::string file_name(std::string_view path) {
+    return std::string(path.substr(path.rfind('/') + 1));
+}
+
+// A file-level diagnostic points at the first byte.
+const Span kFileStart = Span::exact_range(0, 1);
+
+Diagnostic make(RuleId rule, Span span, std::string message) {
+    const Rule& r = rule_info(rule);
+    Diagnostic d;
+    d.rule = rule;
+    d.severity = r.severity;
+    d.span = span;
+    d.message = std::move(message);
+    d.help = std::string(r.fix);
+    d.note = std::string(r.forge);
+    return d;
+}
+
+Related related(const PackEntry& file, Span span, std::string message) {
+    span.file = file.id;
+    return Related::at(span, std::move(message));
+}
+
+std::string model_name(const PackEntry& model) {
+    return "models/" + printable(model.asset.location.path) + ".json";
+}
+
+// Where a model without the armature's name could be: the same path in another case, the same
+// file name in another folder, or the nearest path.
+std::string suggest_model(PackIndex& index, const PackEntry& armature) {
+    const auto models = index.in_folder(armature.tree, "models", armature.asset.location.domain);
+    const std::string wanted = armature.asset.location.path;
+    std::vector<std::string> paths;
+    for (const PackEntry* m : models)
+        paths.push_back(m->asset.location.path);
+    for (const std::string& p : paths) {
+        if (lower(p) == lower(wanted)) {
+            return fmt::format(
+                "the model `models/{}.json` differs only in case; rename one of "
+                "the two",
+                printable(p));
+        }
+    }
+    for (const std::string& p : paths) {
+        if (file_name(p) == file_name(wanted)) {
+            return fmt::format(
+                "did you mean the model `models/{}.json`? Move the armature to "
+                "`armatures/{}.json`",
+                printable(p), printable(p));
+        }
+    }
+    std::vector<std::string_view> views(paths.begin(), paths.end());
+    if (auto best = closest_name(wanted, views)) {
+        return fmt::format("did you mean the model `models/{}.json`?", printable(*best));
+    }
+    return {};
+}
+
+void report_counted(const PackEntry& armature, const FileFacts& facts, const ElementCount& count,
+                    DiagnosticSink& sink) {
+    const PackEntry& model = *count.chain.front();
+    for (const ArmatureFacts::Joint& joint : facts.armature.joints) {
+        for (const ArmatureFacts::ElementIndex& e : joint.elements) {
+            if (e.element < 0 || static_cast<std::size_t>(e.element) < count.count) continue;
+            if (!sink.admit(RuleId::element_index_past_end)) continue;
+            Diagnostic d =
+                make(RuleId::element_index_past_end, e.span,
+                     fmt::format("joint `{}` names element {}, but the model has {} element{}",
+                                 shown(joint.name), e.element, count.count,
+                                 count.count == 1 ? "" : "s"));
+            const PackEntry& owner = *count.defined_by;
+            const FileFacts& owner_facts = *owner.facts;
+            const bool own = &owner == &model;
+            const std::string where = own ? "the model" : "its parent " + model_name(owner);
+            if (owner_facts.model.has_elements) {
+                d.related.push_back(
+                    related(owner, owner_facts.model.elements_span,
+                            fmt::format("{} has {} elements here", where, count.count)));
+            } else {
+                d.related.push_back(
+                    related(owner, kFileStart, where + " has no `elements` and no parent"));
+            }
+            d.help = count.count == 0
+                         ? "add the model's elements, or delete the joint's index"
+                         : fmt::format("the indices of this model are 0 to {}", count.count - 1);
+            (void)armature;
+            sink.keep(std::move(d));
+        }
+    }
+}
+
+const ArmatureFacts::ElementIndex* first_index(const FileFacts& facts) {
+    for (const ArmatureFacts::Joint& joint : facts.armature.joints) {
+        if (!joint.elements.empty()) return &joint.elements.front();
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+PackEntry* parent_of(PackIndex& index, const PackEntry& model, const FileFacts& facts) {
+    if (!facts.model.parent) return nullptr;
+    const ResourceLocation location = parse_resource_location(*facts.model.parent);
+    // builtin/ models are code (item layers, entity renderers), not files.
+    if (location.path.starts_with("builtin/")) return nullptr;
+    if (PackEntry* p = index.find(model.tree, "models", location)) return p;
+    for (const std::string& tree : index.extra_trees()) {
+        if (PackEntry* p = index.find(tree, "models", location)) return p;
+    }
+    return nullptr;
+}
+
+ElementCount count_elements(PackIndex& index, PackEntry& model, const ReadModel& read) {
+    ElementCount out;
+    std::set<const PackEntry*> seen;
+    for (PackEntry* current = &model; current != nullptr;) {
+        out.chain.push_back(current);
+        out.stuck = current;
+        if (!seen.insert(current).second) {
+            out.outcome = ElementCount::Outcome::cycle;
+            return out;
+        }
+        const FileFacts* facts = read(*current);
+        if (facts == nullptr || !facts->model.problem.empty()) {
+            out.outcome = ElementCount::Outcome::unreadable;
+            return out;
+        }
+        const ModelFacts& m = facts->model;
+        // Vanilla takes a model's own elements only when the list is not empty.
+        if ((m.has_elements && m.element_count > 0) || !m.parent) {
+            out.outcome = ElementCount::Outcome::known;
+            out.count = m.element_count;
+            out.defined_by = current;
+            return out;
+        }
+        PackEntry* parent = parent_of(index, *current, *facts);
+        if (parent == nullptr) {
+            out.outcome = ElementCount::Outcome::outside;
+            out.outside = *m.parent;
+            return out;
+        }
+        current = parent;
+    }
+    return out;
+}
+
+void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of) {
+    std::set<const PackEntry*> cycles_reported;
+    for (PackEntry* armature : index.entries_of(FileKind::armature)) {
+        const FileFacts* facts = armature->facts;
+        if (facts == nullptr || facts->kind != FileKind::armature) continue;
+        DiagnosticSink& sink = sink_of(armature->id);
+        const std::string path = "assets/" + printable(armature->asset.location.domain) +
+                                 "/armatures/" + printable(armature->asset.location.path) + ".json";
+        if (!forge_can_find(armature->asset) && sink.admit(RuleId::uppercase_path)) {
+            sink.keep(make(RuleId::uppercase_path, kFileStart,
+                           fmt::format("`{}` has upper-case letters; Forge looks for `{}`", path,
+                                       lower(path))));
+        }
+        PackEntry* model = index.find(armature->tree, "models", armature->asset.location);
+        if (model == nullptr) {
+            if (!sink.admit(RuleId::missing_model)) continue;
+            Diagnostic d = make(RuleId::missing_model, kFileStart,
+                                fmt::format("no model `assets/{}/models/{}.json` for this "
+                                            "armature: Forge never loads it",
+                                            printable(armature->asset.location.domain),
+                                            printable(armature->asset.location.path)));
+            if (std::string help = suggest_model(index, *armature); !help.empty()) d.help = help;
+            sink.keep(std::move(d));
+            continue;
+        }
+        if (!facts->syntax_ok) continue;  // Forge never reads this armature's joints
+        const ElementCount count = count_elements(index, *model, read);
+        switch (count.outcome) {
+            case ElementCount::Outcome::known:
+                report_counted(*armature, *facts, count, sink);
+                break;
+            case ElementCount::Outcome::outside:
+                if (const auto* first = first_index(*facts);
+                    first && sink.admit(RuleId::element_count_unknown)) {
+                    Diagnostic d = make(
+                        RuleId::element_count_unknown, first->span,
+                        fmt::format("the element indices are not checked: the model's elements "
+                                    "come from `{}`, outside the pack",
+                                    shown(count.outside)));
+                    const PackEntry& last = *count.chain.back();
+                    d.related.push_back(related(last, last.facts->model.parent_span,
+                                                "the parent outside the pack"));
+                    sink.keep(std::move(d));
+                }
+                break;
+            case ElementCount::Outcome::cycle:
+                for (auto it = std::find(count.chain.begin(), count.chain.end(), count.stuck);
+                     it + 1 < count.chain.end(); ++it) {
+                    const PackEntry& looped = **it;
+                    if (!cycles_reported.insert(&looped).second || looped.facts == nullptr) {
+                        continue;
+                    }
+                    DiagnosticSink& model_sink = sink_of(looped.id);
+                    if (!model_sink.admit(RuleId::parent_cycle)) continue;
+                    const PackEntry& next = **(it + 1);
+                    Diagnostic d = make(
+                        RuleId::parent_cycle, looped.facts->model.parent_span,
+                        fmt::format("the parents of `{}` lead back to it", model_name(looped)));
+                    d.related.push_back(
+                        related(next, next.facts->model.parent_span,
+                                fmt::format("{} names its parent here", model_name(next))));
+                    model_sink.keep(std::move(d));
+                }
+                break;
+            case ElementCount::Outcome::unreadable: {
+                if (!sink.admit(RuleId::unreadable_model)) break;
+                const PackEntry& bad = *count.stuck;
+                const bool own = &bad == model;
+                const std::string problem = bad.facts ? bad.facts->model.problem : "cannot be read";
+                Diagnostic d =
+                    make(RuleId::unreadable_model, kFileStart,
+                         fmt::format("the model `{}`{} cannot be used: {}", model_name(bad),
+                                     own ? "" : " (a parent)", problem));
+                if (bad.facts) {
+                    d.related.push_back(related(bad, bad.facts->model.problem_span,
+                                                "the model cannot be read from here"));
+                }
+                sink.keep(std::move(d));
+                break;
+            }
+            case ElementCount::Outcome::no_model:
+                break;
+        }
+    }
+}
+
+}  // namespace armlint::pack

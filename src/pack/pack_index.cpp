@@ -1,0 +1,160 @@
+#include "pack/pack_index.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+#include "armlint/utf8.hpp"
+
+namespace armlint::pack {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string_view folder_of(FileKind kind) {
+    switch (kind) {
+        case FileKind::armature:
+            return "armatures";
+        case FileKind::block_model:
+            return "models";
+        case FileKind::state_machine:
+            return "asms";
+    }
+    return "";
+}
+
+std::string key(std::string_view tree, std::string_view folder, std::string_view domain,
+                std::string_view path) {
+    std::string k(tree);
+    k.append("\n").append(folder).append("\n").append(domain).append("\n").append(path);
+    return k;
+}
+
+// How messages name a file found on disk: relative to the current directory when below it.
+std::string display_of(const std::string& absolute) {
+    std::error_code ec;
+    const std::string cwd = fs::current_path(ec).generic_string() + "/";
+    return printable(!ec && absolute.starts_with(cwd) ? absolute.substr(cwd.size()) : absolute);
+}
+
+std::string absolute_folder(const std::string& path) {
+    std::error_code ec;
+    std::string out = fs::absolute(path, ec).lexically_normal().generic_string();
+    if (!out.ends_with('/')) out += '/';
+    return out;
+}
+
+}  // namespace
+
+std::string tree_of(const std::string& path, const AssetFile& asset, bool in_archive) {
+    if (in_archive) {
+        const std::string archive = absolute_folder(path);
+        return archive.substr(0, archive.size() - 1) + "!/" + asset.pack_root;
+    }
+    return absolute_folder(asset.pack_root.empty() ? "." : asset.pack_root);
+}
+
+PackEntry* PackIndex::add(FileId id, FileKind kind, const std::string& path) {
+    if (PackEntry* known = entry(id)) return known;
+    const bool archive = sources_.in_archive(id);
+    // An armature that is really a state machine is still indexed where it is, as an armature.
+    const std::string name = archive ? sources_.member(id) : path;
+    std::optional<AssetFile> asset = split_asset_path(name, folder_of(kind), ".json");
+    if (!asset) return nullptr;
+    auto e = std::make_unique<PackEntry>();
+    e->id = id;
+    e->kind = kind;
+    e->tree = tree_of(archive ? sources_.path(id) : asset->pack_root, *asset, archive);
+    // A tree inside an archive is searched through the archive's member list only.
+
+    e->asset = std::move(*asset);
+    PackEntry* raw = e.get();
+    by_location_.emplace(
+        key(raw->tree, raw->asset.folder, raw->asset.location.domain, raw->asset.location.path),
+        raw);
+    by_id_[id] = raw;
+    entries_.push_back(std::move(e));
+    return raw;
+}
+
+void PackIndex::set_facts(FileId id, const FileFacts& facts) {
+    if (PackEntry* e = entry(id)) e->facts = &facts;
+}
+
+PackEntry* PackIndex::find(const std::string& tree, std::string_view folder,
+                           const ResourceLocation& location) {
+    const std::string k = key(tree, folder, location.domain, location.path);
+    if (auto it = by_location_.find(k); it != by_location_.end()) return it->second;
+    if (tree.find("!/") == std::string::npos) {
+        // A file a walk did not list (an explicit-file run): ask the disk once.
+        const std::string path = tree + "assets/" + location.domain + "/" + std::string(folder) +
+                                 "/" + location.path + ".json";
+        std::error_code ec;
+        if (listed_.count(tree + std::string(folder) + "/" + location.domain) == 0 &&
+            fs::is_regular_file(path, ec)) {
+            const FileKind kind = folder == "models" ? FileKind::block_model : FileKind::armature;
+            return add(sources_.add_file(path, display_of(path)), kind, path);
+        }
+    }
+    return nullptr;
+}
+
+std::vector<const PackEntry*> PackIndex::in_folder(const std::string& tree, std::string_view folder,
+                                                   std::string_view domain) {
+    if (tree.find("!/") == std::string::npos) list_disk_folder(tree, folder, domain);
+    std::vector<const PackEntry*> out;
+    const std::string prefix = key(tree, folder, domain, "");
+    for (auto it = by_location_.lower_bound(prefix);
+         it != by_location_.end() && it->first.starts_with(prefix); ++it) {
+        out.push_back(it->second);
+    }
+    return out;
+}
+
+void PackIndex::list_disk_folder(const std::string& tree, std::string_view folder,
+                                 std::string_view domain) {
+    const std::string id = tree + std::string(folder) + "/" + std::string(domain);
+    if (listed_[id]) return;
+    listed_[id] = true;
+    const fs::path root = tree + "assets/" + std::string(domain) + "/" + std::string(folder);
+    std::error_code ec;
+    const auto options = fs::directory_options::skip_permission_denied;
+    const FileKind kind = folder == "models" ? FileKind::block_model : FileKind::armature;
+    for (fs::recursive_directory_iterator it(root, options, ec), end; !ec && it != end;
+         it.increment(ec)) {
+        std::error_code type_ec;
+        const std::string path = it->path().generic_string();
+        if (!path.ends_with(".json") || !it->is_regular_file(type_ec)) continue;
+        const std::optional<AssetFile> asset = split_asset_path(path, folder, ".json");
+        if (!asset) continue;
+        if (by_location_.count(key(tree, folder, asset->location.domain, asset->location.path))) {
+            continue;
+        }
+        add(sources_.add_file(path, display_of(path)), kind, path);
+    }
+}
+
+void PackIndex::add_asset_folder(const std::string& dir) {
+    std::error_code ec;
+    const fs::path folder = fs::absolute(dir, ec).lexically_normal();
+    // An `assets/` folder itself, or a folder that holds one (an extracted jar).
+    const fs::path tree = folder.filename() == "assets" ? folder.parent_path() : folder;
+    std::string t = tree.generic_string();
+    if (!t.ends_with('/')) t += '/';
+    extra_trees_.push_back(t);
+}
+
+std::vector<PackEntry*> PackIndex::entries_of(FileKind kind) {
+    std::vector<PackEntry*> out;
+    for (const auto& e : entries_) {
+        if (e->kind == kind) out.push_back(e.get());
+    }
+    return out;
+}
+
+PackEntry* PackIndex::entry(FileId id) {
+    auto it = by_id_.find(id);
+    return it == by_id_.end() ? nullptr : it->second;
+}
+
+}  // namespace armlint::pack

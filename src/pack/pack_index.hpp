@@ -1,0 +1,67 @@
+// Every file of the packs a run reads, keyed the way Forge finds it: a tree (a folder that holds
+// `assets/`, or an archive) and a resource location (namespace, folder, path). Forge's own rules
+// for locations (resource_location.hpp) are the only ones used, so that a file armlint finds is
+// a file Forge finds. The cross-file rules run on this index and the files' facts alone.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "armlint/facts.hpp"
+#include "armlint/source_manager.hpp"
+#include "pack/resource_location.hpp"
+
+namespace armlint::pack {
+
+struct PackEntry {
+    FileId id = 0;
+    FileKind kind = FileKind::armature;
+    // The folder holding assets/ (absolute, ends with '/'), or "<archive>!/<folder in it>/".
+    std::string tree;
+    AssetFile asset;                   // as written on disk (case kept)
+    const FileFacts* facts = nullptr;  // set once the file was read
+};
+
+class PackIndex {
+  public:
+    explicit PackIndex(SourceManager& sources) : sources_(sources) {}
+
+    // Indexes a file; nullptr when its path is not `.../assets/<ns>/<folder>/<path>.json`.
+    PackEntry* add(FileId id, FileKind kind, const std::string& path);
+    void set_facts(FileId id, const FileFacts& facts);
+
+    // The file Forge would read for this location in `tree` (its name must be the location
+    // exactly: Forge asks for lower-case names). Folders of disk trees not walked yet are
+    // listed the first time they are asked about.
+    PackEntry* find(const std::string& tree, std::string_view folder,
+                    const ResourceLocation& location);
+    // Every file of one folder of one namespace of a tree, for did-you-mean suggestions.
+    std::vector<const PackEntry*> in_folder(const std::string& tree, std::string_view folder,
+                                            std::string_view domain);
+    // Also look up parents in these extracted `assets/` folders (--assets), as extra trees.
+    void add_asset_folder(const std::string& dir);
+    const std::vector<std::string>& extra_trees() const { return extra_trees_; }
+
+    std::vector<PackEntry*> entries_of(FileKind kind);
+    PackEntry* entry(FileId id);
+
+  private:
+    using Key = std::string;  // tree + '\n' + folder + '\n' + domain + '\n' + path
+    void list_disk_folder(const std::string& tree, std::string_view folder,
+                          std::string_view domain);
+
+    SourceManager& sources_;
+    std::vector<std::unique_ptr<PackEntry>> entries_;
+    std::map<Key, PackEntry*> by_location_;
+    std::map<FileId, PackEntry*> by_id_;
+    std::map<std::string, bool> listed_;  // disk folders already listed
+    std::vector<std::string> extra_trees_;
+};
+
+// The tree a file belongs to: for a member "<archive>!/x/assets/...", "<archive>!/x/"; for a
+// file, its absolute folder above `assets/`.
+std::string tree_of(const std::string& path, const AssetFile& asset, bool in_archive);
+
+}  // namespace armlint::pack

@@ -1,0 +1,216 @@
+#include "pack/pipeline.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <memory>
+
+#include "armlint/check.hpp"
+#include "armlint/source_manager.hpp"
+#include "core/parallel.hpp"
+#include "pack/model_rules.hpp"
+#include "pack/pack_index.hpp"
+
+namespace armlint {
+
+namespace {
+
+// One file's check, kept from phase 1 to phase 3.
+struct Checked {
+    Input input;
+    std::unique_ptr<FileCheck> check;  // nullptr: unreadable
+    std::string read_error;
+    bool reported = true;  // models only when phase 2 reports something on them
+};
+
+// Reads and checks one file, and places its diagnostics while it is open.
+void check_one(const SourceManager& sources, const RunOptions& options, Checked& c) {
+    std::string error;
+    std::unique_ptr<Source> source = sources.open(c.input.id, error);
+    if (!source) {
+        c.read_error = error;
+        return;
+    }
+    CheckOptions check_options;
+    if (options.rules_for) check_options.rules = options.rules_for(c.input);
+    check_options.forge = options.forge;
+    FileCheck check = check_file(*source, c.input.kind, check_options);
+    if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
+        c.read_error = file->error();
+        return;
+    }
+    std::vector<Diagnostic>& found = check.sink.settled();
+    if (!found.empty()) locate(*source, found);
+    c.check = std::make_unique<FileCheck>(std::move(check));
+}
+
+void check_all(const SourceManager& sources, const RunOptions& options,
+               std::vector<Checked*>& files) {
+    std::atomic<std::size_t> done{0};
+    parallel_for(files.size(), options.jobs, [&](std::size_t i) {
+        check_one(sources, options, *files[i]);
+        const std::size_t n = ++done;
+        if (options.progress) options.progress(n, files.size());
+    });
+}
+
+// Phase 3 for one file: place what phase 2 added, and its report.
+FileReport finish(const SourceManager& sources, Checked& c) {
+    FileReport report;
+    report.path = c.input.display;
+    if (!c.check) {
+        report.unreadable = true;
+        report.read_error = c.read_error;
+        return report;
+    }
+    std::vector<Diagnostic> all = c.check->sink.take_diagnostics(report.tally);
+    std::vector<Diagnostic> added;
+    for (Diagnostic& d : all) {
+        if (d.location.start.line == 0) added.push_back(std::move(d));
+    }
+    std::erase_if(all, [](const Diagnostic& d) { return d.location.start.line == 0; });
+    if (!added.empty()) {
+        std::string error;
+        if (std::unique_ptr<Source> source = sources.open(c.input.id, error)) {
+            locate(*source, added);
+        }
+        std::move(added.begin(), added.end(), std::back_inserter(all));
+    }
+    locate_related(sources, all);
+    std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return std::tie(a.location.start.line, a.location.start.column) <
+               std::tie(b.location.start.line, b.location.start.column);
+    });
+    report.diagnostics = std::move(all);
+    return report;
+}
+
+class Run {
+  public:
+    explicit Run(const RunOptions& options) : options_(options), index_(sources_) {}
+
+    RunResult go() {
+        sources_.set_max_member_size(options_.discovery.max_file_size);
+        RunResult result;
+        result.discovery = discover(options_.paths, options_.stdin_name, options_.discovery,
+                                    sources_, options_.stdin_bytes);
+        for (const std::string& dir : options_.asset_folders)
+            index_.add_asset_folder(dir);
+        std::vector<Checked*> batch;
+        for (Input& input : result.discovery.inputs)
+            batch.push_back(&add(std::move(input), true));
+        result.discovery.inputs.clear();
+        for (Input& model : result.discovery.models)
+            index_.add(model.id, model.kind, model.path);
+        result.discovery.models.clear();
+        check_all(sources_, options_, batch);  // phase 1
+        for (Checked* c : batch)
+            index_facts(*c);
+        read_needed_models();  // phase 2
+        pack::check_models(index_, read_model(),
+                           [&](FileId id) -> DiagnosticSink& { return checked_[id]->check->sink; });
+        for (auto& [id, c] : checked_) {  // phase 3
+            if (!c->reported && c->check && c->check->sink.kept_count() == 0) continue;
+            result.reports.push_back(finish(sources_, *c));
+        }
+        for (const Unreadable& u : result.discovery.unreadable) {
+            FileReport r;
+            r.path = u.display;
+            r.unreadable = true;
+            r.read_error = u.reason;
+            result.reports.push_back(std::move(r));
+        }
+        std::stable_sort(result.reports.begin(), result.reports.end(),
+                         [](const FileReport& a, const FileReport& b) { return a.path < b.path; });
+        result.pack = summary_;
+        result.pack.archives = result.discovery.archives;
+        return result;
+    }
+
+  private:
+    Checked& add(Input input, bool reported) {
+        auto c = std::make_unique<Checked>();
+        c->input = std::move(input);
+        c->reported = reported;
+        Checked& ref = *c;
+        checked_[ref.input.id] = std::move(c);
+        return ref;
+    }
+
+    void index_facts(Checked& c) {
+        if (!c.check) return;
+        const FileFacts& facts = c.check->facts;
+        if (c.input.kind == FileKind::armature) {
+            ++summary_.armatures;
+            if (facts.kind == FileKind::state_machine) ++summary_.state_machines;
+        } else if (c.input.kind == FileKind::block_model) {
+            ++summary_.models_read;
+        }
+        if (pack::PackEntry* e = index_.add(c.input.id, c.input.kind, c.input.path)) {
+            e->facts = &facts;
+        }
+    }
+
+    // The models the armatures need, read before the rules run: each armature's model, then
+    // the parents of those that inherit their elements, a generation at a time in parallel.
+    void read_needed_models() {
+        std::vector<pack::PackEntry*> wanted;
+        for (pack::PackEntry* a : index_.entries_of(FileKind::armature)) {
+            if (a->facts == nullptr || a->facts->kind != FileKind::armature) continue;
+            if (pack::PackEntry* m = index_.find(a->tree, "models", a->asset.location)) {
+                ++summary_.matched;
+                wanted.push_back(m);
+            }
+        }
+        for (int generation = 0; !wanted.empty() && generation < 64; ++generation) {
+            std::vector<Checked*> batch;
+            for (pack::PackEntry* m : wanted) {
+                if (m->facts != nullptr || checked_.count(m->id)) continue;
+                batch.push_back(&add(
+                    {m->id, FileKind::block_model, sources_.display(m->id), sources_.path(m->id)},
+                    false));
+            }
+            check_all(sources_, options_, batch);
+            wanted.clear();
+            for (Checked* c : batch) {
+                index_facts(*c);
+                pack::PackEntry* m = index_.entry(c->input.id);
+                if (!c->check || m == nullptr) continue;
+                const ModelFacts& facts = c->check->facts.model;
+                if (!facts.problem.empty() || (facts.has_elements && facts.element_count > 0)) {
+                    continue;
+                }
+                if (pack::PackEntry* p = pack::parent_of(index_, *m, c->check->facts)) {
+                    wanted.push_back(p);
+                }
+            }
+        }
+    }
+
+    // A model's facts for the rules, reading it now if the batches above did not.
+    pack::ReadModel read_model() {
+        return [this](pack::PackEntry& m) -> const FileFacts* {
+            if (m.facts != nullptr) return m.facts;
+            if (checked_.count(m.id)) return nullptr;  // read before, and unreadable
+            Checked& c = add(
+                {m.id, FileKind::block_model, sources_.display(m.id), sources_.path(m.id)}, false);
+            check_one(sources_, options_, c);
+            index_facts(c);
+            return m.facts;
+        };
+    }
+
+    const RunOptions& options_;
+    SourceManager sources_;
+    pack::PackIndex index_;
+    std::map<FileId, std::unique_ptr<Checked>> checked_;
+    PackSummary summary_;
+};
+
+}  // namespace
+
+RunResult run_check(const RunOptions& options) {
+    return Run(options).go();
+}
+
+}  // namespace armlint

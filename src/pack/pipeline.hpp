@@ -1,0 +1,50 @@
+// A whole `armlint check` run, in three phases:
+//   1. in parallel, per file: classify, check, collect the diagnostics and the file's facts;
+//   2. sequentially: the pack index on the facts, reading the models armatures need (in
+//      parallel batches), and the cross-file rules;
+//   3. placing what phase 2 added (it may point into other files) and one report per file.
+// No printing and no exit statuses: the CLI renders the result.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "armlint/armature.hpp"
+#include "armlint/diagnostic.hpp"
+#include "armlint/sink.hpp"
+#include "pack/discover.hpp"
+
+namespace armlint {
+
+struct RunOptions {
+    std::vector<std::string> paths;
+    std::string stdin_name = "<stdin>";
+    const std::string* stdin_bytes = nullptr;  // when `-` is one of the paths
+    DiscoveryOptions discovery;
+    std::function<FileRules(const Input&)> rules_for;  // the policy of each file
+    unsigned jobs = 0;                                 // 0: one per core
+    std::vector<std::string> asset_folders;            // --assets: parents from elsewhere
+    ForgeTarget forge = kDefaultForgeTarget;           // --forge
+    // Called from the checking threads as files finish (done, total); may be empty.
+    std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct PackSummary {
+    std::size_t armatures = 0;       // files checked as armatures
+    std::size_t state_machines = 0;  // of the checked files, those that are ASMs
+    std::size_t models_read = 0;     // models read for the cross-file rules
+    std::size_t matched = 0;         // armatures checked against their model
+    std::size_t archives = 0;
+};
+
+struct RunResult {
+    std::vector<FileReport> reports;  // in path order: checked files, models with findings,
+                                      // and what could not be read
+    Discovery discovery;              // warnings, skipped folders (its inputs moved out)
+    PackSummary pack;
+};
+
+RunResult run_check(const RunOptions& options);
+
+}  // namespace armlint
