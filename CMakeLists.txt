@@ -69,7 +69,9 @@ target_include_directories(armlint_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(armlint_core SYSTEM PUBLIC ${RAPIDJSON_INCLUDE_DIRS})
 target_include_directories(armlint_core SYSTEM PRIVATE ${LIBGIT2_INCLUDE_DIRS}
                            ${LIBZIP_INCLUDE_DIRS})
-target_compile_definitions(armlint_core PUBLIC ARMLINT_VERSION="${PROJECT_VERSION}")
+# The version is written once, in project() above; code reads it from this generated header.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armlint/version.hpp @ONLY)
+target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(armlint_core PRIVATE
   ARMLINT_LIBGIT2_SONAME="${ARMLINT_LIBGIT2_SONAME}" ARMLINT_LIBZIP_SONAME="${ARMLINT_LIBZIP_SONAME}")
 target_link_libraries(armlint_core PUBLIC ${CMAKE_DL_LIBS})

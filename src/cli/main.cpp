@@ -1,12 +1,13 @@
 #include <cstdio>
 #include <map>
 
+#include "armlint/version.hpp"
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
     using namespace armlint::cli;
     CLI::App app{"armlint: validate, lint and dry-run Minecraft Forge armature files", "armlint"};
-    app.set_version_flag("--version", std::string("armlint ") + ARMLINT_VERSION);
+    app.set_version_flag("--version", "armlint " + std::string(armlint::kVersion));
     app.require_subcommand(1);
     std::map<const CLI::App*, Runner> runners;
     auto add = [&](Runner (*make)(CLI::App&)) {

@@ -4,6 +4,7 @@
 #include <rapidjson/stringbuffer.h>
 
 #include "armlint/report.hpp"
+#include "armlint/version.hpp"
 
 namespace armlint {
 
@@ -169,7 +170,7 @@ std::string render_sarif(const std::vector<FileReport>& reports) {
     key(w, "driver");
     w.StartObject();
     string(w, "name", "armlint");
-    string(w, "version", ARMLINT_VERSION);
+    string(w, "version", kVersion);
     string(w, "informationUri", kInformationUri);
     key(w, "rules");
     w.StartArray();
