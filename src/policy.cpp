@@ -53,6 +53,7 @@ void Policy::set_severity(RuleId rule, Severity s) {
 
 FileRules Policy::for_file(std::string_view relative_path) const {
     FileRules rules;
+    rules.show_from(lowest_shown);
     for (const Rule& r : all_rules()) {
         if (enabled[index_of(r.id)]) {
             rules.set(r.id, severity[index_of(r.id)]);

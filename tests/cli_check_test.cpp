@@ -54,7 +54,7 @@ const char* kBad = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop":
   "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
 
 TEST(CheckCli, GoldenTextOnSamples) {
-    std::vector<std::string> args{"check", "--color", "never"};
+    std::vector<std::string> args{"check", "--color", "never", "--severity", "info"};
     for (const std::string& f : sample_files())
         args.push_back(f);
     const auto run = run_armlint(args);
@@ -63,7 +63,7 @@ TEST(CheckCli, GoldenTextOnSamples) {
 }
 
 TEST(CheckCli, GoldenJsonOnSamples) {
-    std::vector<std::string> args{"check", "--format", "json"};
+    std::vector<std::string> args{"check", "--format", "json", "--severity", "info"};
     for (const std::string& f : sample_files())
         args.push_back(f);
     const auto run = run_armlint(args);

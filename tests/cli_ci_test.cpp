@@ -79,7 +79,8 @@ TEST(Formats, GithubEscapesPropertiesAndMessages) {
 }
 
 TEST(Formats, GithubUsesNoticeForInfos) {
-    const auto run = run_armlint({"check", "--format", "github", "samples/bad/empty-clip.json"});
+    const auto run = run_armlint(
+        {"check", "--format", "github", "--severity", "info", "samples/bad/empty-clip.json"});
     EXPECT_EQ(run.out.rfind("::notice file=samples/bad/empty-clip.json,line=", 0), 0u) << run.out;
 }
 

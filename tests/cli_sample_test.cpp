@@ -137,5 +137,74 @@ TEST(SampleCli, APollThatWouldHangForgeIsAnErrorNotAHang) {
     EXPECT_NE(run.err.find("clip 'spin'"), std::string::npos) << run.err;
 }
 
+TEST(SampleCli, StandardInputWorksLikeCheck) {
+    const std::string piston = testing::read_file(source_dir() + "/samples/good/piston.json");
+    const auto run = run_armlint({"sample", "-", "--steps", "4", "--format", "csv"}, piston);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(
+        run.out,
+        run_armlint({"sample", "samples/good/piston.json", "--steps", "4", "--format", "csv"}).out);
+    const auto named = run_armlint({"sample", "-", "--stdin-filename", "piston.json"}, piston);
+    EXPECT_EQ(named.out.rfind("file: piston.json\n", 0), 0u) << named.out;
+    const auto bad = run_armlint({"sample", "-"},
+                                 testing::read_file(source_dir() + "/samples/bad/wrong-kind.json"));
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.err.find("<stdin>:17:24: error[K105]"), std::string::npos) << bad.err;
+}
+
+TEST(SampleCli, ADirectoryIsAUsageError) {
+    const auto run = run_armlint({"sample", "samples/good"});
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(run.out.empty());
+    EXPECT_NE(
+        run.err.find("armlint: samples/good is a directory; sample evaluates one armature file"),
+        std::string::npos)
+        << run.err;
+}
+
+TEST(SampleCli, AnAnimationStateMachineIsRefused) {
+    const auto run = run_armlint({"sample", "samples/bad/asm-file.json"});
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_EQ(run.err,
+              "armlint: samples/bad/asm-file.json: it is an animation state machine; "
+              "sampling ASMs is not supported yet\n");
+}
+
+std::size_t widest_line(const std::string& text) {
+    std::size_t widest = 0, start = 0;
+    for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+        widest = std::max(widest, end - start);
+    return widest;
+}
+
+TEST(SampleCli, TheTableFitsTheTerminalWidth) {
+    const std::vector<std::string> args = {"sample", "samples/good/every_variable.json", "--steps",
+                                           "2"};
+    const auto narrow = run_armlint(args, "", {"COLUMNS=40"});
+    const auto wide = run_armlint(args, "", {"COLUMNS=300"});
+    const auto fallback = run_armlint(args, "", {"COLUMNS"});  // a pipe: 100
+    EXPECT_EQ(narrow.exit_code, 0);
+    EXPECT_LE(widest_line(narrow.out), 40u) << narrow.out;
+    EXPECT_LE(widest_line(fallback.out), 100u);
+    EXPECT_GT(widest_line(wide.out), 100u) << wide.out;  // one table, no split
+    EXPECT_GT(std::count(narrow.out.begin(), narrow.out.end(), '\n'),
+              std::count(wide.out.begin(), wide.out.end(), '\n'));
+    EXPECT_EQ(run_armlint(args, "", {"COLUMNS=abc"}).out, fallback.out);
+}
+
+TEST(SampleCli, ControlCharactersInEventTextsAreEscaped) {
+    const auto path = write_temp("newline-event.json", R"({"joints": {"lid": {"0": [1]}},
+      "clips": {"o": {"loop": true, "joint_clips": {"lid": [{"variable": "offset_x",
+      "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]},
+      "events": {"0.5": "open\nlid\u001b[31m"}}}})");
+    const auto run = run_armlint({"sample", path.string(), "--poll", "0:1", "--steps", "1"});
+    fs::remove(path);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("   0   1  open\\nlid\\x1B[31m     0.5\n"), std::string::npos)
+        << run.out;
+    EXPECT_EQ(run.out.find('\x1b'), std::string::npos);
+}
+
 }  // namespace
 }  // namespace armlint

@@ -36,7 +36,8 @@ class Corpus : public ::testing::Test {
     }
     // path suffix -> findings, from one run over the whole corpus
     std::map<std::string, std::vector<Finding>> findings(int& exit_code) {
-        const auto run = run_armlint({"check", "--format", "json", corpus_dir()});
+        const auto run =
+            run_armlint({"check", "--format", "json", "--severity", "info", corpus_dir()});
         exit_code = run.exit_code;
         rapidjson::Document doc;
         doc.Parse(run.out.c_str());

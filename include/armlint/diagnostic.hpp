@@ -82,9 +82,13 @@ struct Tally {
     std::size_t infos = 0;
     std::size_t not_shown = 0;  // counted but not kept (over the cap)
     std::size_t cap = kDefaultDiagnosticCap;
+    // --severity: diagnostics below it are counted (above) but never kept, so they take no
+    // place under the cap.
+    Severity lowest_shown = Severity::info;
 
     std::size_t total() const { return errors + warnings + infos; }
     std::size_t of(Severity s) const;
+    std::size_t hidden() const;  // counted but below lowest_shown
 };
 
 struct FileReport {
@@ -102,6 +106,9 @@ struct Summary {
     std::size_t warnings = 0;
     std::size_t infos = 0;
     std::size_t unreadable = 0;
+    // The counts above are real; those of severities below this one were not shown.
+    Severity lowest_shown = Severity::info;
+    std::size_t hidden() const;
 };
 
 Summary summarize(const std::vector<FileReport>& reports);

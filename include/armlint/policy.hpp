@@ -27,6 +27,8 @@ struct Policy {
     std::vector<bool> enabled;
     std::vector<Severity> severity;
     std::vector<PerFileIgnore> per_file_ignores;
+    // --severity: the lowest severity reported; lower ones are counted, not shown.
+    Severity lowest_shown = Severity::info;
 
     Policy();  // every rule on, at its default severity
     void select_only(const std::vector<RuleId>& rules);

@@ -68,8 +68,12 @@ struct ClipSample {
     std::vector<PollSample> polls;
 };
 
+// The table format fits this many columns unless told otherwise (not a terminal, no $COLUMNS).
+inline constexpr std::size_t kDefaultTableWidth = 100;
+
 struct SampleReport {
     std::string file;
+    std::size_t table_width = kDefaultTableWidth;  // the table format splits wider tables
     bool with_matrix = false;
     bool with_elements = false;
     bool with_events = false;  // the request had poll windows

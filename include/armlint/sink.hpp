@@ -27,11 +27,15 @@ class FileRules {
     }
     void turn_off(RuleId rule) { on_[index(rule)] = false; }
     void set(RuleId rule, Severity severity);  // turns it on too
+    // --severity: diagnostics below `lowest` are counted but not kept.
+    void show_from(Severity lowest) { lowest_shown_ = lowest; }
+    Severity lowest_shown() const { return lowest_shown_; }
 
   private:
     static std::size_t index(RuleId rule) { return static_cast<std::size_t>(rule); }
     std::vector<bool> on_;
     std::vector<Severity> severity_;
+    Severity lowest_shown_ = Severity::info;
 };
 
 class DiagnosticSink {
@@ -45,8 +49,9 @@ class DiagnosticSink {
     explicit DiagnosticSink(FileRules rules = {}, std::size_t cap = kDefaultDiagnosticCap);
 
     // Whether a diagnostic of `rule` should be built and passed to keep(). False when the
-    // policy turns the rule off (it is not counted) or when the cap is full for its severity
-    // (it is counted here). Call it before formatting a message, so skipped ones cost nothing.
+    // policy turns the rule off (it is not counted), or when its severity is below the shown
+    // ones or the cap is full for it (it is counted here). Call it before formatting a message, so
+    // skipped ones cost nothing.
     bool admit(RuleId rule);
     // Keeps a diagnostic admit() let through, at the policy's severity.
     Diagnostic* keep(Diagnostic&& diagnostic);

@@ -15,11 +15,19 @@ inline constexpr int kExitUsage = 2;   // usage error, or a path that cannot be 
 
 using Runner = std::function<int()>;
 
+// What armlint is, in one line: --help and the man page's NAME.
+inline constexpr std::string_view kSummary =
+    "validate, lint and dry-run Minecraft Forge armature files";
+
 Runner add_check_command(CLI::App& app);
 Runner add_rules_command(CLI::App& app);
 Runner add_explain_command(CLI::App& app);
 Runner add_sample_command(CLI::App& app);
 Runner add_schema_command(CLI::App& app);
+Runner add_help_command(CLI::App& app);
+// Hidden: the build runs them to make the man page and the shell completion scripts.
+Runner add_man_command(CLI::App& app);
+Runner add_completion_command(CLI::App& app);
 
 // Writes all of `text` to standard output.
 void write_stdout(const std::string& text);

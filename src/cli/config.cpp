@@ -13,8 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::string_view kTopLevelKeys[] = {"select",  "ignore",  "fail-on", "max-warnings",
-                                              "include", "exclude", "rules",   "per-file-ignores"};
+constexpr std::string_view kTopLevelKeys[] = {"select",  "ignore",       "severity",
+                                              "fail-on", "max-warnings", "include",
+                                              "exclude", "rules",        "per-file-ignores"};
 
 class Reader {
   public:
@@ -45,6 +46,13 @@ class Reader {
                 config_.fail_on = *value == "error" ? Severity::error : Severity::warning;
             } else {
                 error(node.source(), "`fail-on` must be \"error\" or \"warning\"");
+            }
+        } else if (name == "severity") {
+            auto value = node.value<std::string>();
+            if (auto severity = value ? severity_from_name(*value) : std::nullopt) {
+                config_.severity = severity;
+            } else {
+                error(node.source(), "`severity` must be \"error\", \"warning\" or \"info\"");
             }
         } else if (name == "max-warnings") {
             auto value = node.value<std::int64_t>();
@@ -144,32 +152,86 @@ std::string ConfigError::format() const {
     return fmt::format("{}:{}:{}: error: {}", path, line, column, message);
 }
 
-std::optional<std::string> find_config(const std::string& start) {
+ConfigSearch find_config(const fs::path& start) {
+    ConfigSearch search;
     std::error_code ec;
-    fs::path dir = fs::absolute(start, ec);
+    fs::path dir = fs::absolute(start, ec).lexically_normal();
+    search.start = dir.string();
     while (!ec) {
+        std::vector<fs::path> found;
         for (const char* name : {"armlint.toml", ".armlint.toml"}) {
-            if (fs::is_regular_file(dir / name, ec)) return (dir / name).string();
+            if (fs::is_regular_file(dir / name, ec)) found.push_back(dir / name);
+        }
+        if (found.size() == 2) {
+            search.error = fmt::format(
+                "both {} and {} exist; armlint reads one configuration per folder, so keep one",
+                display_path(found[0].string()), display_path(found[1].string()));
+            return search;
+        }
+        if (found.size() == 1) {
+            search.path = found[0].string();
+            return search;
         }
         if (fs::exists(dir / ".git", ec) || !dir.has_parent_path() || dir.parent_path() == dir) {
             break;
         }
         dir = dir.parent_path();
     }
-    return std::nullopt;
+    return search;
+}
+
+fs::path config_start(const std::vector<std::string>& paths, const std::string& stdin_filename) {
+    std::optional<fs::path> common;
+    for (const std::string& path : paths) {
+        std::error_code ec;
+        fs::path folder = path == "-" ? fs::path(stdin_filename).parent_path() : fs::path(path);
+        if (path != "-" && !fs::is_directory(folder, ec)) folder = folder.parent_path();
+        folder = fs::absolute(folder.empty() ? fs::path(".") : folder, ec).lexically_normal();
+        if (!common) {
+            common = folder;
+            continue;
+        }
+        fs::path shared;
+        for (auto a = common->begin(), b = folder.begin();
+             a != common->end() && b != folder.end() && *a == *b; ++a, ++b) {
+            shared /= *a;
+        }
+        common = shared;
+    }
+    std::error_code ec;
+    return common ? *common : fs::absolute(".", ec).lexically_normal();
+}
+
+std::string repository_root(const std::string& start) {
+    std::error_code ec;
+    for (fs::path dir = fs::absolute(start, ec).lexically_normal(); !ec && !dir.empty();
+         dir = dir.parent_path()) {
+        if (fs::exists(dir / ".git", ec)) return dir.string();
+        if (dir == dir.parent_path()) break;
+    }
+    return "";
+}
+
+std::string display_path(const std::string& path) {
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(path, ec).lexically_normal();
+    const fs::path cwd = fs::current_path(ec);
+    const fs::path relative = ec ? fs::path() : absolute.lexically_relative(cwd);
+    return relative.empty() ? absolute.generic_string() : relative.generic_string();
 }
 
 bool load_config(const std::string& path, Config& config, std::vector<ConfigError>& errors) {
     config.path = path;
     std::error_code ec;
-    config.base_dir = fs::absolute(path, ec).parent_path().string();
+    config.base_dir = fs::absolute(path, ec).lexically_normal().parent_path().string();
     const std::size_t errors_before = errors.size();
+    const std::string shown = display_path(path);
     try {
         const toml::table root = toml::parse_file(path);
-        Reader(path, config, errors).read(root);
+        Reader(shown, config, errors).read(root);
     } catch (const toml::parse_error& e) {
         errors.push_back(
-            {path, e.source().begin.line, e.source().begin.column, std::string(e.description())});
+            {shown, e.source().begin.line, e.source().begin.column, std::string(e.description())});
     }
     return errors.size() == errors_before;
 }

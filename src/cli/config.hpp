@@ -2,6 +2,7 @@
 // file's line:column, and armlint then exits 2.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,14 +35,34 @@ struct Config {
     std::vector<std::string> include;  // extra globs for the directory walk
     std::vector<std::string> exclude;
     std::optional<Severity> fail_on;
+    std::optional<Severity> severity;  // the lowest severity reported
     std::optional<std::size_t> max_warnings;
+};
+
+struct ConfigSearch {
+    std::optional<std::string> path;  // the file found (absolute)
+    std::string error;                // both armlint.toml and .armlint.toml in one folder
+    std::string start;                // the folder the search started from (absolute)
 };
 
 // The nearest armlint.toml or .armlint.toml from `start` upwards, stopping at the repository
 // root (the first folder holding .git) or the filesystem root.
-std::optional<std::string> find_config(const std::string& start);
+ConfigSearch find_config(const std::filesystem::path& start);
+
+// Where a run looks for its configuration: the folder that all the checked paths share (a
+// directory itself, a file its folder; `-` the folder of --stdin-filename, or the current one).
+// One configuration per run, so that every file of it is checked the same way.
+std::filesystem::path config_start(const std::vector<std::string>& paths,
+                                   const std::string& stdin_filename);
 
 // Reads `path`; on mistakes fills `errors` (all of them, not just the first) and returns false.
 bool load_config(const std::string& path, Config& config, std::vector<ConfigError>& errors);
+
+// The root of the git repository holding `start` (the nearest folder upwards with a `.git`
+// folder or file), absolute; empty outside any repository.
+std::string repository_root(const std::string& start);
+
+// `path` for messages: relative to the current directory, lexically normal (no `/./`).
+std::string display_path(const std::string& path);
 
 }  // namespace armlint::cli

@@ -3,23 +3,46 @@
 
 #include "armlint/version.hpp"
 #include "cli/commands.hpp"
+#include "cli/usage.hpp"
+
+namespace {
+
+using namespace armlint::cli;
+
+// CLI11's message, and for extra arguments what the user probably meant.
+int usage_error(const CLI::App& app, const CLI::ParseError& e) {
+    std::string message = e.what();
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+        for (const CLI::App* sub : app.get_subcommands()) {
+            message += extras_hint(*sub, sub->remaining());
+        }
+    }
+    std::fprintf(stderr, "armlint: %s\n", message.c_str());
+    const auto commands = app.get_subcommands();
+    const std::string command = commands.empty() ? "" : " " + commands.front()->get_name();
+    std::fprintf(stderr, "Run 'armlint help%s' for more information.\n", command.c_str());
+    return kExitUsage;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-    using namespace armlint::cli;
-    CLI::App app{"armlint: validate, lint and dry-run Minecraft Forge armature files", "armlint"};
+    CLI::App app{"armlint: " + std::string(kSummary), "armlint"};
     app.set_version_flag("--version", "armlint " + std::string(armlint::kVersion));
     app.require_subcommand(1);
     std::map<const CLI::App*, Runner> runners;
-    auto add = [&](Runner (*make)(CLI::App&)) {
-        const std::size_t before = app.get_subcommands({}).size();
-        Runner run = make(app);
-        runners[app.get_subcommands({}).at(before)] = std::move(run);
-    };
-    add(add_check_command);
-    add(add_rules_command);
-    add(add_explain_command);
-    add(add_sample_command);
-    add(add_schema_command);
+    auto add = [&](Runner run) { runners[app.get_subcommands({}).back()] = std::move(run); };
+    add(add_check_command(app));
+    add(add_sample_command(app));
+    add(add_rules_command(app));
+    add(add_explain_command(app));
+    add(add_schema_command(app));
+    add(add_help_command(app));
+    add(add_man_command(app));
+    add(add_completion_command(app));
+    std::vector<std::string> args(argv + 1, argv + argc);
+    remember_command_line(args);
+    if (auto status = reject_unknown_command(app, args)) return *status;
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -29,8 +52,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);  // prints the message; CLI11's own exit codes must not leak out
-        return kExitUsage;
+        return usage_error(app, e);  // CLI11's own exit codes must not leak out
     }
     for (const CLI::App* sub : app.get_subcommands()) {
         if (auto it = runners.find(sub); it != runners.end()) return it->second();

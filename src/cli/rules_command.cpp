@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "armlint/policy.hpp"
 #include "armlint/rules.hpp"
+#include "armlint/suggest.hpp"
 #include "cli/commands.hpp"
 
 namespace armlint::cli {
@@ -18,55 +20,92 @@ std::string cell(std::string_view text) {
     return out;
 }
 
-std::string rules_table(const std::string& format) {
+std::string rules_table(const std::string& format, const std::vector<RuleId>& rules) {
     std::string out;
     if (format == "markdown") {
         out += "| code | name | severity | summary |\n|---|---|---|---|\n";
-        for (const Rule& r : all_rules()) {
+        for (RuleId id : rules) {
+            const Rule& r = rule_info(id);
             out += fmt::format("| {} | `{}` | {} | {} |\n", r.code, r.name,
                                severity_name(r.severity), cell(r.summary));
         }
         return out;
     }
-    for (const Rule& r : all_rules()) {
+    for (RuleId id : rules) {
+        const Rule& r = rule_info(id);
         out += fmt::format("{}  {:<26} {:<8} {}\n", r.code, r.name, severity_name(r.severity),
                            r.summary);
     }
     return out;
 }
+
+std::string explanation(const Rule& r) {
+    return fmt::format(
+        "{} {} ({})\n\n{}\n\n{}\n\nWhat Forge does:\n  {}\n\nHow to fix it:\n  {}\n\n"
+        "Bad:\n  {}\n\nGood:\n  {}\n",
+        r.code, r.name, severity_name(r.severity), r.summary, r.description, r.forge, r.fix,
+        r.bad.empty() ? "(an empty file)" : r.bad, r.good);
+}
+
+// A code or a name: its full text; a prefix (`V4`) or ALL: the family's list; else the
+// nearest code or name.
+int explain(const std::string& written) {
+    if (const Rule* r = find_rule(written)) {
+        write_stdout(explanation(*r));
+        return kExitClean;
+    }
+    if (const std::vector<RuleId> family = rules_matching(written); !family.empty()) {
+        write_stdout(rules_table("text", family) +
+                     "\n'armlint explain CODE' prints the full text of one of them.\n");
+        return kExitClean;
+    }
+    std::vector<std::string_view> known;
+    for (const Rule& r : all_rules()) {
+        known.push_back(r.code);
+        known.push_back(r.name);
+    }
+    std::string message = "armlint: unknown rule `" + written + "`";
+    if (auto best = closest_name(written, known)) {
+        message += "; did you mean `" + std::string(*best) + "`?";
+    } else {
+        message += "; `armlint rules` lists them";
+    }
+    std::fprintf(stderr, "%s\n", message.c_str());
+    return kExitUsage;
+}
+
+std::vector<RuleId> every_rule() {
+    std::vector<RuleId> ids;
+    for (const Rule& r : all_rules())
+        ids.push_back(r.id);
+    return ids;
+}
+
 }  // namespace
 
 Runner add_rules_command(CLI::App& app) {
     auto format = std::make_shared<std::string>("text");
     CLI::App* cmd =
         app.add_subcommand("rules", "List every rule: code, name, default severity and summary");
-    cmd->add_option("--format", *format, "Output format")
-        ->check(CLI::IsMember({"text", "markdown"}))
-        ->capture_default_str();
+    cmd->add_option("--format", *format,
+                    "text (default), or markdown: the table of the README's rule list")
+        ->option_text("text|markdown")
+        ->check(CLI::IsMember({"text", "markdown"}));
     return [format] {
-        write_stdout(rules_table(*format));
+        write_stdout(rules_table(*format, every_rule()));
         return kExitClean;
     };
 }
 
 Runner add_explain_command(CLI::App& app) {
     auto code = std::make_shared<std::string>();
-    CLI::App* cmd = app.add_subcommand("explain", "Explain one rule in full");
-    cmd->add_option("rule", *code, "A rule code (V401) or name (unknown-variable)")->required();
-    return [code] {
-        const Rule* r = find_rule(*code);
-        if (r == nullptr) {
-            std::fprintf(stderr, "armlint: unknown rule `%s`; `armlint rules` lists them\n",
-                         code->c_str());
-            return kExitUsage;
-        }
-        write_stdout(fmt::format(
-            "{} {} ({})\n\n{}\n\n{}\n\nWhat Forge does:\n  {}\n\nHow to fix it:\n  {}\n\n"
-            "Bad:\n  {}\n\nGood:\n  {}\n",
-            r->code, r->name, severity_name(r->severity), r->summary, r->description, r->forge,
-            r->fix, r->bad.empty() ? "(an empty file)" : r->bad, r->good));
-        return kExitClean;
-    };
+    CLI::App* cmd = app.add_subcommand("explain", "Explain one rule in full, or list a family");
+    cmd->add_option("RULE", *code,
+                    "A rule code (V401), a name (unknown-variable), or a code prefix (V4) for "
+                    "the list of that family")
+        ->option_text("REQUIRED")
+        ->required();
+    return [code] { return explain(*code); };
 }
 
 }  // namespace armlint::cli

@@ -7,11 +7,16 @@
 #include <set>
 #include <thread>
 
+#include <filesystem>
+
 #include "armlint/check.hpp"
 #include "armlint/java_numbers.hpp"
 #include "armlint/report.hpp"
 #include "armlint/sample_report.hpp"
+#include "armlint/utf8.hpp"
 #include "cli/commands.hpp"
+#include "cli/terminal.hpp"
+#include "cli/usage.hpp"
 
 namespace armlint::cli {
 
@@ -19,6 +24,7 @@ namespace {
 
 struct SampleSettings {
     std::string file;
+    std::string stdin_filename = "<stdin>";
     std::vector<std::string> clips;
     std::vector<std::string> times;  // "0.25,0.5" pieces, parsed as float32
     int steps = 8;
@@ -42,12 +48,12 @@ std::optional<float> parse_time(const std::string& text) {
 std::string list_names(const std::set<std::string>& names) {
     std::string out;
     for (const std::string& n : names)
-        out += (out.empty() ? "" : ", ") + n;
+        out += (out.empty() ? "" : ", ") + printable(n);
     return out.empty() ? "(none)" : out;
 }
 
 // Checks the requested clip and joint names against the armature; prints why not on failure.
-bool names_exist(const Armature& armature, const SampleSettings& s) {
+bool names_exist(const Armature& armature, const SampleSettings& s, const std::string& file) {
     std::set<std::string> clips, joints;
     for (const Clip& clip : armature.clips) {
         clips.insert(clip.name);
@@ -58,14 +64,14 @@ bool names_exist(const Armature& armature, const SampleSettings& s) {
         joints.insert(joint.name);
     for (const std::string& c : s.clips) {
         if (clips.count(c) == 0) {
-            print_error("no clip `" + c + "` in " + s.file +
+            print_error("no clip `" + printable(c) + "` in " + file +
                         "; its clips are: " + list_names(clips));
             return false;
         }
     }
     for (const std::string& j : s.joints) {
         if (joints.count(j) == 0) {
-            print_error("no joint `" + j + "` in " + s.file +
+            print_error("no joint `" + printable(j) + "` in " + file +
                         "; its joints are: " + list_names(joints));
             return false;
         }
@@ -122,6 +128,7 @@ void collect_eval_errors(const SampleReport& report, std::set<std::string>& mess
 std::set<std::string> stream_report(const Armature& armature, const std::string& file,
                                     const SampleRequest& request, SampleFormat format,
                                     unsigned jobs) {
+    const std::size_t width = terminal_width(STDOUT_FILENO);
     std::vector<std::string> clips = request.clips;
     if (clips.empty()) {
         for (const Clip& clip : armature.clips)
@@ -132,6 +139,7 @@ std::set<std::string> stream_report(const Armature& armature, const std::string&
     header.with_matrix = request.with_matrix;
     header.with_elements = request.with_elements;
     header.with_events = !request.poll_windows.empty();
+    header.table_width = width;
     std::string out;
     render_sample_piece(out, header, format, SamplePiece::begin, true);
     std::set<std::string> errors;
@@ -145,7 +153,8 @@ std::set<std::string> stream_report(const Armature& armature, const std::string&
         auto work = [&](std::size_t k) {
             SampleRequest one = request;
             one.clips.assign(1, clips[first + k]);
-            const SampleReport report = sample_armature(armature, file, one);
+            SampleReport report = sample_armature(armature, file, one);
+            report.table_width = width;
             pieces[k].clear();
             render_sample_piece(pieces[k], report, format, SamplePiece::clips, first + k == 0);
             collect_eval_errors(report, batch_errors[k]);
@@ -169,29 +178,68 @@ std::set<std::string> stream_report(const Armature& armature, const std::string&
     return errors;
 }
 
-int run_sample(const SampleSettings& s) {
+// The file to sample, read like `check` reads it: `-` is standard input. A directory is a
+// usage error: sample evaluates one armature.
+std::unique_ptr<Source> open_input(const SampleSettings& s, std::string& name) {
+    name = s.file == "-" ? printable(s.stdin_filename) : printable(s.file);
+    if (s.file == "-") return read_stream(stdin, name);
+    std::error_code ec;
+    if (std::filesystem::is_directory(s.file, ec)) {
+        print_error(name +
+                    " is a directory; sample evaluates one armature file (to check every "
+                    "file of a folder, use 'armlint check')");
+        return nullptr;
+    }
     std::string open_error;
     auto source = FileSource::open(s.file, open_error);
-    if (!source) return print_error("cannot read " + s.file + ": " + open_error), kExitUsage;
+    if (!source) print_error("cannot read " + name + ": " + open_error);
+    return source;
+}
+
+bool is_state_machine(const CheckResult& checked) {
+    for (const Tally::RuleCount& c : checked.tally.by_rule) {
+        if (c.rule == RuleId::asm_file) return true;
+    }
+    return false;
+}
+
+// Prints why the file cannot be sampled; returns the exit status, or nullopt when it can be.
+std::optional<int> refuse(Source& source, const std::string& name, CheckResult& checked) {
+    if (is_state_machine(checked)) {
+        print_error(name +
+                    ": it is an animation state machine; sampling ASMs is not supported yet");
+        return kExitUsage;
+    }
+    if (!checked.has_errors() && checked.armature) return std::nullopt;
+    locate(source, checked.diagnostics);
+    std::vector<FileReport> reports(1);
+    reports[0].path = name;
+    reports[0].diagnostics = std::move(checked.diagnostics);
+    reports[0].tally = std::move(checked.tally);
+    ReportOptions options;
+    options.color = use_color("auto", STDERR_FILENO);
+    std::fputs(render_text(reports, options).c_str(), stderr);
+    print_error(name + " has errors; it is not sampled");
+    return kExitErrors;
+}
+
+int run_sample(const SampleSettings& s) {
+    std::string name;
+    std::unique_ptr<Source> source = open_input(s, name);
+    if (!source) return kExitUsage;
     CheckOptions options;
     options.build_armature = true;
     CheckResult checked = check_source(*source, options);
-    if (checked.has_errors() || !checked.armature) {
-        locate(*source, checked.diagnostics);
-        std::vector<FileReport> reports(1);
-        reports[0].path = s.file;
-        reports[0].diagnostics = std::move(checked.diagnostics);
-        reports[0].tally = std::move(checked.tally);
-        std::fputs(render_text(reports, {isatty(STDERR_FILENO) != 0, false}).c_str(), stderr);
-        print_error(s.file + " has errors; it is not sampled");
-        return kExitErrors;
+    if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
+        return print_error("cannot read " + name + ": " + file->error()), kExitUsage;
     }
+    if (auto status = refuse(*source, name, checked)) return *status;
     SampleRequest request;
-    if (!build_request(s, request) || !names_exist(*checked.armature, s)) return kExitUsage;
+    if (!build_request(s, request) || !names_exist(*checked.armature, s, name)) return kExitUsage;
     const SampleFormat format = s.format == "json"  ? SampleFormat::json
                                 : s.format == "csv" ? SampleFormat::csv
                                                     : SampleFormat::table;
-    const auto errors = stream_report(*checked.armature, s.file, request, format, s.jobs);
+    const auto errors = stream_report(*checked.armature, name, request, format, s.jobs);
     for (const std::string& m : errors)
         std::fprintf(stderr, "error: %s\n", m.c_str());
     return errors.empty() ? kExitClean : kExitErrors;
@@ -203,25 +251,31 @@ Runner add_sample_command(CLI::App& app) {
     auto s = std::make_shared<SampleSettings>();
     CLI::App* cmd = app.add_subcommand(
         "sample", "Evaluate clips at chosen times exactly as Forge 1.12.2 does (float32)");
-    cmd->add_option("file", s->file, "The armature file")->required();
-    cmd->add_option("--clip", s->clips, "A clip to sample (repeatable); default: every clip")
-        ->allow_extra_args(false);
-    cmd->add_option("--at", s->times, "Times to sample, e.g. 0,0.25,0.5")
-        ->delimiter(',')
-        ->allow_extra_args(false);
-    cmd->add_option("--steps", s->steps, "Without --at: sample t = 0, 1/N, ..., (N-1)/N")
-        ->capture_default_str();
-    cmd->add_option("--joint", s->joints, "A joint to show (repeatable); default: every joint")
-        ->allow_extra_args(false);
+    cmd->add_option("FILE", s->file, "The armature file, or - for standard input")
+        ->option_text("REQUIRED")
+        ->required();
+    cmd->add_option("--stdin-filename", s->stdin_filename,
+                    "The name standard input (-) gets in messages")
+        ->option_text("NAME");
+    add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
+                    "Clips to sample; default: every clip");
+    add_list_option(cmd, "--at", s->times, "T[,T...]", "Times to sample, e.g. 0,0.25,0.5");
+    cmd->add_option("--steps", s->steps,
+                    "Without --at: sample t = 0, 1/N, ..., (N-1)/N (default: 8)")
+        ->option_text("N");
+    add_list_option(cmd, "--joint", s->joints, "NAME[,NAME...]",
+                    "Joints to show; default: every joint");
     cmd->add_flag("--matrix", s->matrix, "Show each joint's 4x4 transform");
     cmd->add_flag("--elements", s->elements, "Show each model element's blended transform");
-    cmd->add_option("--poll", s->polls, "Event polls FROM:TO, e.g. 0:0.5,0.5:1")
-        ->delimiter(',')
-        ->allow_extra_args(false);
-    cmd->add_option("--format", s->format, "Output format")
-        ->check(CLI::IsMember({"table", "csv", "json"}))
-        ->capture_default_str();
-    cmd->add_option("-j,--jobs", s->jobs, "Clips evaluated in parallel (default: one per core)")
+    add_list_option(cmd, "--poll", s->polls, "FROM:TO[,FROM:TO...]",
+                    "Event polls, e.g. 0:0.5,0.5:1");
+    cmd->add_option("--format", s->format,
+                    "table (default; as wide as the terminal, or $COLUMNS), csv or json")
+        ->option_text("table|csv|json")
+        ->check(CLI::IsMember({"table", "csv", "json"}));
+    cmd->add_option("-j,--jobs", s->jobs,
+                    "Evaluate N clips at a time; 0 (the default) means one per core")
+        ->option_text("N")
         ->check(CLI::Range(0u, 1024u));
     return [s] { return run_sample(*s); };
 }

@@ -24,6 +24,14 @@ std::size_t Tally::of(Severity s) const {
     return s == Severity::error ? errors : s == Severity::warning ? warnings : infos;
 }
 
+std::size_t Tally::hidden() const {
+    std::size_t n = 0;
+    for (Severity s : {Severity::info, Severity::warning}) {
+        if (s < lowest_shown) n += of(s);
+    }
+    return n;
+}
+
 DiagnosticSink::DiagnosticSink(FileRules rules, std::size_t cap)
     : rules_(std::move(rules)), cap_(cap), per_rule_(all_rules().size(), 0) {}
 
@@ -36,7 +44,9 @@ bool DiagnosticSink::admit(RuleId rule) {
     const std::optional<Severity> severity = rules_.severity(rule);
     if (!severity) return false;
     ++per_rule_[static_cast<std::size_t>(rule)];
-    if (!full_for(*severity)) return true;
+    // Below --severity: only counted, in the same log as the capped ones, so that a later
+    // duplicate key can still discard it.
+    if (*severity >= rules_.lowest_shown() && !full_for(*severity)) return true;
     count_over_cap(rule);
     return false;
 }
@@ -125,8 +135,9 @@ std::vector<Diagnostic> DiagnosticSink::take_diagnostics(Tally& tally) {
          : s == Severity::warning ? tally.warnings
                                   : tally.infos) += n;
     }
+    tally.lowest_shown = rules_.lowest_shown();
     std::erase_if(kept_, [](const Diagnostic& d) { return d.discarded; });
-    tally.not_shown = tally.total() - kept_.size();
+    tally.not_shown = tally.total() - tally.hidden() - kept_.size();
     return std::move(kept_);
 }
 

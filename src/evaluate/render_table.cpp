@@ -1,17 +1,18 @@
 // `armlint sample --format table`: per clip, one row per time and one column per animated
-// joint variable ("joint.variable"), split to stay within 100 columns; then optional tables
-// of joint matrices, element matrices and poll results, and the errors met on the way.
+// joint variable ("joint.variable"), split to stay within the report's table width; then
+// optional tables of joint matrices, element matrices and poll results, and the errors met on
+// the way. Names and event texts come from the file: they are printed escaped (printable()), so
+// a newline in one cannot break a row.
 #include <utility>
 
 #include "armlint/float_format.hpp"
 #include "armlint/sample_report.hpp"
+#include "armlint/utf8.hpp"
 #include "text_table.hpp"
 
 namespace armlint {
 
 namespace {
-
-constexpr std::size_t kMaxWidth = 100;
 
 struct VariableColumn {
     std::size_t joint_slot = 0;
@@ -46,12 +47,12 @@ std::string variable_cell(const JointSample& joint, const VariableColumn& column
     return "";
 }
 
-std::string render_variables(const ClipSample& clip) {
+std::string render_variables(const ClipSample& clip, std::size_t width) {
     std::vector<VariableColumn> columns = variable_columns(clip);
     TextTable table;
     table.columns.push_back({"t", true});
     for (const VariableColumn& column : columns) {
-        const std::string& joint = clip.samples.front().joints[column.joint_slot].joint;
+        const std::string joint = printable(clip.samples.front().joints[column.joint_slot].joint);
         table.columns.push_back(
             {column.variable ? joint + "." + std::string(variable_name(*column.variable)) : joint,
              true});
@@ -63,7 +64,7 @@ std::string render_variables(const ClipSample& clip) {
         }
         table.rows.push_back(std::move(row));
     }
-    return render_text_table(table, 1, kMaxWidth);
+    return render_text_table(table, 1, width);
 }
 
 TextTable matrix_table(const std::string& subject_header) {
@@ -88,22 +89,22 @@ void add_matrix_rows(TextTable& table, const std::string& t, const std::string& 
     }
 }
 
-std::string render_joint_matrices(const ClipSample& clip) {
+std::string render_joint_matrices(const ClipSample& clip, std::size_t width) {
     TextTable table = matrix_table("joint");
     for (const TimeSample& sample : clip.samples) {
         for (const JointSample& joint : sample.joints) {
             std::string t = format_float(sample.t);
             if (joint.matrix) {
-                add_matrix_rows(table, t, joint.joint, *joint.matrix);
+                add_matrix_rows(table, t, printable(joint.joint), *joint.matrix);
             } else {
-                table.rows.push_back({t, joint.joint, "error", "", "", "", ""});
+                table.rows.push_back({t, printable(joint.joint), "error", "", "", "", ""});
             }
         }
     }
-    return "matrices\n" + render_text_table(table, 3, kMaxWidth);
+    return "matrices\n" + render_text_table(table, 3, width);
 }
 
-std::string render_element_matrices(const ClipSample& clip) {
+std::string render_element_matrices(const ClipSample& clip, std::size_t width) {
     TextTable table = matrix_table("element");
     for (const TimeSample& sample : clip.samples) {
         for (const ElementSample& element : sample.elements) {
@@ -117,10 +118,10 @@ std::string render_element_matrices(const ClipSample& clip) {
             }
         }
     }
-    return "elements\n" + render_text_table(table, 3, kMaxWidth);
+    return "elements\n" + render_text_table(table, 3, width);
 }
 
-std::string render_polls(const ClipSample& clip) {
+std::string render_polls(const ClipSample& clip, std::size_t width) {
     TextTable table;
     table.columns = {{"from", true}, {"to", true}, {"event", false}, {"offset", true}};
     for (const PollSample& poll : clip.polls) {
@@ -130,11 +131,12 @@ std::string render_polls(const ClipSample& clip) {
             table.rows.push_back({from, to, poll.error ? "error" : "(none)", ""});
         }
         for (std::size_t i = 0; i < poll.fired.size(); ++i) {
-            table.rows.push_back({i == 0 ? from : "", i == 0 ? to : "", poll.fired[i].text,
+            table.rows.push_back({i == 0 ? from : "", i == 0 ? to : "",
+                                  printable(poll.fired[i].text),
                                   format_float(poll.fired[i].offset)});
         }
     }
-    return "events\n" + render_text_table(table, 4, kMaxWidth);
+    return "events\n" + render_text_table(table, 4, width);
 }
 
 // Every distinct error message once, with the times (or poll windows) where it happened.
@@ -173,18 +175,19 @@ std::string render_errors(const ClipSample& clip) {
 }
 
 std::string render_clip(const ClipSample& clip, const SampleReport& report) {
+    const std::size_t width = report.table_width;
     std::string out =
-        "clip '" + clip.name + "' (" + (clip.loop ? "looping" : "non-looping") + ")\n";
+        "clip '" + printable(clip.name) + "' (" + (clip.loop ? "looping" : "non-looping") + ")\n";
     if (clip.error) return out + "error: " + clip.error->message() + "\n";
-    out += render_variables(clip);
+    out += render_variables(clip, width);
     // Sections are appended, not concatenated: GCC 12 -Wrestrict misfires on "\n" + string.
     auto add_section = [&out](const std::string& section) {
         out += '\n';
         out += section;
     };
-    if (report.with_matrix) add_section(render_joint_matrices(clip));
-    if (report.with_elements) add_section(render_element_matrices(clip));
-    if (report.with_events) add_section(render_polls(clip));
+    if (report.with_matrix) add_section(render_joint_matrices(clip, width));
+    if (report.with_elements) add_section(render_element_matrices(clip, width));
+    if (report.with_events) add_section(render_polls(clip, width));
     std::string errors = render_errors(clip);
     if (!errors.empty()) add_section(errors);
     return out;
@@ -193,7 +196,7 @@ std::string render_clip(const ClipSample& clip, const SampleReport& report) {
 }  // namespace
 
 void render_sample_table_piece(std::string& out, const SampleReport& report, SamplePiece piece) {
-    if (piece == SamplePiece::begin) out += "file: " + report.file + "\n";
+    if (piece == SamplePiece::begin) out += "file: " + printable(report.file) + "\n";
     if (piece != SamplePiece::clips) return;
     for (const ClipSample& clip : report.clips) {
         out += '\n';

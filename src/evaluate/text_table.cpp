@@ -8,13 +8,22 @@ namespace {
 
 constexpr std::size_t kGap = 2;
 
+// Columns on screen: one per code point (cells are printable() text, so no control characters;
+// wide CJK characters are rare in armature names and counted as one).
+std::size_t display_width(const std::string& text) {
+    std::size_t width = 0;
+    for (char c : text)
+        width += (static_cast<unsigned char>(c) & 0xC0) == 0x80 ? 0 : 1;
+    return width;
+}
+
 std::vector<std::size_t> column_widths(const TextTable& table) {
     std::vector<std::size_t> widths;
     for (const TextColumn& column : table.columns)
-        widths.push_back(column.header.size());
+        widths.push_back(display_width(column.header));
     for (const auto& row : table.rows) {
         for (std::size_t i = 0; i < row.size() && i < widths.size(); ++i) {
-            widths[i] = std::max(widths[i], row[i].size());
+            widths[i] = std::max(widths[i], display_width(row[i]));
         }
     }
     return widths;
@@ -27,7 +36,8 @@ std::string render_line(const TextTable& table, const std::vector<std::size_t>& 
     for (std::size_t n = 0; n < shown.size(); ++n) {
         std::size_t column = shown[n];
         const std::string& cell = column < cells.size() ? cells[column] : std::string();
-        std::string padding(widths[column] - std::min(widths[column], cell.size()), ' ');
+        const std::size_t cell_width = display_width(cell);
+        std::string padding(widths[column] - std::min(widths[column], cell_width), ' ');
         if (n > 0) line += std::string(kGap, ' ');
         line += table.columns[column].right_aligned ? padding + cell : cell + padding;
     }

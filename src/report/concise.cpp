@@ -5,26 +5,29 @@
 #include <map>
 
 #include "armlint/report.hpp"
+#include "report/palette.hpp"
 
 namespace armlint {
 
-std::string render_concise(const std::vector<FileReport>& reports, bool quiet) {
+std::string render_concise(const std::vector<FileReport>& reports, const ReportOptions& options) {
+    const Palette& p = palette(options.color);
     std::string out;
     for (const FileReport& report : reports) {
         if (report.unreadable) {
-            out += fmt::format("{}: error: cannot read the file: {}\n", report.path,
-                               report.read_error);
+            out += fmt::format("{}{}:{} {}error{}: cannot read the file: {}\n", p.bold, report.path,
+                               p.reset, p.red, p.reset, report.read_error);
         }
         for (const Diagnostic& d : report.diagnostics) {
-            out += fmt::format("{}:{}:{}: {}[{}]: {}\n", report.path, d.location.start.line,
-                               d.location.start.column, severity_name(d.severity),
-                               rule_info(d.rule).code, valid_utf8(d.message));
+            out += fmt::format("{}{}:{}:{}:{} {}{}[{}]{}: {}\n", p.bold, report.path,
+                               d.location.start.line, d.location.start.column, p.reset,
+                               p.of(d.severity), severity_name(d.severity), rule_info(d.rule).code,
+                               p.reset, valid_utf8(d.message));
         }
         if (const std::string line = not_shown_line(report); !line.empty()) {
-            out += fmt::format("{}: {}\n", report.path, line);
+            out += fmt::format("{}{}:{} {}\n", p.bold, report.path, p.reset, line);
         }
     }
-    if (!quiet) out += summary_line(summarize(reports)) + "\n";
+    if (!options.quiet) out += summary_line(summarize(reports)) + "\n";
     return out;
 }
 

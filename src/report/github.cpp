@@ -46,11 +46,12 @@ std::string_view command(Severity s) {
 
 }  // namespace
 
-std::string render_github(const std::vector<FileReport>& reports) {
+std::string render_github(const std::vector<FileReport>& reports, const ReportOptions& options) {
     std::string out;
     for (const FileReport& report : reports) {
+        const std::string file = escape_property(repository_path(report.path, options));
         if (report.unreadable) {
-            out += fmt::format("::error file={},title=armlint::{}\n", escape_property(report.path),
+            out += fmt::format("::error file={},title=armlint::{}\n", file,
                                escape_data("cannot read the file: " + report.read_error));
         }
         for (const Diagnostic& d : report.diagnostics) {
@@ -58,13 +59,12 @@ std::string render_github(const std::vector<FileReport>& reports) {
             std::string message = valid_utf8(d.message);
             if (!d.help.empty()) message += "\nhelp: " + valid_utf8(d.help);
             out += fmt::format("::{} file={},line={},col={},endLine={},endColumn={},title={}::{}\n",
-                               command(d.severity), escape_property(report.path), at.start.line,
-                               at.start.column, at.end.line, at.end.column,
-                               escape_property(rule_info(d.rule).code), escape_data(message));
+                               command(d.severity), file, at.start.line, at.start.column,
+                               at.end.line, at.end.column, escape_property(rule_info(d.rule).code),
+                               escape_data(message));
         }
         if (const std::string line = not_shown_line(report); !line.empty()) {
-            out += fmt::format("::notice file={},title=armlint::{}\n", escape_property(report.path),
-                               escape_data(line));
+            out += fmt::format("::notice file={},title=armlint::{}\n", file, escape_data(line));
         }
     }
     return out;

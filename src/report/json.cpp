@@ -53,7 +53,7 @@ void write_diagnostic(Writer& w, const Diagnostic& d) {
 
 }  // namespace
 
-std::string render_json(const std::vector<FileReport>& reports) {
+std::string render_json(const std::vector<FileReport>& reports, const ReportOptions&) {
     rapidjson::StringBuffer buffer;
     Writer w(buffer);
     w.SetIndent(' ', 2);
@@ -71,6 +71,7 @@ std::string render_json(const std::vector<FileReport>& reports) {
             write_diagnostic(w, d);
         w.EndArray();
         write_uint(w, "dropped", report.tally.not_shown);
+        write_uint(w, "hidden", report.tally.hidden());
         w.EndObject();
     }
     w.EndArray();
@@ -83,6 +84,7 @@ std::string render_json(const std::vector<FileReport>& reports) {
     write_uint(w, "infos", s.infos);
     write_uint(w, "files_with_diagnostics", s.files_with_diagnostics);
     write_uint(w, "unreadable", s.unreadable);
+    write_uint(w, "hidden", s.hidden());
     w.EndObject();
     w.EndObject();
     std::string out(buffer.GetString(), buffer.GetSize());

@@ -74,7 +74,7 @@ std::string testcase(const FileReport& report, Severity fail_on, std::size_t& fa
     if (const std::string line = not_shown_line(report); !line.empty()) {
         std::size_t failing_hidden = 0;
         for (Severity s : {Severity::error, Severity::warning, Severity::info}) {
-            if (s < fail_on) continue;
+            if (s < fail_on || s < report.tally.lowest_shown) continue;
             std::size_t shown = 0;
             for (const Diagnostic& d : report.diagnostics)
                 shown += d.severity == s ? 1 : 0;
@@ -97,7 +97,8 @@ std::string testcase(const FileReport& report, Severity fail_on, std::size_t& fa
 
 }  // namespace
 
-std::string render_junit(const std::vector<FileReport>& reports, Severity fail_on) {
+std::string render_junit(const std::vector<FileReport>& reports, const ReportOptions& options) {
+    const Severity fail_on = options.fail_on;
     std::size_t failures = 0, errors = 0;
     std::string cases;
     for (const FileReport& report : reports) {

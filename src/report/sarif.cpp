@@ -3,6 +3,8 @@
 #include <rapidjson/prettywriter.h>
 #include <rapidjson/stringbuffer.h>
 
+#include <filesystem>
+
 #include "armlint/report.hpp"
 #include "armlint/version.hpp"
 
@@ -13,6 +15,8 @@ namespace {
 using Writer = rapidjson::PrettyWriter<rapidjson::StringBuffer>;
 
 constexpr std::string_view kInformationUri = "https://armlint.dev";
+// The base of every artifact URI inside the repository (SARIF 2.1.0, 3.14.14).
+constexpr std::string_view kSourceRoot = "%SRCROOT%";
 
 void key(Writer& w, std::string_view k) {
     w.Key(k.data(), static_cast<rapidjson::SizeType>(k.size()));
@@ -94,7 +98,21 @@ void write_region(Writer& w, const Location& at) {
     w.EndObject();
 }
 
-void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
+// Where a report's file is: relative to %SRCROOT% inside the repository; elsewhere relative to
+// the working directory as the user named it, or an absolute file:// URI.
+struct Artifact {
+    std::string path;
+    bool from_root = false;
+};
+
+Artifact artifact(const std::string& path, const ReportOptions& options) {
+    if (auto in_repository = path_in_repository(path, options)) return {*in_repository, true};
+    if (options.repository_root.empty() || path.starts_with('/')) return {path, false};
+    return {(std::filesystem::path(options.working_directory) / path).lexically_normal().string(),
+            false};
+}
+
+void write_result(Writer& w, const Artifact& file, const Diagnostic& d) {
     const Rule& r = rule_info(d.rule);
     w.StartObject();
     string(w, "ruleId", r.code);
@@ -111,7 +129,8 @@ void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
     w.StartObject();
     key(w, "artifactLocation");
     w.StartObject();
-    string(w, "uri", path_uri(path));
+    string(w, "uri", path_uri(file.path));
+    if (file.from_root) string(w, "uriBaseId", kSourceRoot);
     w.EndObject();
     write_region(w, d.location);
     w.EndObject();
@@ -119,7 +138,7 @@ void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
     w.EndArray();
     key(w, "partialFingerprints");
     w.StartObject();
-    string(w, "armlint/v1", fingerprint(path, d));
+    string(w, "armlint/v1", fingerprint(file.path, d));
     w.EndObject();
     w.EndObject();
 }
@@ -153,9 +172,23 @@ void write_invocation(Writer& w, const std::vector<FileReport>& reports) {
     w.EndArray();
 }
 
+// %SRCROOT% is the repository root, as an absolute file:// URI ending in '/'.
+void write_base_ids(Writer& w, const ReportOptions& options) {
+    if (options.repository_root.empty()) return;
+    std::string root = options.repository_root;
+    if (!root.ends_with('/')) root += '/';
+    key(w, "originalUriBaseIds");
+    w.StartObject();
+    key(w, kSourceRoot);
+    w.StartObject();
+    string(w, "uri", path_uri(root));
+    w.EndObject();
+    w.EndObject();
+}
+
 }  // namespace
 
-std::string render_sarif(const std::vector<FileReport>& reports) {
+std::string render_sarif(const std::vector<FileReport>& reports, const ReportOptions& options) {
     rapidjson::StringBuffer buffer;
     Writer w(buffer);
     w.SetIndent(' ', 2);
@@ -179,13 +212,15 @@ std::string render_sarif(const std::vector<FileReport>& reports) {
     w.EndArray();
     w.EndObject();
     w.EndObject();
+    write_base_ids(w, options);
     string(w, "columnKind", "unicodeCodePoints");
     write_invocation(w, reports);
     key(w, "results");
     w.StartArray();
     for (const FileReport& report : reports) {
+        const Artifact file = artifact(report.path, options);
         for (const Diagnostic& d : report.diagnostics)
-            write_result(w, report.path, d);
+            write_result(w, file, d);
     }
     w.EndArray();
     w.EndObject();

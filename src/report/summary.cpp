@@ -15,8 +15,14 @@ Summary summarize(const std::vector<FileReport>& reports) {
         s.errors += r.tally.errors;
         s.warnings += r.tally.warnings;
         s.infos += r.tally.infos;
+        s.lowest_shown = std::max(s.lowest_shown, r.tally.lowest_shown);
     }
     return s;
+}
+
+std::size_t Summary::hidden() const {
+    return (lowest_shown > Severity::info ? infos : 0) +
+           (lowest_shown > Severity::warning ? warnings : 0);
 }
 
 namespace {
@@ -33,6 +39,7 @@ std::string not_shown_line(const FileReport& report) {
         ++shown[static_cast<int>(d.severity)];
     std::string parts;
     for (Severity s : {Severity::error, Severity::warning, Severity::info}) {
+        if (s < t.lowest_shown) continue;  // --severity, not the cap
         const std::size_t hidden = t.of(s) - std::min(t.of(s), shown[static_cast<int>(s)]);
         if (hidden == 0) continue;
         if (!parts.empty()) parts += ", ";
@@ -44,9 +51,25 @@ std::string not_shown_line(const FileReport& report) {
         t.not_shown, parts, t.cap);
 }
 
+// `1 error, 20 warnings (65 infos hidden: --severity info)`: the shown severities, then the
+// hidden ones with the --severity that shows them all.
 std::string summary_line(const Summary& s) {
-    std::string line = count(s.errors, "error") + ", " + count(s.warnings, "warning");
-    if (s.infos > 0) line += ", " + count(s.infos, "info");
+    std::string line = count(s.errors, "error");
+    std::string hidden;
+    Severity lowest_hidden = Severity::error;
+    for (Severity severity : {Severity::warning, Severity::info}) {
+        const std::size_t n = severity == Severity::warning ? s.warnings : s.infos;
+        const std::string counted = count(n, severity_name(severity));
+        if (severity >= s.lowest_shown) {
+            if (n > 0 || severity == Severity::warning) line += ", " + counted;
+        } else if (n > 0) {
+            hidden += (hidden.empty() ? "" : ", ") + counted;
+            lowest_hidden = severity;
+        }
+    }
+    if (!hidden.empty()) {
+        line += fmt::format(" ({} hidden: --severity {})", hidden, severity_name(lowest_hidden));
+    }
     line += fmt::format(" in {} of {}", s.files_with_diagnostics, count(s.files, "file"));
     if (s.unreadable > 0) line += fmt::format(" ({} could not be read)", s.unreadable);
     return line;

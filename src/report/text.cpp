@@ -1,22 +1,14 @@
 // The text reporter: what a person reads in a terminal, an editor's build log or CI.
 #include <fmt/format.h>
 
+#include <set>
+
 #include "armlint/report.hpp"
+#include "report/palette.hpp"
 
 namespace armlint {
 
 namespace {
-
-struct Palette {
-    std::string_view bold, red, yellow, cyan, blue, reset;
-};
-constexpr Palette kColor{"\x1b[1m",    "\x1b[1;31m", "\x1b[1;33m",
-                         "\x1b[1;36m", "\x1b[1;34m", "\x1b[0m"};
-constexpr Palette kPlain{"", "", "", "", "", ""};
-
-std::string_view severity_color(const Palette& p, Severity s) {
-    return s == Severity::error ? p.red : s == Severity::warning ? p.yellow : p.cyan;
-}
 
 bool is_continuation(char c) {
     return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
@@ -47,11 +39,12 @@ std::string caret_line(const Location& loc) {
     return out;
 }
 
+// `explained`: the codes whose `= see:` line was printed already (once per code per run).
 void render_diagnostic(std::string& out, const std::string& path, const Diagnostic& d,
-                       const Palette& p) {
+                       const Palette& p, std::set<RuleId>* explained) {
     const Rule& rule = rule_info(d.rule);
     const Location& loc = d.location;
-    const std::string_view color = severity_color(p, d.severity);
+    const std::string_view color = p.of(d.severity);
     out += fmt::format("{}{}:{}:{}:{} {}{}[{}]{}: {}{}{}\n", p.bold, path, loc.start.line,
                        loc.start.column, p.reset, color, severity_name(d.severity), rule.code,
                        p.reset, p.bold, valid_utf8(d.message), p.reset);
@@ -74,13 +67,19 @@ void render_diagnostic(std::string& out, const std::string& path, const Diagnost
     if (!d.note.empty()) {
         out += fmt::format("{}{} = {}note{}: {}\n", p.blue, gutter, p.bold, p.reset, d.note);
     }
+    if (explained != nullptr && explained->insert(d.rule).second) {
+        out += fmt::format("{}{} = {}see{}: armlint explain {}\n", p.blue, gutter, p.bold, p.reset,
+                           rule.code);
+    }
     out += '\n';
 }
 
 }  // namespace
 
-std::string render_text(const std::vector<FileReport>& reports, const TextOptions& options) {
-    const Palette& p = options.color ? kColor : kPlain;
+std::string render_text(const std::vector<FileReport>& reports, const ReportOptions& options) {
+    const Palette& p = palette(options.color);
+    std::set<RuleId> explained;
+    std::set<RuleId>* hints = options.explain_hints ? &explained : nullptr;
     std::string out;
     for (const FileReport& report : reports) {
         if (report.unreadable) {
@@ -89,7 +88,7 @@ std::string render_text(const std::vector<FileReport>& reports, const TextOption
             continue;
         }
         for (const Diagnostic& d : report.diagnostics)
-            render_diagnostic(out, report.path, d, p);
+            render_diagnostic(out, report.path, d, p, hints);
         if (const std::string line = not_shown_line(report); !line.empty()) {
             out += fmt::format("{}{}:{} {}\n\n", p.bold, report.path, p.reset, line);
         }

@@ -1,0 +1,213 @@
+#include "cli/usage.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "armlint/policy.hpp"
+#include "armlint/suggest.hpp"
+
+namespace armlint::cli {
+
+namespace {
+
+std::vector<std::string>& command_line() {
+    static std::vector<std::string> args;
+    return args;
+}
+
+// The long and short names of the options of `app` ("--select", "-j").
+std::vector<std::string> option_names(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::Option* opt : app.get_options()) {
+        for (const std::string& l : opt->get_lnames())
+            names.push_back("--" + l);
+        for (const std::string& s : opt->get_snames())
+            names.push_back("-" + s);
+    }
+    return names;
+}
+
+std::optional<std::string> nearest(const std::string& written,
+                                   const std::vector<std::string>& candidates) {
+    std::vector<std::string_view> views(candidates.begin(), candidates.end());
+    if (auto best = closest_name(written, views)) return std::string(*best);
+    return std::nullopt;
+}
+
+struct ListValue {
+    std::string option;  // "--select"
+    std::string value;   // the one value it took
+};
+
+// The list option whose one value `word` follows in the command line (`--select E507 C301`).
+std::optional<ListValue> list_option_before(const std::string& word) {
+    const std::vector<std::string>& args = command_line();
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        if (args[i] != word) continue;
+        for (const std::string list :
+             {"--select", "--ignore", "--clip", "--joint", "--at", "--poll"}) {
+            if (args[i - 1].starts_with(list + "="))
+                return ListValue{list, args[i - 1].substr(list.size() + 1)};
+            if (i >= 2 && args[i - 2] == list) return ListValue{list, args[i - 1]};
+        }
+    }
+    return std::nullopt;
+}
+
+std::string comma_form(const ListValue& list, const std::string& word) {
+    return "'" + list.option + " " + list.value + "," + word + "' or '" + list.option + " " +
+           list.value + " " + list.option + " " + word + "'";
+}
+
+// --help or --version, for a typo of them before any command. Only two candidates, so a looser
+// bound than closest_name's is still unambiguous (`--verbose` is nearest to `--version`).
+std::optional<std::string> nearest_own_option(const std::string& name) {
+    const std::vector<std::string> own = {"--help", "--version"};
+    if (auto best = nearest(name, own)) return best;
+    std::size_t best_distance = name.size();
+    std::string best;
+    for (const std::string& candidate : own) {
+        const std::size_t d = edit_distance(name, candidate);
+        if (d < best_distance) best_distance = d, best = candidate;
+    }
+    if (name.size() > 2 && best_distance <= (name.size() - 1) / 2) return best;
+    return std::nullopt;
+}
+
+}  // namespace
+
+const CLI::App* find_command(const CLI::App& app, const std::string& name) {
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        if (sub->get_name() == name) return sub;
+    }
+    return nullptr;
+}
+
+std::vector<const CLI::App*> visible_commands(const CLI::App& app) {
+    std::vector<const CLI::App*> out;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        if (!sub->get_group().empty()) out.push_back(sub);
+    }
+    return out;
+}
+
+bool reject_command_word(const CLI::App& app, const std::string& word) {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : visible_commands(app))
+        commands.push_back(sub->get_name());
+    if (std::find(commands.begin(), commands.end(), word) != commands.end()) return false;
+    std::string list;
+    for (const std::string& c : commands)
+        list += (list.empty() ? "" : ", ") + c;
+    const auto best = nearest(word, commands);
+    std::fprintf(
+        stderr, "armlint: unknown command '%s'; %s\n", word.c_str(),
+        best ? ("did you mean '" + *best + "'?").c_str() : ("the commands are " + list).c_str());
+    return true;
+}
+
+void remember_command_line(std::vector<std::string> args) {
+    command_line() = std::move(args);
+}
+
+CLI::Option* add_list_option(CLI::App* cmd, const std::string& name,
+                             std::vector<std::string>& values, const std::string& syntax,
+                             const std::string& description) {
+    return cmd->add_option(name, values, description + " (comma-separated; repeatable)")
+        ->option_text(syntax)
+        ->delimiter(',')
+        ->allow_extra_args(false);
+}
+
+CLI::Validator non_negative_integer() {
+    return CLI::Validator(
+        [](std::string& value) -> std::string {
+            const bool digits =
+                !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? "" : "must be a non-negative integer, not " + value;
+        },
+        "N");
+}
+
+std::optional<int> reject_unknown_command(const CLI::App& app,
+                                          const std::vector<std::string>& args) {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : visible_commands(app))
+        commands.push_back(sub->get_name());
+    std::string list;
+    for (const std::string& c : commands)
+        list += (list.empty() ? "" : ", ") + c;
+    if (args.empty()) {
+        std::fprintf(stderr, "armlint: a command is required: %s\nRun 'armlint help' for more.\n",
+                     list.c_str());
+        return 2;
+    }
+    const std::string& word = args.front();
+    if (word == "-h" || word == "--help" || word == "--version") return std::nullopt;
+    if (!word.starts_with('-')) {
+        // Hidden commands (man, completion) run, but are never suggested.
+        if (find_command(app, word) != nullptr) return std::nullopt;
+        return reject_command_word(app, word) ? std::optional<int>(2) : std::nullopt;
+    }
+    // An option before the command: one of a command's (`armlint --format json`), or a typo of
+    // --help or --version.
+    const std::string name = word.substr(0, word.find('='));
+    for (const CLI::App* sub : visible_commands(app)) {
+        const auto names = option_names(*sub);
+        if (std::find(names.begin(), names.end(), name) != names.end()) {
+            std::fprintf(stderr,
+                         "armlint: '%s' is an option of a command; write 'armlint %s %s ...'\n",
+                         name.c_str(), sub->get_name().c_str(), name.c_str());
+            return 2;
+        }
+    }
+    std::string message = "armlint: unknown option '" + name + "'";
+    if (auto best = nearest_own_option(name)) message += "; did you mean '" + *best + "'?";
+    message +=
+        "\nOptions come after a command (" + list + "); 'armlint help COMMAND' lists its options.";
+    std::fprintf(stderr, "%s\n", message.c_str());
+    return 2;
+}
+
+std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& extras) {
+    std::string hint;
+    for (const std::string& word : extras) {
+        if (word.starts_with('-') && word.size() > 1) {
+            const std::string name = word.substr(0, word.find('='));
+            if (auto best = nearest(name, option_names(cmd))) {
+                hint += "\n'" + name + "': did you mean '" + *best + "'?";
+            } else {
+                hint += "\n'" + name + "' is not an option of 'armlint " + cmd.get_name() +
+                        "'; 'armlint help " + cmd.get_name() + "' lists them";
+            }
+        } else if (const auto list = list_option_before(word)) {
+            hint += "\n" + list->option + " takes one value at a time: write " +
+                    comma_form(*list, word);
+        }
+    }
+    return hint;
+}
+
+bool paths_are_not_rule_codes(const std::vector<std::string>& paths) {
+    for (const std::string& path : paths) {
+        std::error_code ec;
+        if (path == "-" || std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
+            continue;
+        }
+        // A whole code or name anywhere, or a prefix right after a list option's value.
+        const auto list = list_option_before(path);
+        const bool names_rules = find_rule(path) != nullptr ||
+                                 (list && list->option != "--clip" && list->option != "--joint" &&
+                                  !rules_matching(path).empty());
+        if (!names_rules) continue;
+        std::string message = "armlint: '" + path + "' is not a file or folder but a rule; ";
+        message +=
+            list ? list->option + " takes one value at a time: write " + comma_form(*list, path)
+                 : "to select rules, write '--select " + path + "' (comma-separated)";
+        std::fprintf(stderr, "%s\n", message.c_str());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace armlint::cli

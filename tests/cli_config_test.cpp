@@ -1,0 +1,119 @@
+// Which configuration a run reads and what it resolves to: --show-settings, the search from the
+// checked paths' folder upwards (not from the current directory), one file per folder, and
+// config errors at paths relative to the current directory.
+#include <gtest/gtest.h>
+
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
+
+namespace armlint {
+namespace {
+
+using testing::run_armlint;
+
+const char* kWarning = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {
+  "joint_clips": {"lid": [{"variable": "offset_y", "type": "uniform",
+  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+
+TEST(ShowSettings, PrintsTheFileAndTheResolvedSettingsWithoutChecking) {
+    testing::TempDir dir("show-settings");
+    dir.write(
+        "armlint.toml",
+        "fail-on = \"warning\"\nmax-warnings = 3\n[rules]\nC301 = \"off\"\nJ210 = \"error\"\n");
+    dir.write("assets/m/armatures/a.json", "not json");
+    const auto run =
+        run_armlint({"check", "--show-settings", "--severity", "info", "--format", "sarif=x.sarif"},
+                    "", {}, dir.str());
+    EXPECT_EQ(run.exit_code, 0) << run.err;  // the broken file was not checked
+    EXPECT_EQ(run.out.rfind("# configuration file: armlint.toml\n", 0), 0u) << run.out;
+    for (const char* line :
+         {"paths = [\".\"]\n", "format = [\"sarif=x.sarif\"]\n", "severity = \"info\"\n",
+          "fail-on = \"warning\"\n", "max-warnings = 3\n", "C301 = \"off\"", "J210 = \"error\"",
+          "V401 = \"error\"", "K102 = \"warning\""}) {
+        EXPECT_NE(run.out.find(line), std::string::npos) << line << "\n" << run.out;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.sarif"));
+}
+
+TEST(ShowSettings, SaysWhenNoFileIsUsed) {
+    testing::TempDir dir("show-none");
+    const auto none = run_armlint({"check", "--show-settings"}, "", {}, dir.str());
+    EXPECT_EQ(none.exit_code, 0);
+    EXPECT_EQ(none.out.rfind("# configuration file: none (no armlint.toml or .armlint.toml in ", 0),
+              0u)
+        << none.out;
+    dir.write("armlint.toml", "select = [\"V\"]\n");
+    const auto off = run_armlint({"check", "--show-settings", "--no-config"}, "", {}, dir.str());
+    EXPECT_EQ(off.out.rfind("# configuration file: none (--no-config)\n", 0), 0u) << off.out;
+    EXPECT_NE(off.out.find("C301 = \"warning\""), std::string::npos);
+}
+
+TEST(ConfigSearch, StartsFromTheCheckedPathNotTheCurrentDirectory) {
+    testing::TempDir dir("search-path");
+    dir.write("mod/armlint.toml", "fail-on = \"warning\"\n");
+    dir.write("mod/assets/m/armatures/a.json", kWarning);
+    dir.write("elsewhere/.keep", "");
+    const std::string cwd = (dir.path() / "elsewhere").string();
+    const auto run = run_armlint({"check", "-q", (dir.path() / "mod").string()}, "", {}, cwd);
+    EXPECT_EQ(run.exit_code, 1) << run.err;  // the mod's fail-on = "warning"
+    const auto settings =
+        run_armlint({"check", "--show-settings", (dir.path() / "mod").string()}, "", {}, cwd);
+    EXPECT_NE(settings.out.find("# configuration file: ../mod/armlint.toml\n"), std::string::npos)
+        << settings.out;
+    // A file: its folder and upwards.
+    const auto file = run_armlint(
+        {"check", "-q", (dir.path() / "mod/assets/m/armatures/a.json").string()}, "", {}, cwd);
+    EXPECT_EQ(file.exit_code, 1);
+}
+
+TEST(ConfigSearch, SeveralPathsUseTheConfigurationOfTheirCommonFolder) {
+    testing::TempDir dir("search-common");
+    dir.write("mod/armlint.toml", "fail-on = \"warning\"\n");
+    dir.write("mod/a/armlint.toml", "fail-on = \"error\"\n");
+    dir.write("mod/a/x.json", kWarning);
+    dir.write("mod/b/y.json", kWarning);
+    const auto alone = run_armlint({"check", "-q", "mod/a/x.json"}, "", {}, dir.str());
+    EXPECT_EQ(alone.exit_code, 0);  // mod/a/armlint.toml
+    const auto both =
+        run_armlint({"check", "-q", "mod/a/x.json", "mod/b/y.json"}, "", {}, dir.str());
+    EXPECT_EQ(both.exit_code, 1);  // mod/armlint.toml, the common folder's
+    const auto shown = run_armlint({"check", "--show-settings", "mod/a/x.json", "mod/b/y.json"}, "",
+                                   {}, dir.str());
+    EXPECT_NE(shown.out.find("# configuration file: mod/armlint.toml\n"), std::string::npos)
+        << shown.out;
+    // Standard input: the folder of --stdin-filename.
+    const auto stdin_run = run_armlint({"check", "-q", "--stdin-filename", "mod/a/z.json", "-"},
+                                       kWarning, {}, dir.str());
+    EXPECT_EQ(stdin_run.exit_code, 0) << stdin_run.err;
+}
+
+TEST(ConfigSearch, TwoFilesInOneFolderAreAnErrorNamingBoth) {
+    testing::TempDir dir("search-both");
+    dir.write("armlint.toml", "");
+    dir.write(".armlint.toml", "");
+    const auto run = run_armlint({"check", "-"}, kWarning, {}, dir.str());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(run.err,
+              "armlint: both armlint.toml and .armlint.toml exist; armlint reads one "
+              "configuration per folder, so keep one\n");
+    EXPECT_TRUE(run.out.empty());
+}
+
+TEST(ConfigErrors, PathsAreRelativeToTheCurrentDirectoryWithoutDotSegments) {
+    testing::TempDir dir("config-paths");
+    dir.write("armlint.toml", "selct = []\n");
+    dir.write("sub/assets/m/armatures/a.json", kWarning);
+    const auto below = run_armlint({"check", "."}, "", {}, (dir.path() / "sub").string());
+    EXPECT_EQ(below.exit_code, 2);
+    EXPECT_EQ(below.err.rfind("../armlint.toml:1:1: error: unknown key `selct`", 0), 0u)
+        << below.err;
+    const auto here = run_armlint({"check", "./sub"}, "", {}, dir.str());
+    EXPECT_EQ(here.err.rfind("armlint.toml:1:1: error:", 0), 0u) << here.err;
+    const auto given =
+        run_armlint({"check", "--config", "./sub/../armlint.toml", "-"}, kWarning, {}, dir.str());
+    EXPECT_EQ(given.err.rfind("armlint.toml:1:1: error:", 0), 0u) << given.err;
+    EXPECT_EQ(given.err.find("/./"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace armlint
