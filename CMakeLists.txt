@@ -86,6 +86,8 @@ target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11 Threads::Threads
 target_compile_definitions(armlint PRIVATE TOML_HEADER_ONLY=1)
 target_link_options(armlint PRIVATE -static-libstdc++ -static-libgcc -Wl,--gc-sections -Wl,-O1)
 
+include(cmake/install.cmake)
+
 if(ARMLINT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

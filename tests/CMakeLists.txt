@@ -37,3 +37,8 @@ set_tests_properties(PreCommitHookFailsOnBadAndPassesOnFixed PROPERTIES SKIP_RET
 add_test(NAME SchemaValidatesSamples
   COMMAND ${ARMLINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_validate.py ${PROJECT_SOURCE_DIR}
     $<TARGET_FILE:armlint>)
+
+# `cmake --install` and `cpack -G DEB` install the same files, and they work.
+add_test(NAME InstallAndDebianPackage
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(InstallAndDebianPackage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

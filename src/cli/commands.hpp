@@ -25,7 +25,7 @@ Runner add_explain_command(CLI::App& app);
 Runner add_sample_command(CLI::App& app);
 Runner add_schema_command(CLI::App& app);
 Runner add_help_command(CLI::App& app);
-// Hidden: the build runs them to make the man page and the shell completion scripts.
+// Hidden: the build runs them to make the man page and the bash completion script.
 Runner add_man_command(CLI::App& app);
 Runner add_completion_command(CLI::App& app);
 

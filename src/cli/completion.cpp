@@ -1,4 +1,4 @@
-// `armlint completion bash|zsh` (hidden): shell completion scripts made from the CLI11 commands
+// `armlint completion bash` (hidden): shell completion scripts made from the CLI11 commands
 // and options, so they offer exactly what --help lists. The build runs it and installs the
 // output. An option whose syntax is a list of words (`auto|always|never`) completes to them.
 #include <fmt/format.h>
@@ -108,24 +108,16 @@ std::string bash_script(const CLI::App& app) {
         join(commands), cases);
 }
 
-// zsh runs the bash function through its bash completion layer: one script to keep true.
-std::string zsh_script(const CLI::App& app) {
-    return "#compdef armlint\n# zsh completion for armlint (made by `armlint completion zsh`)\n"
-           "autoload -U +X bashcompinit && bashcompinit\n" +
-           bash_script(app);
-}
-
 }  // namespace
 
 Runner add_completion_command(CLI::App& app) {
     auto shell = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand("completion", "Print a shell completion script");
     cmd->group("");
-    cmd->add_option("SHELL", *shell, "bash or zsh")
-        ->required()
-        ->check(CLI::IsMember({"bash", "zsh"}));
-    return [&app, shell] {
-        write_stdout(*shell == "zsh" ? zsh_script(app) : bash_script(app));
+    // Only bash for now: a zsh script needs its own generator to be right, and a test shell.
+    cmd->add_option("SHELL", *shell, "bash")->required()->check(CLI::IsMember({"bash"}));
+    return [&app] {
+        write_stdout(bash_script(app));
         return kExitClean;
     };
 }
