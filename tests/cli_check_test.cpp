@@ -117,6 +117,22 @@ TEST(CheckCli, UnreadablePathIsExitTwoButOthersAreStillChecked) {
     fs::remove_all(dir);
 }
 
+TEST(CheckCli, UnreadablePathsAreReportedInSortedOrderWithTheRest) {
+    const fs::path dir = make_temp_dir("unreadable-order");
+    write(dir / "a.json", kBad);
+    write(dir / "c.json", kBad);
+    const auto run = run_armlint(
+        {"check", "--format", "concise", "-q", "c.json", "b.json", "a.json", "0-missing.json"}, "",
+        {}, dir.string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(run.out,
+              "0-missing.json: error: cannot read the file: No such file or directory\n"
+              "a.json:2:40: error[V401]: unknown variable `offset_q`\n"
+              "b.json: error: cannot read the file: No such file or directory\n"
+              "c.json:2:40: error[V401]: unknown variable `offset_q`\n");
+    fs::remove_all(dir);
+}
+
 TEST(CheckCli, StdinUsesTheGivenName) {
     const auto run = run_armlint({"check", "--stdin-filename", "lid.json", "-"}, kBad);
     EXPECT_EQ(run.out.rfind("lid.json:2:40: error[V401]: unknown variable `offset_q`", 0), 0u)
