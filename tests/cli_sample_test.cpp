@@ -193,6 +193,18 @@ TEST(SampleCli, TheTableFitsTheTerminalWidth) {
     EXPECT_EQ(run_armlint(args, "", {"COLUMNS=abc"}).out, fallback.out);
 }
 
+TEST(SampleCli, NamesInEvaluationErrorsAreEscaped) {
+    const auto path = write_temp("far-event-name.json", R"({"joints": {"lid": {"0": [1]}},
+      "clips": {"sp\nin": {"loop": true, "joint_clips": {"lid": [{"variable": "offset_x",
+      "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]},
+      "events": {"0.5": "a", "1e30": "b"}}}})");
+    const auto run = run_armlint({"sample", path.string(), "--poll", "0.4:0.6"});
+    fs::remove(path);
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.err.find("clip 'sp\\nin'"), std::string::npos) << run.err;
+    EXPECT_NE(run.out.find("clip 'sp\\nin' (looping)"), std::string::npos) << run.out;
+}
+
 TEST(SampleCli, ControlCharactersInEventTextsAreEscaped) {
     const auto path = write_temp("newline-event.json", R"({"joints": {"lid": {"0": [1]}},
       "clips": {"o": {"loop": true, "joint_clips": {"lid": [{"variable": "offset_x",

@@ -241,7 +241,7 @@ int run_sample(const SampleSettings& s) {
                                                     : SampleFormat::table;
     const auto errors = stream_report(*checked.armature, name, request, format, s.jobs);
     for (const std::string& m : errors)
-        std::fprintf(stderr, "error: %s\n", m.c_str());
+        std::fprintf(stderr, "error: %s\n", printable(m).c_str());
     return errors.empty() ? kExitClean : kExitErrors;
 }
 

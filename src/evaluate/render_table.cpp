@@ -143,7 +143,7 @@ std::string render_polls(const ClipSample& clip, std::size_t width) {
 std::string render_errors(const ClipSample& clip) {
     std::vector<std::pair<std::string, std::string>> seen;  // message, where
     auto note = [&seen](const EvalError& error, const std::string& where) {
-        std::string message = error.message();
+        std::string message = printable(error.message());
         for (auto& [known, places] : seen) {
             if (known == message) {
                 places += ", " + where;
@@ -178,7 +178,7 @@ std::string render_clip(const ClipSample& clip, const SampleReport& report) {
     const std::size_t width = report.table_width;
     std::string out =
         "clip '" + printable(clip.name) + "' (" + (clip.loop ? "looping" : "non-looping") + ")\n";
-    if (clip.error) return out + "error: " + clip.error->message() + "\n";
+    if (clip.error) return out + "error: " + printable(clip.error->message()) + "\n";
     out += render_variables(clip, width);
     // Sections are appended, not concatenated: GCC 12 -Wrestrict misfires on "\n" + string.
     auto add_section = [&out](const std::string& section) {
