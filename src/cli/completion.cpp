@@ -116,7 +116,8 @@ Runner add_completion_command(CLI::App& app) {
     cmd->group("");
     // Only bash for now: a zsh script needs its own generator to be right, and a test shell.
     cmd->add_option("SHELL", *shell, "bash")->required()->check(CLI::IsMember({"bash"}));
-    return [&app] {
+    // `shell` is captured to outlive the parse that writes into it.
+    return [&app, shell] {
         write_stdout(bash_script(app));
         return kExitClean;
     };
