@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "armlint/report.hpp"
 #include "support/checking.hpp"
 #include "support/process.hpp"
 
@@ -106,6 +107,14 @@ TEST(Readme, DocumentsEveryOptionOfCheckAndSample) {
             EXPECT_NE(readme.find("`" + option), std::string::npos)
                 << "the README does not document " << command << " " << option;
         }
+    }
+    // The --format row names every format of the registry.
+    const auto row = readme.find("| `--format FORMAT[=PATH]` |");
+    ASSERT_NE(row, std::string::npos);
+    const std::string format_row = readme.substr(row, readme.find('\n', row) - row);
+    for (const OutputFormat& format : output_formats()) {
+        EXPECT_NE(format_row.find("`" + std::string(format.name) + "`"), std::string::npos)
+            << "the README's --format row lacks " << format.name;
     }
     EXPECT_NE(readme.find("`armlint rules --format markdown`"), std::string::npos);
     EXPECT_NE(readme.find("armlint help [COMMAND]"), std::string::npos);

@@ -92,5 +92,37 @@ TEST(Sink, DiscardingSplitsARunOfCountedDiagnostics) {
     EXPECT_EQ(tally.not_shown, 10u);
 }
 
+TEST(Sink, BelowTheShownSeverityIsCountedNotKeptAndTakesNoPlaceUnderTheCap) {
+    FileRules rules;
+    rules.show_from(Severity::warning);
+    DiagnosticSink sink(rules, 2);
+    for (int i = 0; i < 5; ++i)
+        EXPECT_FALSE(sink.admit(RuleId::empty_clip));  // info: counted only
+    sink.add(make(RuleId::unknown_key));
+    sink.add(make(RuleId::number_as_string));
+    sink.add(make(RuleId::unknown_variable));
+    Tally tally;
+    const auto kept = sink.take_diagnostics(tally);
+    ASSERT_EQ(kept.size(), 3u);  // both warnings fit under the cap of 2
+    EXPECT_EQ(tally.infos, 5u);
+    EXPECT_EQ(tally.hidden(), 5u);
+    EXPECT_EQ(tally.not_shown, 0u);  // the cap hid nothing
+    EXPECT_EQ(tally.lowest_shown, Severity::warning);
+}
+
+TEST(Sink, DiscardingReachesDiagnosticsBelowTheShownSeverity) {
+    FileRules rules;
+    rules.show_from(Severity::error);
+    DiagnosticSink sink(rules, 10);
+    const DiagnosticSink::Mark from = sink.mark();
+    for (int i = 0; i < 3; ++i)
+        sink.add(make(RuleId::number_as_string));  // a value rule: discarded with its value
+    sink.discard_values(from, sink.mark());
+    Tally tally;
+    sink.take_diagnostics(tally);
+    EXPECT_EQ(tally.warnings, 0u);
+    EXPECT_EQ(tally.hidden(), 0u);
+}
+
 }  // namespace
 }  // namespace armlint
