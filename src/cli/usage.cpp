@@ -1,5 +1,6 @@
 #include "cli/usage.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -7,6 +8,21 @@
 #include "armlint/suggest.hpp"
 
 namespace armlint::cli {
+
+const CLI::App* find_command(const CLI::App& app, const std::string& name) {
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        if (sub->get_name() == name) return sub;
+    }
+    return nullptr;
+}
+
+std::vector<const CLI::App*> visible_commands(const CLI::App& app) {
+    std::vector<const CLI::App*> out;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        if (!sub->get_group().empty()) out.push_back(sub);
+    }
+    return out;
+}
 
 namespace {
 
@@ -25,6 +41,20 @@ std::vector<std::string> option_names(const CLI::App& app) {
             names.push_back("-" + s);
     }
     return names;
+}
+
+std::vector<std::string> command_names(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : visible_commands(app))
+        names.push_back(sub->get_name());
+    return names;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+    std::string out;
+    for (const std::string& w : words)
+        out += (out.empty() ? "" : ", ") + w;
+    return out;
 }
 
 std::optional<std::string> nearest(const std::string& written,
@@ -76,33 +106,13 @@ std::optional<std::string> nearest_own_option(const std::string& name) {
 
 }  // namespace
 
-const CLI::App* find_command(const CLI::App& app, const std::string& name) {
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-        if (sub->get_name() == name) return sub;
-    }
-    return nullptr;
-}
-
-std::vector<const CLI::App*> visible_commands(const CLI::App& app) {
-    std::vector<const CLI::App*> out;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-        if (!sub->get_group().empty()) out.push_back(sub);
-    }
-    return out;
-}
-
 bool reject_command_word(const CLI::App& app, const std::string& word) {
-    std::vector<std::string> commands;
-    for (const CLI::App* sub : visible_commands(app))
-        commands.push_back(sub->get_name());
+    const std::vector<std::string> commands = command_names(app);
     if (std::find(commands.begin(), commands.end(), word) != commands.end()) return false;
-    std::string list;
-    for (const std::string& c : commands)
-        list += (list.empty() ? "" : ", ") + c;
     const auto best = nearest(word, commands);
-    std::fprintf(
-        stderr, "armlint: unknown command '%s'; %s\n", word.c_str(),
-        best ? ("did you mean '" + *best + "'?").c_str() : ("the commands are " + list).c_str());
+    const std::string hint =
+        best ? "did you mean '" + *best + "'?" : "the commands are " + joined(commands);
+    std::fprintf(stderr, "armlint: unknown command '%s'; %s\n", word.c_str(), hint.c_str());
     return true;
 }
 
@@ -131,12 +141,7 @@ CLI::Validator non_negative_integer() {
 
 std::optional<int> reject_unknown_command(const CLI::App& app,
                                           const std::vector<std::string>& args) {
-    std::vector<std::string> commands;
-    for (const CLI::App* sub : visible_commands(app))
-        commands.push_back(sub->get_name());
-    std::string list;
-    for (const std::string& c : commands)
-        list += (list.empty() ? "" : ", ") + c;
+    const std::string list = joined(command_names(app));
     if (args.empty()) {
         std::fprintf(stderr, "armlint: a command is required: %s\nRun 'armlint help' for more.\n",
                      list.c_str());
@@ -196,9 +201,8 @@ bool paths_are_not_rule_codes(const std::vector<std::string>& paths) {
         }
         // A whole code or name anywhere, or a prefix right after a list option's value.
         const auto list = list_option_before(path);
-        const bool names_rules = find_rule(path) != nullptr ||
-                                 (list && list->option != "--clip" && list->option != "--joint" &&
-                                  !rules_matching(path).empty());
+        const bool names_rules =
+            find_rule(path) != nullptr || (list && !rules_matching(path).empty());
         if (!names_rules) continue;
         std::string message = "armlint: '" + path + "' is not a file or folder but a rule; ";
         message +=
