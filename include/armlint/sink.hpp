@@ -71,7 +71,8 @@ class DiagnosticSink {
     std::vector<Diagnostic> take_diagnostics(Tally& tally);
 
   private:
-    // Diagnostics over the cap, run-length encoded: a file of 10^7 quoted samples is one run.
+    // Diagnostics counted but not kept (over the cap, or below the shown severity), run-length
+    // encoded: a file of 10^7 quoted samples is one run.
     struct CountedRun {
         RuleId rule;
         bool discarded;
