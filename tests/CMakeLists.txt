@@ -41,4 +41,7 @@ add_test(NAME SchemaValidatesSamples
 # `cmake --install` and `cpack -G DEB` install the same files, and they work.
 add_test(NAME InstallAndDebianPackage
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(InstallAndDebianPackage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Alone: cpack first builds what is out of date in the build tree (its preinstall step), which
+# must not relink the binaries other tests are running.
+set_tests_properties(InstallAndDebianPackage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                     RUN_SERIAL TRUE)
