@@ -54,7 +54,7 @@ const char* kBad = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop":
   "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
 
 TEST(CheckCli, GoldenTextOnSamples) {
-    std::vector<std::string> args{"check", "--color", "never"};
+    std::vector<std::string> args{"check", "--color", "never", "--severity", "info"};
     for (const std::string& f : sample_files())
         args.push_back(f);
     const auto run = run_armlint(args);
@@ -63,7 +63,7 @@ TEST(CheckCli, GoldenTextOnSamples) {
 }
 
 TEST(CheckCli, GoldenJsonOnSamples) {
-    std::vector<std::string> args{"check", "--format", "json"};
+    std::vector<std::string> args{"check", "--format", "json", "--severity", "info"};
     for (const std::string& f : sample_files())
         args.push_back(f);
     const auto run = run_armlint(args);
@@ -114,6 +114,22 @@ TEST(CheckCli, UnreadablePathIsExitTwoButOthersAreStillChecked) {
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.out.find("missing.json: error: cannot read the file"), std::string::npos);
     EXPECT_NE(run.out.find("error[V401]"), std::string::npos) << run.out;
+    fs::remove_all(dir);
+}
+
+TEST(CheckCli, UnreadablePathsAreReportedInSortedOrderWithTheRest) {
+    const fs::path dir = make_temp_dir("unreadable-order");
+    write(dir / "a.json", kBad);
+    write(dir / "c.json", kBad);
+    const auto run = run_armlint(
+        {"check", "--format", "concise", "-q", "c.json", "b.json", "a.json", "0-missing.json"}, "",
+        {}, dir.string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(run.out,
+              "0-missing.json: error: cannot read the file: No such file or directory\n"
+              "a.json:2:40: error[V401]: unknown variable `offset_q`\n"
+              "b.json: error: cannot read the file: No such file or directory\n"
+              "c.json:2:40: error[V401]: unknown variable `offset_q`\n");
     fs::remove_all(dir);
 }
 

@@ -38,8 +38,8 @@ class Corpus : public ::testing::Test {
     // path suffix -> findings, from one run over the whole corpus (or a jar of it)
     std::map<std::string, std::vector<Finding>> findings(int& exit_code,
                                                          const std::string& target = "") {
-        const auto run =
-            run_armlint({"check", "--format", "json", target.empty() ? corpus_dir() : target});
+        const auto run = run_armlint({"check", "--format", "json", "--severity", "info",
+                                      target.empty() ? corpus_dir() : target});
         exit_code = run.exit_code;
         rapidjson::Document doc;
         doc.Parse(run.out.c_str());

@@ -7,6 +7,7 @@
 
 #include "armlint/check.hpp"
 #include "armlint/report.hpp"
+#include "cli/checked_armature.hpp"
 #include "cli/commands.hpp"
 #include "render/markup.hpp"
 
@@ -20,21 +21,8 @@ std::optional<Armature> load_checked_armature(const std::string& path, int& exit
         exit_status = kExitUsage;
         return std::nullopt;
     }
-    CheckOptions options;
-    options.build_armature = true;
-    CheckResult checked = check_source(*source, options);
-    if (checked.has_errors() || !checked.armature) {
-        locate(*source, checked.diagnostics);
-        std::vector<FileReport> reports(1);
-        reports[0].path = path;
-        reports[0].diagnostics = std::move(checked.diagnostics);
-        std::fputs(render_text(reports, {isatty(STDERR_FILENO) != 0, false}).c_str(), stderr);
-        print_error(path + " has errors; Forge would not play it, so it is not drawn");
-        exit_status = kExitErrors;
-        return std::nullopt;
-    }
-    exit_status = kExitClean;
-    return std::move(checked.armature);
+    return checked_armature(*source, path, "drawing", "Forge would not play it, so it is not drawn",
+                            exit_status);
 }
 
 std::string picture_format(const std::string& format, const std::string& output_path) {

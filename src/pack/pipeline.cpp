@@ -55,9 +55,10 @@ void check_all(const SourceManager& sources, const RunOptions& options,
 }
 
 // Phase 3 for one file: place what phase 2 added, and its report.
-FileReport finish(const SourceManager& sources, Checked& c) {
+FileReport finish(const SourceManager& sources, Checked& c, Severity lowest_shown) {
     FileReport report;
     report.path = c.input.display;
+    report.tally.lowest_shown = lowest_shown;
     if (!c.check) {
         report.unreadable = true;
         report.read_error = c.read_error;
@@ -111,13 +112,14 @@ class Run {
                            [&](FileId id) -> DiagnosticSink& { return checked_[id]->check->sink; });
         for (auto& [id, c] : checked_) {  // phase 3
             if (!c->reported && c->check && c->check->sink.kept_count() == 0) continue;
-            result.reports.push_back(finish(sources_, *c));
+            result.reports.push_back(finish(sources_, *c, options_.lowest_shown));
         }
         for (const Unreadable& u : result.discovery.unreadable) {
             FileReport r;
             r.path = u.display;
             r.unreadable = true;
             r.read_error = u.reason;
+            r.tally.lowest_shown = options_.lowest_shown;
             result.reports.push_back(std::move(r));
         }
         std::stable_sort(result.reports.begin(), result.reports.end(),

@@ -26,6 +26,7 @@ struct RunOptions {
     unsigned jobs = 0;                                 // 0: one per core
     std::vector<std::string> asset_folders;            // --assets: parents from elsewhere
     ForgeTarget forge = kDefaultForgeTarget;           // --forge
+    Severity lowest_shown = Severity::info;            // --severity, for unreadable files too
     // Called from the checking threads as files finish (done, total); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -3,7 +3,10 @@
 #include <rapidjson/prettywriter.h>
 #include <rapidjson/stringbuffer.h>
 
+#include <filesystem>
+
 #include "armlint/report.hpp"
+#include "armlint/version.hpp"
 
 namespace armlint {
 
@@ -12,6 +15,8 @@ namespace {
 using Writer = rapidjson::PrettyWriter<rapidjson::StringBuffer>;
 
 constexpr std::string_view kInformationUri = "https://armlint.dev";
+// The base of every artifact URI inside the repository (SARIF 2.1.0, 3.14.14).
+constexpr std::string_view kSourceRoot = "%SRCROOT%";
 
 void key(Writer& w, std::string_view k) {
     w.Key(k.data(), static_cast<rapidjson::SizeType>(k.size()));
@@ -93,18 +98,34 @@ void write_region(Writer& w, const Location& at) {
     w.EndObject();
 }
 
-void write_physical_location(Writer& w, const std::string& path, const Location& at) {
+// Where a report's file is: relative to %SRCROOT% inside the repository; elsewhere relative to
+// the working directory as the user named it, or an absolute file:// URI.
+struct Artifact {
+    std::string path;
+    bool from_root = false;
+};
+
+Artifact artifact(const std::string& path, const ReportOptions& options) {
+    if (auto in_repository = path_in_repository(path, options)) return {*in_repository, true};
+    if (options.repository_root.empty() || path.starts_with('/')) return {path, false};
+    return {(std::filesystem::path(options.working_directory) / path).lexically_normal().string(),
+            false};
+}
+
+void write_physical_location(Writer& w, const Artifact& file, const Location& at) {
     key(w, "physicalLocation");
     w.StartObject();
     key(w, "artifactLocation");
     w.StartObject();
-    string(w, "uri", path_uri(path));
+    string(w, "uri", path_uri(file.path));
+    if (file.from_root) string(w, "uriBaseId", kSourceRoot);
     w.EndObject();
     if (at.start.line > 0) write_region(w, at);
     w.EndObject();
 }
 
-void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
+void write_result(Writer& w, const Artifact& file, const Diagnostic& d,
+                  const ReportOptions& options) {
     const Rule& r = rule_info(d.rule);
     w.StartObject();
     string(w, "ruleId", r.code);
@@ -117,7 +138,7 @@ void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
     key(w, "locations");
     w.StartArray();
     w.StartObject();
-    write_physical_location(w, path, d.location);
+    write_physical_location(w, file, d.location);
     w.EndObject();
     w.EndArray();
     if (!d.related.empty()) {
@@ -128,7 +149,8 @@ void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
             w.StartObject();
             key(w, "id");
             w.Uint(static_cast<unsigned>(i + 1));
-            write_physical_location(w, rel.path.empty() ? path : rel.path, rel.location);
+            write_physical_location(w, rel.path.empty() ? file : artifact(rel.path, options),
+                                    rel.location);
             text_object(w, "message", rel.message);
             w.EndObject();
         }
@@ -136,7 +158,7 @@ void write_result(Writer& w, const std::string& path, const Diagnostic& d) {
     }
     key(w, "partialFingerprints");
     w.StartObject();
-    string(w, "armlint/v1", fingerprint(path, d));
+    string(w, "armlint/v1", fingerprint(file.path, d));
     w.EndObject();
     w.EndObject();
 }
@@ -170,9 +192,23 @@ void write_invocation(Writer& w, const std::vector<FileReport>& reports) {
     w.EndArray();
 }
 
+// %SRCROOT% is the repository root, as an absolute file:// URI ending in '/'.
+void write_base_ids(Writer& w, const ReportOptions& options) {
+    if (options.repository_root.empty()) return;
+    std::string root = options.repository_root;
+    if (!root.ends_with('/')) root += '/';
+    key(w, "originalUriBaseIds");
+    w.StartObject();
+    key(w, kSourceRoot);
+    w.StartObject();
+    string(w, "uri", path_uri(root));
+    w.EndObject();
+    w.EndObject();
+}
+
 }  // namespace
 
-std::string render_sarif(const std::vector<FileReport>& reports) {
+std::string render_sarif(const std::vector<FileReport>& reports, const ReportOptions& options) {
     rapidjson::StringBuffer buffer;
     Writer w(buffer);
     w.SetIndent(' ', 2);
@@ -187,7 +223,7 @@ std::string render_sarif(const std::vector<FileReport>& reports) {
     key(w, "driver");
     w.StartObject();
     string(w, "name", "armlint");
-    string(w, "version", ARMLINT_VERSION);
+    string(w, "version", kVersion);
     string(w, "informationUri", kInformationUri);
     key(w, "rules");
     w.StartArray();
@@ -196,13 +232,15 @@ std::string render_sarif(const std::vector<FileReport>& reports) {
     w.EndArray();
     w.EndObject();
     w.EndObject();
+    write_base_ids(w, options);
     string(w, "columnKind", "unicodeCodePoints");
     write_invocation(w, reports);
     key(w, "results");
     w.StartArray();
     for (const FileReport& report : reports) {
+        const Artifact file = artifact(report.path, options);
         for (const Diagnostic& d : report.diagnostics)
-            write_result(w, report.path, d);
+            write_result(w, file, d, options);
     }
     w.EndArray();
     w.EndObject();

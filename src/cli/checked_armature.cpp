@@ -1,0 +1,56 @@
+#include "cli/checked_armature.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "armlint/check.hpp"
+#include "armlint/report.hpp"
+#include "armlint/utf8.hpp"
+#include "cli/commands.hpp"
+#include "cli/terminal.hpp"
+
+namespace armlint::cli {
+
+namespace {
+void say(const std::string& message) {
+    std::fprintf(stderr, "armlint: %s\n", printable(message).c_str());
+}
+}  // namespace
+
+std::optional<Armature> checked_armature(Source& source, const std::string& name,
+                                         std::string_view doing, std::string_view refused_as,
+                                         int& exit_status) {
+    CheckOptions options;
+    options.build_armature = true;
+    CheckResult checked = check_source(source, options);
+    if (auto* file = dynamic_cast<FileSource*>(&source); file && file->failed()) {
+        say("cannot read " + name + ": " + file->error());
+        exit_status = kExitUsage;
+        return std::nullopt;
+    }
+    if (checked.facts.kind == FileKind::state_machine) {
+        say(name + ": it is an animation state machine; " + std::string(doing) +
+            " ASMs is not supported yet");
+        exit_status = kExitUsage;
+        return std::nullopt;
+    }
+    if (checked.has_errors() || !checked.armature) {
+        locate(source, checked.diagnostics);
+        std::vector<FileReport> reports(1);
+        reports[0].path = name;
+        reports[0].diagnostics = std::move(checked.diagnostics);
+        reports[0].tally = std::move(checked.tally);
+        ReportOptions report;
+        report.color = use_color("auto", STDERR_FILENO);
+        std::fputs(render_text(reports, report).c_str(), stderr);
+        say(name + " has errors; " + std::string(refused_as));
+        exit_status = kExitErrors;
+        return std::nullopt;
+    }
+    exit_status = kExitClean;
+    return std::move(checked.armature);
+}
+
+}  // namespace armlint::cli
