@@ -60,6 +60,10 @@ class Corpus : public ::testing::Test {
 };
 
 TEST_F(Corpus, EveryFileAloneExitsZeroOrOne) {
+#if defined(__SANITIZE_ADDRESS__)
+    // 200 sanitized processes take minutes; the whole-corpus runs below read every file too.
+    GTEST_SKIP() << "one process per file only without the sanitizers";
+#endif
     std::size_t files = 0;
     for (const auto& entry : fs::recursive_directory_iterator(corpus_dir())) {
         if (entry.path().extension() != ".json") continue;

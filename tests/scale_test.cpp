@@ -1,5 +1,6 @@
 // Big and deep inputs through the real binary: memory stays flat on a 100 MB file and a million
 // levels of nesting give a diagnostic, not a crash.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -19,6 +20,9 @@ constexpr bool kSanitized = true;
 #else
 constexpr bool kSanitized = false;
 #endif
+// Under the sanitizers every byte costs ten times more: the same tests on a tenth of the input
+// (the memory bounds are only measured without them).
+constexpr std::size_t kScale = kSanitized ? 10 : 1;
 
 fs::path temp_file(const std::string& name) {
     return fs::temp_directory_path() / ("armlint-" + std::to_string(::getpid()) + "-" + name);
@@ -56,8 +60,8 @@ void write_large_armature(const fs::path& path, std::size_t megabytes) {
 
 TEST(Scale, HundredMegabyteFileInFlatMemory) {
     const fs::path path = temp_file("large.json");
-    write_large_armature(path, 100);
-    ASSERT_GE(fs::file_size(path), 100u * 1000 * 1000);
+    write_large_armature(path, 100 / kScale);
+    ASSERT_GE(fs::file_size(path), 100u * 1000 * 1000 / kScale);
     const auto run = run_armlint({"check", "--color", "never", path.string()});
     fs::remove(path);
     EXPECT_EQ(run.exit_code, 0) << run.out.substr(0, 2000);
@@ -81,20 +85,24 @@ TEST(Scale, TenMillionDiagnosticsInFlatMemory) {
         std::string row;
         for (int i = 0; i < 1000; ++i)
             row += "\"1\",";
-        for (int i = 0; i < 10000; ++i) {
+        for (std::size_t i = 0; i < 10000 / kScale; ++i) {
             std::fputs(row.c_str(), f);
             std::fputc('\n', f);
         }
         std::fputs(R"("2"]}]}, "events": {}}}})", f);
         std::fclose(f);
     }
-    ASSERT_GE(fs::file_size(path), 40u * 1000 * 1000);
-    const auto run = run_armlint({"check", "--max-warnings", "10000000", path.string()});
+    const std::size_t warnings = 10000000 / kScale + 1;
+    ASSERT_GE(fs::file_size(path), 40u * 1000 * 1000 / kScale);
+    const auto run =
+        run_armlint({"check", "--max-warnings", std::to_string(warnings - 1), path.string()});
     fs::remove(path);
-    EXPECT_EQ(run.exit_code, 1) << run.out.substr(0, 500);  // 10,000,001 > --max-warnings
-    EXPECT_NE(run.out.find("0 errors, 10000001 warnings in 1 of 1 file"), std::string::npos)
+    EXPECT_EQ(run.exit_code, 1) << run.out.substr(0, 500);  // one more than --max-warnings
+    EXPECT_NE(run.out.find(fmt::format("0 errors, {} warnings in 1 of 1 file", warnings)),
+              std::string::npos)
         << run.out.substr(run.out.size() > 500 ? run.out.size() - 500 : 0);
-    EXPECT_NE(run.out.find("9999001 more not shown: 9999001 warnings"), std::string::npos);
+    EXPECT_NE(run.out.find(fmt::format("{0} more not shown: {0} warnings", warnings - 1000)),
+              std::string::npos);
     if (!kSanitized) {
         EXPECT_LT(run.max_rss_kib, 32 * 1024) << "peak RSS in KiB";
     }
