@@ -13,6 +13,9 @@ option(ARMLINT_WERROR "Treat compiler warnings as errors" OFF)
 option(ARMLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARMLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARMLINT_BUILD_BENCH "Build the benchmark in bench/ (not run by ctest)" ON)
+# A shipped binary starts faster with fmt compiled in; a test build compiles faster against the
+# shared library (header-only fmt is compiled again in every file that formats).
+option(ARMLINT_FMT_HEADER_ONLY "Compile fmt into armlint instead of linking libfmt" ON)
 
 find_package(RapidJSON REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -54,6 +57,13 @@ endif()
 if(ARMLINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # The tests start the sanitized binary hundreds of times: without position-independent code and
+  # with the sanitizer runtimes linked in, its start-up takes half as long (the dynamic loader's
+  # relocations were most of it).
+  add_link_options(-no-pie)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_link_options(-static-libasan -static-libubsan)
+  endif()
 endif()
 
 file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
@@ -88,7 +98,11 @@ target_compile_definitions(armlint_core PRIVATE
 target_link_libraries(armlint_core PUBLIC ${CMAKE_DL_LIBS})
 # Header-only fmt and toml++, and the C++ runtime linked in: a pre-commit run on one file is
 # mostly process start-up, and every shared library costs part of the 5 ms budget.
-target_link_libraries(armlint_core PUBLIC fmt::fmt-header-only)
+if(ARMLINT_FMT_HEADER_ONLY)
+  target_link_libraries(armlint_core PUBLIC fmt::fmt-header-only)
+else()
+  target_link_libraries(armlint_core PUBLIC fmt::fmt)
+endif()
 
 file(GLOB ARMLINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(armlint ${ARMLINT_CLI_SOURCES})

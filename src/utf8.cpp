@@ -131,7 +131,7 @@ std::string printable(std::string_view text) {
             out += "\\t";
         } else if (c < 0x20 || c == 0x7F) {
             append_hex(out, "\\x", static_cast<unsigned>(c), 2);
-        } else if ((c >= 0x80 && c < 0xA0) || reorders_text(c)) {
+        } else if ((c >= 0x80 && c < 0xA0) || reorders_text(c) || c == 0xFFFE || c == 0xFFFF) {
             append_hex(out, "\\u", static_cast<unsigned>(c), 4);
         } else {
             out.append(text.substr(i, n));

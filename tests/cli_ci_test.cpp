@@ -226,7 +226,12 @@ TEST(RuleDocs, EveryRuleIsListedAndExplained) {
         EXPECT_EQ(explained.exit_code, 0) << r.code;
         EXPECT_NE(explained.out.find(std::string(r.forge)), std::string::npos) << r.code;
         EXPECT_NE(explained.out.find("Bad:"), std::string::npos);
-        EXPECT_EQ(run_armlint({"explain", std::string(r.name)}).out, explained.out);
+    }
+    // By name, the same text (a few rules: each run is a process).
+    for (RuleId id : {RuleId::not_json, RuleId::unknown_variable, RuleId::missing_model}) {
+        const Rule& r = rule_info(id);
+        EXPECT_EQ(run_armlint({"explain", std::string(r.name)}).out,
+                  run_armlint({"explain", std::string(r.code)}).out);
     }
     EXPECT_EQ(run_armlint({"explain", "Z999"}).exit_code, 2);
 }

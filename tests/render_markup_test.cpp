@@ -16,7 +16,7 @@ TEST(PreviewMarkup, MakesControlCharactersAndInvalidBytesPrintable) {
     EXPECT_EQ(printable(std::string("a\x01"
                                     "b\n\x7f",
                                     5)),
-              "a\\x01b\\x0A\\x7F");
+              "a\\x01b\\n\\x7F");
     EXPECT_EQ(printable("x\xFFy"), "x\\xFFy");
     EXPECT_EQ(printable("\xC2\x85"), "\\u0085");      // C1 NEL
     EXPECT_EQ(printable("\xEF\xBF\xBE"), "\\uFFFE");  // not allowed in XML

@@ -203,12 +203,20 @@ def schema_errors(validator, data):
     return [e.message[:100] for e in validator.iter_errors(parse(data))]
 
 
-def armlint_severities(binary, data, cwd):
-    """The severities armlint reports for a document (run outside the project: no config)."""
-    run = subprocess.run([binary, "check", "--format", "json", "-"], input=data, cwd=cwd,
-                         capture_output=True, check=False)
+def armlint_severities(binary, documents):
+    """The severities armlint reports for each document, in one run over files in a temporary
+    folder (outside the project and outside any pack: no configuration, no pack rules)."""
+    with tempfile.TemporaryDirectory() as cwd:
+        names = []
+        for i, data in enumerate(documents):
+            names.append(f"doc{i:04d}.json")
+            Path(cwd, names[-1]).write_bytes(data)
+        run = subprocess.run([binary, "check", "--format", "json", "--severity", "info", *names],
+                             cwd=cwd, capture_output=True, check=False)
     report = json.loads(run.stdout)
-    return {d["severity"] for f in report["files"] for d in f.get("diagnostics", [])}
+    by_name = {f["path"]: {d["severity"] for d in f.get("diagnostics", [])}
+               for f in report["files"]}
+    return [by_name.get(name, set()) for name in names]
 
 
 class Report:
@@ -266,19 +274,19 @@ def check_agreement(root, validator, binary, report):
     documents = [(f"samples/{p.parent.name}/{p.name}", p.read_bytes(), None, None)
                  for p in sorted((root / "samples").glob("*/*.json"))]
     documents += [(what, text.encode(), accepts, clean) for what, text, accepts, clean in EDGE_CASES]
-    with tempfile.TemporaryDirectory() as cwd:
-        for what, data, accepts, clean in documents:
-            try:
-                rejected = bool(schema_errors(validator, data))
-            except NotJson:
-                continue  # the syntax group, checked above
-            flagged = bool(armlint_severities(binary, data, cwd) & {"error", "warning"})
-            text = (f"{what}: schema {'rejects' if rejected else 'accepts'}, armlint reports "
-                    f"{'an error or warning' if flagged else 'no error or warning'}")
-            if accepts is not None and (rejected == accepts or flagged == clean):
-                report.line(False, text + " (the case expects otherwise)")
-                continue
-            report.line(flagged or not rejected, text)
+    severities = armlint_severities(binary, [data for _, data, _, _ in documents])
+    for (what, data, accepts, clean), found in zip(documents, severities):
+        try:
+            rejected = bool(schema_errors(validator, data))
+        except NotJson:
+            continue  # the syntax group, checked above
+        flagged = bool(found & {"error", "warning"})
+        text = (f"{what}: schema {'rejects' if rejected else 'accepts'}, armlint reports "
+                f"{'an error or warning' if flagged else 'no error or warning'}")
+        if accepts is not None and (rejected == accepts or flagged == clean):
+            report.line(False, text + " (the case expects otherwise)")
+            continue
+        report.line(flagged or not rejected, text)
 
 
 def check_rules(binary, report):
@@ -302,29 +310,28 @@ def check_examples(validator, binary, report):
     rules = json.loads(subprocess.run([binary, "rules", "--format", "json"], capture_output=True,
                                       check=True, text=True).stdout)
     grouped = {name: group for group, names in GROUPS.items() for name in names}
-    with tempfile.TemporaryDirectory() as cwd:
-        for rule in rules:
-            name, group = rule["name"], grouped.get(rule["name"])
-            if group == "pack":
-                continue  # its examples describe several files
-            good = rule["good_document"].encode()
-            try:
-                flagged = bool(armlint_severities(binary, good, cwd) & {"error", "warning"})
-                errors = schema_errors(validator, good)
-                report.line(flagged or not errors, f"{name} good example: " +
-                            (errors[0] if errors else "the schema accepts it"))
-            except NotJson as e:
-                report.line(False, f"{name} good example: not JSON ({e})")
-            if name == "deep-nesting":
-                continue  # the example only sketches the thousand levels
-            try:
-                errors = schema_errors(validator, rule["bad_document"].encode())
-            except NotJson as e:
-                report.line(group == "syntax", f"{name} bad example [{group}]: not JSON ({e})")
-                continue
-            expected = group == "structural"
-            report.line(bool(errors) == expected, f"{name} bad example [{group}]: " +
+    rules = [r for r in rules if grouped.get(r["name"]) != "pack"]  # several files each
+    severities = armlint_severities(binary, [r["good_document"].encode() for r in rules])
+    for rule, found in zip(rules, severities):
+        name, group = rule["name"], grouped.get(rule["name"])
+        good = rule["good_document"].encode()
+        try:
+            flagged = bool(found & {"error", "warning"})
+            errors = schema_errors(validator, good)
+            report.line(flagged or not errors, f"{name} good example: " +
                         (errors[0] if errors else "the schema accepts it"))
+        except NotJson as e:
+            report.line(False, f"{name} good example: not JSON ({e})")
+        if name == "deep-nesting":
+            continue  # the example only sketches the thousand levels
+        try:
+            errors = schema_errors(validator, rule["bad_document"].encode())
+        except NotJson as e:
+            report.line(group == "syntax", f"{name} bad example [{group}]: not JSON ({e})")
+            continue
+        expected = group == "structural"
+        report.line(bool(errors) == expected, f"{name} bad example [{group}]: " +
+                    (errors[0] if errors else "the schema accepts it"))
 
 
 def main(argv):

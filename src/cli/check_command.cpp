@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "armlint/report.hpp"
+#include "armlint/utf8.hpp"
 #include "cli/check_settings.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
@@ -230,6 +231,10 @@ void add_pack_options(CLI::App* cmd, CheckSettings& s) {
 }
 
 }  // namespace
+
+void print_error(const std::string& message) {
+    std::fprintf(stderr, "armlint: %s\n", printable(message).c_str());
+}
 
 void write_stdout(const std::string& text) {
     std::fwrite(text.data(), 1, text.size(), stdout);

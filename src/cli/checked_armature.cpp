@@ -13,12 +13,6 @@
 
 namespace armlint::cli {
 
-namespace {
-void say(const std::string& message) {
-    std::fprintf(stderr, "armlint: %s\n", printable(message).c_str());
-}
-}  // namespace
-
 std::optional<Armature> checked_armature(Source& source, const std::string& name,
                                          std::string_view doing, std::string_view refused_as,
                                          int& exit_status) {
@@ -26,13 +20,13 @@ std::optional<Armature> checked_armature(Source& source, const std::string& name
     options.build_armature = true;
     CheckResult checked = check_source(source, options);
     if (auto* file = dynamic_cast<FileSource*>(&source); file && file->failed()) {
-        say("cannot read " + name + ": " + file->error());
+        print_error("cannot read " + name + ": " + file->error());
         exit_status = kExitUsage;
         return std::nullopt;
     }
     if (checked.facts.kind == FileKind::state_machine) {
-        say(name + ": it is an animation state machine; " + std::string(doing) +
-            " ASMs is not supported yet");
+        print_error(name + ": it is an animation state machine; " + std::string(doing) +
+                    " ASMs is not supported yet");
         exit_status = kExitUsage;
         return std::nullopt;
     }
@@ -45,7 +39,7 @@ std::optional<Armature> checked_armature(Source& source, const std::string& name
         ReportOptions report;
         report.color = use_color("auto", STDERR_FILENO);
         std::fputs(render_text(reports, report).c_str(), stderr);
-        say(name + " has errors; " + std::string(refused_as));
+        print_error(name + " has errors; " + std::string(refused_as));
         exit_status = kExitErrors;
         return std::nullopt;
     }

@@ -31,6 +31,9 @@ Runner add_help_command(CLI::App& app);
 Runner add_man_command(CLI::App& app);
 Runner add_completion_command(CLI::App& app);
 
+// "armlint: <message>" on standard error, the message made printable.
+void print_error(const std::string& message);
+
 // Writes all of `text` to standard output.
 void write_stdout(const std::string& text);
 

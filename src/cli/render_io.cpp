@@ -7,6 +7,7 @@
 
 #include "armlint/check.hpp"
 #include "armlint/report.hpp"
+#include "armlint/utf8.hpp"
 #include "cli/checked_armature.hpp"
 #include "cli/commands.hpp"
 #include "render/markup.hpp"
@@ -52,16 +53,12 @@ int write_picture(const std::string& output_path, const std::string& text) {
 std::string name_list(const std::vector<std::string>& names) {
     std::string out;
     for (const std::string& name : names)
-        out += (out.empty() ? "" : ", ") + render::printable(name);
+        out += (out.empty() ? "" : ", ") + armlint::printable(name);
     return out.empty() ? "(none)" : out;
 }
 
-void print_error(const std::string& message) {
-    std::fprintf(stderr, "armlint: %s\n", render::printable(message).c_str());
-}
-
 void print_note(const std::string& message) {
-    std::fprintf(stderr, "note: %s\n", render::printable(message).c_str());
+    std::fprintf(stderr, "note: %s\n", armlint::printable(message).c_str());
 }
 
 }  // namespace armlint::cli

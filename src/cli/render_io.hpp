@@ -25,7 +25,6 @@ int write_picture(const std::string& output_path, const std::string& text);
 // "a, b, c" of the names, for "no clip `x`; its clips are: ..." messages.
 std::string name_list(const std::vector<std::string>& names);
 
-void print_error(const std::string& message);
 void print_note(const std::string& message);
 
 }  // namespace armlint::cli

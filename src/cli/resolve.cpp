@@ -6,14 +6,11 @@
 #include <filesystem>
 
 #include "cli/check_settings.hpp"
+#include "cli/commands.hpp"
 
 namespace armlint::cli {
 
 namespace {
-
-void print_error(const std::string& message) {
-    std::fprintf(stderr, "armlint: %s\n", message.c_str());
-}
 
 bool read_config(const CheckSettings& settings, RunSettings& run) {
     if (settings.no_config) {

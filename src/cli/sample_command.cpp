@@ -37,10 +37,6 @@ struct SampleSettings {
     unsigned jobs = 0;  // 0: one per core
 };
 
-void print_error(const std::string& message) {
-    std::fprintf(stderr, "armlint: %s\n", message.c_str());
-}
-
 // Times are float32, read the way Java's Float.parseFloat reads them.
 std::optional<float> parse_time(const std::string& text) {
     return java_parse_float(text);

@@ -7,13 +7,8 @@
 
 namespace armlint::render {
 
-// Names and event texts come from the user's file and may hold anything. Invalid UTF-8 bytes
-// become `\xFF`, control characters (C0, DEL, C1) `\x01` / `\u0085`, and the non-characters
-// U+FFFE/U+FFFF (which XML forbids) `\uFFFE`, so the result is valid UTF-8 that XML accepts.
-std::string printable(std::string_view text);
-
-// printable(), then `&`, `<`, `>`, `"` and `'` as entities: safe in XML and HTML text and in
-// quoted attribute values.
+// armlint::printable() (utf8.hpp: names and event texts may hold anything), then `&`, `<`, `>`, `"`
+// and `'` as entities: safe in XML and HTML text and in quoted attribute values.
 std::string escape_markup(std::string_view text);
 
 // A coordinate with at most `decimals` decimals, trailing zeros dropped, never "-0".

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "armlint/float_format.hpp"
+#include "armlint/utf8.hpp"
 #include "render/markup.hpp"
 
 namespace armlint::render {

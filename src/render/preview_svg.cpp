@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "armlint/float_format.hpp"
+#include "armlint/utf8.hpp"
 #include "render/markup.hpp"
 
 namespace armlint::render {
