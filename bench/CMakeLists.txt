@@ -4,6 +4,7 @@
 add_executable(armlint_bench main.cpp generate.cpp measure.cpp)
 # The bare pass uses the checker's own reader flags and chunked stream (internal headers).
 target_include_directories(armlint_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(armlint_bench PRIVATE armlint_core)
+# libzip writes the pack's jar (armlint itself opens libzip at run time, only to read).
+target_link_libraries(armlint_bench PRIVATE armlint_core zip)
 target_compile_definitions(armlint_bench PRIVATE ARMLINT_BINARY="$<TARGET_FILE:armlint>")
 add_dependencies(armlint_bench armlint)

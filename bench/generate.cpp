@@ -10,13 +10,16 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <fmt/format.h>
+#include <zip.h>
+
 namespace armlint::bench {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::string_view kGeneratorVersion = "armlint-bench-generator 1";
+constexpr std::string_view kGeneratorVersion = "armlint-bench-generator 2";
 constexpr double kPi = 3.14159265358979323846;
 
 // splitmix64: small, fast and the same on every platform, so the files are byte-identical.
@@ -214,7 +217,8 @@ class ClipWriter {
 };
 
 // `"joints": { ... },` with one joint per name, each of 1 to 3 elements.
-void write_joints(std::string& out, Rng& rng, const std::vector<std::string>& names) {
+// Returns how many model elements the joints name (indices 0 to that - 1).
+int write_joints(std::string& out, Rng& rng, const std::vector<std::string>& names) {
     static constexpr std::array<std::string_view, 4> weights = {"1.0", "1.0", "0.75", "0.5"};
     out += "  \"joints\": {\n";
     int element = 0;
@@ -229,6 +233,7 @@ void write_joints(std::string& out, Rng& rng, const std::vector<std::string>& na
         out += j + 1 < names.size() ? "    },\n" : "    }\n";
     }
     out += "  },\n";
+    return element;
 }
 
 void write_file(const std::string& path, const std::string& bytes) {
@@ -238,8 +243,9 @@ void write_file(const std::string& path, const std::string& bytes) {
     if (std::fclose(f) != 0 || !written) throw std::runtime_error("cannot write " + path);
 }
 
-// One small file in the style of the corpus: a few joints, one or two clips.
-std::string small_file(Rng& rng, std::size_t index) {
+// One small file in the style of the corpus: a few joints, one or two clips. `elements` is how
+// many model elements its joints name.
+std::string small_file(Rng& rng, std::size_t index, int& elements) {
     static constexpr std::array<std::string_view, 10> parts = {
         "lid", "door", "fan", "arm", "piston", "gear", "drawer", "blade", "latch", "wheel"};
     static constexpr std::array<std::string_view, 8> clips = {
@@ -252,7 +258,7 @@ std::string small_file(Rng& rng, std::size_t index) {
         joints.push_back(std::move(name));
     }
     std::string out = "{\n";
-    write_joints(out, rng, joints);
+    elements = write_joints(out, rng, joints);
     out += "  \"clips\": {\n";
     ClipWriter writer(rng, 2, 8, false);
     const int clip_count = rng.chance(35) ? 2 : 1;
@@ -277,6 +283,7 @@ std::string manifest_text(std::uint64_t large_target, std::size_t pack_count,
     return s.str();
 }
 
+// Every JSON file of the pack (armatures and models), and their total size.
 std::vector<std::string> list_pack(const std::string& dir, std::uint64_t& bytes) {
     std::vector<std::string> files;
     bytes = 0;
@@ -289,6 +296,14 @@ std::vector<std::string> list_pack(const std::string& dir, std::uint64_t& bytes)
     }
     std::sort(files.begin(), files.end());
     return files;
+}
+
+std::vector<std::string> armatures_of(const std::vector<std::string>& files) {
+    std::vector<std::string> out;
+    for (const std::string& f : files) {
+        if (f.find("/armatures/") != std::string::npos) out.push_back(f);
+    }
+    return out;
 }
 
 }  // namespace
@@ -332,6 +347,25 @@ std::uint64_t write_large_file(const std::string& path, std::uint64_t target_byt
     return written;
 }
 
+// The block model an armature belongs to: `elements` cuboids (and a spare one now and then),
+// textured like the corpus's models.
+std::string model_file(Rng& rng, int elements) {
+    std::string out = "{\n  \"parent\": \"block/block\",\n  \"textures\": {\"side\": "
+                      "\"minecraft:blocks/iron_block\", \"particle\": \"#side\"},\n"
+                      "  \"elements\": [\n";
+    const int count = elements + (rng.chance(30) ? 1 : 0);
+    for (int e = 0; e < count; ++e) {
+        const int x = rng.range(0, 12), y = rng.range(0, 12), z = rng.range(0, 12);
+        out += fmt::format(
+            "    {{\"from\": [{}, {}, {}], \"to\": [{}, {}, {}], \"faces\": {{"
+            "\"north\": {{\"uv\": [0, 0, 4, 4], \"texture\": \"#side\"}}, "
+            "\"south\": {{\"uv\": [0, 0, 4, 4], \"texture\": \"#side\"}}, "
+            "\"up\": {{\"uv\": [0, 0, 4, 4], \"texture\": \"#side\"}}}}}}{}\n",
+            x, y, z, x + 4, y + 4, z + 4, e + 1 < count ? "," : "");
+    }
+    return out + "  ]\n}\n";
+}
+
 std::vector<std::string> write_pack(const std::string& dir, std::size_t count) {
     static constexpr std::array<std::string_view, 4> namespaces = {"ironworks", "mechanica",
                                                                    "arcanetech", "farmstead"};
@@ -340,23 +374,43 @@ std::vector<std::string> write_pack(const std::string& dir, std::size_t count) {
     std::vector<std::string> files;
     Rng rng(0x5EED);
     for (std::size_t i = 0; i < count; ++i) {
-        const fs::path folder =
-            fs::path(dir) / "assets" / namespaces[i % namespaces.size()] / "armatures" / "block";
-        fs::create_directories(folder);
+        const fs::path domain = fs::path(dir) / "assets" / namespaces[i % namespaces.size()];
+        fs::create_directories(domain / "armatures" / "block");
+        fs::create_directories(domain / "models" / "block");
         // Redraw until the file is in the corpus's typical range of 1 to 3 KB.
         std::string bytes;
+        int elements = 0;
         for (int attempt = 0; attempt < 64; ++attempt) {
-            bytes = small_file(rng, i);
+            bytes = small_file(rng, i, elements);
             if (bytes.size() >= 1024 && bytes.size() <= 3072) break;
         }
         char name[64];
         std::snprintf(name, sizeof name, "%s_%05zu.json",
                       std::string(blocks[(i / namespaces.size()) % blocks.size()]).c_str(), i);
-        files.push_back((folder / name).string());
+        files.push_back((domain / "armatures" / "block" / name).string());
         write_file(files.back(), bytes);
+        write_file((domain / "models" / "block" / name).string(), model_file(rng, elements));
     }
     std::sort(files.begin(), files.end());
     return files;
+}
+
+// The pack as a mod jar: its assets/ at the root, deflated (libzip, which armlint reads jars with).
+void write_jar(const std::string& jar, const std::string& root, const std::vector<std::string>& files) {
+    std::error_code ec;
+    fs::remove(jar, ec);
+    int error = 0;
+    zip_t* z = zip_open(jar.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
+    if (z == nullptr) throw std::runtime_error("cannot write " + jar);
+    for (const std::string& file : files) {
+        const std::string name = fs::relative(file, root).generic_string();
+        zip_source_t* source = zip_source_file(z, file.c_str(), 0, -1);
+        if (source == nullptr || zip_file_add(z, name.c_str(), source, ZIP_FL_ENC_UTF_8) < 0) {
+            zip_discard(z);
+            throw std::runtime_error("cannot add " + file + " to " + jar);
+        }
+    }
+    if (zip_close(z) != 0) throw std::runtime_error("cannot write " + jar);
 }
 
 Inputs prepare_inputs(const std::string& dir, std::uint64_t large_target, std::size_t pack_count) {
@@ -372,8 +426,10 @@ Inputs prepare_inputs(const std::string& dir, std::uint64_t large_target, std::s
         const std::uint64_t large_bytes = fs::file_size(in.large_path, ec);
         if (!ec && manifest) {
             in.pack_files = list_pack(in.pack_dir, in.pack_bytes);
+            in.pack_armatures = armatures_of(in.pack_files);
+            in.pack_jar = (fs::path(dir) / "pack.jar").string();
             if (text.str() == manifest_text(large_target, pack_count, large_bytes, in.pack_bytes) &&
-                in.pack_files.size() == pack_count) {
+                in.pack_armatures.size() == pack_count && fs::exists(in.pack_jar, ec)) {
                 in.large_bytes = large_bytes;
                 in.reused = true;
                 return in;
@@ -384,8 +440,10 @@ Inputs prepare_inputs(const std::string& dir, std::uint64_t large_target, std::s
     fs::remove(manifest_path, ec);
     fs::remove_all(in.pack_dir, ec);
     in.large_bytes = write_large_file(in.large_path, large_target);
-    in.pack_files = write_pack(in.pack_dir, pack_count);
-    list_pack(in.pack_dir, in.pack_bytes);
+    in.pack_armatures = write_pack(in.pack_dir, pack_count);
+    in.pack_files = list_pack(in.pack_dir, in.pack_bytes);
+    in.pack_jar = (fs::path(dir) / "pack.jar").string();
+    write_jar(in.pack_jar, in.pack_dir, in.pack_files);
     write_file(manifest_path,
                manifest_text(large_target, pack_count, in.large_bytes, in.pack_bytes));
     return in;

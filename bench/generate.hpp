@@ -13,9 +13,11 @@ namespace armlint::bench {
 struct Inputs {
     std::string large_path;               // one large armature file
     std::uint64_t large_bytes = 0;        // its size
-    std::string pack_dir;                 // the folder holding assets/<ns>/armatures/...
-    std::vector<std::string> pack_files;  // every file of the pack, sorted
-    std::uint64_t pack_bytes = 0;         // their total size
+    std::string pack_dir;                 // the folder holding assets/<ns>/{armatures,models}/...
+    std::vector<std::string> pack_files;  // every file of the pack (armatures, models), sorted
+    std::vector<std::string> pack_armatures;  // of those, the armatures
+    std::uint64_t pack_bytes = 0;             // the size of all of them
+    std::string pack_jar;                     // the same pack as a mod jar
     bool reused = false;                  // found in `dir` from an earlier run
 };
 
@@ -24,7 +26,8 @@ struct Inputs {
 std::uint64_t write_large_file(const std::string& path, std::uint64_t target_bytes);
 
 // Writes `count` small armature files (1 to 3 KB each) under
-// `dir`/assets/<ns>/armatures/block/ across a few namespaces; returns their paths, sorted.
+// `dir`/assets/<ns>/armatures/block/ across a few namespaces, each with its model under
+// models/block/ (every element index in range); returns the armatures' paths, sorted.
 std::vector<std::string> write_pack(const std::string& dir, std::size_t count);
 
 // Makes both inputs under `dir` (large.json and pack/), or reuses them when a manifest written

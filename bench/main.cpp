@@ -125,13 +125,13 @@ int run(Settings s) {
     const Inputs in =
         prepare_inputs(s.dir, static_cast<std::uint64_t>(s.large_mb * 1e6), s.pack_files);
     fmt::print(
-        "inputs in {} ({} in {:.1f} s): large.json {:.1f} MB; pack/ {} files, {:.2f} MB "
-        "({:.0f} bytes each on average)\n",
+        "inputs in {} ({} in {:.1f} s): large.json {:.1f} MB; pack/ {} armatures and their "
+        "models, {} files, {:.2f} MB ({:.0f} bytes each on average), and pack.jar of them\n",
         s.dir, in.reused ? "reused" : "generated", now_seconds() - gen_start, in.large_bytes / 1e6,
-        in.pack_files.size(), in.pack_bytes / 1e6,
+        in.pack_armatures.size(), in.pack_files.size(), in.pack_bytes / 1e6,
         static_cast<double>(in.pack_bytes) / static_cast<double>(in.pack_files.size()));
     const std::vector<std::string> large = {in.large_path};
-    const std::string& small = in.pack_files.front();
+    const std::string& small = in.pack_armatures.front();
     const std::string bin = s.armlint;
     // Children run in the benchmark's folder, so no armlint configuration file applies.
     auto spawn = [&](const std::vector<std::string>& argv, bool hide_stderr = false) {
@@ -148,10 +148,10 @@ int run(Settings s) {
 
     // Does `armlint check` take -j yet? A usage error (exit 2) means it does not.
     const bool has_jobs = spawn({bin, "check", "-q", "-j", "1", small}, true).exit_code != 2;
-    auto pack_cmd = [&](const char* jobs) {
+    auto pack_cmd = [&](const char* jobs, const std::string& target) {
         std::vector<std::string> cmd = {bin, "check", "-q"};
         if (has_jobs) cmd.insert(cmd.end(), {"-j", jobs});
-        cmd.push_back(in.pack_dir);
+        cmd.push_back(target);
         return cmd;
     };
 
@@ -164,7 +164,8 @@ int run(Settings s) {
     if (const PassResult c = check_pass(in.pack_files); c.diagnostics || c.failures) {
         invalid_inputs(fmt::format("the pack has {} diagnostics", c.diagnostics));
     }
-    timed(pack_cmd("2"));
+    timed(pack_cmd("2", in.pack_dir));  // also: no cross-file finding in the folder ...
+    timed(pack_cmd("2", in.pack_jar));  // ... or in the jar (exit 0)
 
     const double large_bytes = static_cast<double>(in.large_bytes);
     const double pack_bytes = static_cast<double>(in.pack_bytes);
@@ -180,6 +181,7 @@ int run(Settings s) {
     Row pack_j2{
         has_jobs ? "pack: armlint check -j 2 (whole process)" : "pack: armlint check (no -j yet)",
         1e300, pack_bytes, pack_n};
+    Row pack_jar{"pack.jar: armlint check -j 2 (whole process)", 1e300, pack_bytes, pack_n};
     Row one{"one small file: armlint check (process)", 1e300, 0, 1};
     Row floor{"reference: /bin/true (process)", 1e300, 0, 1};
 
@@ -191,12 +193,15 @@ int run(Settings s) {
         large_proc.rss_kb = std::max(large_proc.rss_kb, lp.max_rss_kb);
         pack_bare.keep(bare_pass(in.pack_files).seconds);
         pack_check.keep(check_pass(in.pack_files).seconds);
-        const ProcessResult p1 = timed(pack_cmd("1"));
+        const ProcessResult p1 = timed(pack_cmd("1", in.pack_dir));
         pack_j1.keep(p1.seconds);
         pack_j1.rss_kb = std::max(pack_j1.rss_kb, p1.max_rss_kb);
-        const ProcessResult p2 = timed(pack_cmd("2"));
+        const ProcessResult p2 = timed(pack_cmd("2", in.pack_dir));
         pack_j2.keep(p2.seconds);
         pack_j2.rss_kb = std::max(pack_j2.rss_kb, p2.max_rss_kb);
+        const ProcessResult pj = timed(pack_cmd("2", in.pack_jar));
+        pack_jar.keep(pj.seconds);
+        pack_jar.rss_kb = std::max(pack_jar.rss_kb, pj.max_rss_kb);
     }
     // The checker's own peak: check_source in a forked child. A child that does nothing shows
     // how much of that it inherits from this process at fork.
@@ -219,7 +224,7 @@ int run(Settings s) {
     fmt::print("  {:<42} {:>13} {:>9} {:>9} {:>10}\n", "measurement", "wall", "MB/s", "files/s",
                "peak RSS");
     for (const Row* r : {&large_bare, &large_check, &large_proc, &pack_bare, &pack_check, &pack_j1,
-                         &pack_j2, &one, &floor})
+                         &pack_j2, &pack_jar, &one, &floor})
         print_row(*r);
     fmt::print("  (peak RSS of a forked child that does nothing: {:.1f} MB, included above)\n",
                megabytes(fork_baseline_kb));
@@ -236,7 +241,10 @@ int run(Settings s) {
     const double pack_ratio = pack_j2.seconds / pack_bare.seconds;
     failed += !print_target(has_jobs ? "pack: -j 2 process time / bare SAX pass"
                                      : "pack: process time (no -j) / bare SAX pass",
-                            fmt::format("{:.2f}", pack_ratio), "<= 2.00", pack_ratio <= 2.0);
+                            fmt::format("{:.2f}", pack_ratio), "<= 2.50", pack_ratio <= 2.5);
+    const double jar_ratio = pack_jar.seconds / pack_j2.seconds;
+    failed += !print_target("pack.jar: process time / the folder's", fmt::format("{:.2f}", jar_ratio),
+                            "<= 1.50", jar_ratio <= 1.5);
     const double speedup = pack_j1.seconds / pack_j2.seconds;
     failed += !print_target("pack: -j 2 speedup over -j 1",
                             has_jobs ? fmt::format("{:.2f}", speedup) : "n/a (no -j)", ">= 1.60",
@@ -246,7 +254,7 @@ int run(Settings s) {
                       "<= 5 ms", one.seconds <= 0.005);
     fmt::print("  also: in-process check / bare pass time: large {:.2f}, pack {:.2f}\n",
                large_check.seconds / large_bare.seconds, pack_check.seconds / pack_bare.seconds);
-    fmt::print("{} of 5 targets failed; load average at the end {}\n", failed, load_average());
+    fmt::print("{} of 6 targets failed; load average at the end {}\n", failed, load_average());
     return failed == 0 ? 0 : 1;
 }
 

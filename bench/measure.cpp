@@ -53,9 +53,14 @@ PassResult check_pass(const std::vector<std::string>& files) {
             ++result.failures;
             continue;
         }
-        CheckResult checked = check_source(*source, CheckOptions{});
-        if (!checked.syntax_ok) ++result.failures;
-        result.diagnostics += checked.tally.total();
+        // Each file as the kind `armlint check` would check it as (its folder says).
+        const FileKind kind = path.find("/models/") != std::string::npos ? FileKind::block_model
+                                                                          : FileKind::armature;
+        FileCheck checked = check_file(*source, kind, CheckOptions{});
+        if (!checked.facts.syntax_ok) ++result.failures;
+        Tally tally;
+        checked.sink.take_diagnostics(tally);
+        result.diagnostics += tally.total();
     }
     result.seconds = now_seconds() - start;
     return result;

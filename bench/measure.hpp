@@ -20,7 +20,8 @@ struct PassResult {
 
 // RapidJSON's reader with kReaderFlags over ChunkedStream on a FileSource, no-op handler.
 PassResult bare_pass(const std::vector<std::string>& files);
-// armlint::check_source with the default CheckOptions, as `armlint check` calls it.
+// armlint::check_file with the default CheckOptions on each file as its kind (a file under
+// models/ as a block model), as `armlint check` calls it, without the pack rules.
 PassResult check_pass(const std::vector<std::string>& files);
 
 struct ProcessResult {

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "armlint/version.hpp"
@@ -27,6 +28,11 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // libzip converts every jar entry's DOS time with mktime(), and glibc re-reads
+    // /etc/localtime (a stat under a process-wide lock) on each call while TZ is unset. Naming
+    // the same file keeps the same local time and lets the threads read jars without that
+    // lock. Done first, before any thread exists (setenv is not thread-safe).
+    if (std::getenv("TZ") == nullptr) setenv("TZ", ":/etc/localtime", 0);
     CLI::App app{"armlint: " + std::string(kSummary), "armlint"};
     app.set_version_flag("--version", "armlint " + std::string(armlint::kVersion));
     app.require_subcommand(1);

@@ -126,15 +126,14 @@ void Archive::list() {
                                     m.size / std::max<std::uint64_t>(m.compressed_size, 1),
                                     limits_.max_compression_ratio);
         }
+        by_name_.emplace(m.name, members_.size());  // the first of two same-named members wins
         members_.push_back(std::move(m));
     }
 }
 
 const ArchiveMember* Archive::find(const std::string& name) const {
-    for (const ArchiveMember& m : members_) {
-        if (m.name == name) return &m;
-    }
-    return nullptr;
+    const auto it = by_name_.find(name);
+    return it == by_name_.end() ? nullptr : &members_[it->second];
 }
 
 std::optional<std::string> Archive::read(const ArchiveMember& member, std::string& error) {

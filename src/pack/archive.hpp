@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace armlint {
@@ -50,6 +51,7 @@ class Archive {
     void* handle_;
     ArchiveLimits limits_;
     std::vector<ArchiveMember> members_;
+    std::unordered_map<std::string, std::size_t> by_name_;  // member name -> index in members_
 };
 
 // "mod.jar!/assets/x/armatures/a.json": how messages name an archive member.
