@@ -12,11 +12,13 @@
 #include "armlint/facts.hpp"
 #include "armlint/sink.hpp"
 #include "armlint/source.hpp"
+#include "armlint/state_machine.hpp"
 
 namespace armlint {
 
 struct CheckOptions {
     bool build_armature = false;              // keep joints, clips and samples for `armlint sample`
+    bool build_state_machine = false;         // keep an ASM's parameters, clips, states, ...
     ForgeTarget forge = kDefaultForgeTarget;  // --forge: the variables Forge knows
     FileRules rules;  // the policy for this file (default: every rule, as shipped)
     std::size_t max_diagnostics = kDefaultDiagnosticCap;  // warnings and infos kept per file
@@ -29,6 +31,8 @@ struct FileCheck {
     DiagnosticSink sink;
     FileFacts facts;
     std::optional<Armature> armature;
+    // When asked for, the file is an ASM and it was read to the end.
+    std::optional<StateMachine> state_machine;
 };
 
 // Checks `source` as a file of `kind`. An armature that turns out to be an animation state

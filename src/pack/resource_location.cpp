@@ -87,6 +87,36 @@ std::string texture_path(std::string_view pack_root, std::string_view texture) {
                       ".png");
 }
 
+std::optional<ModelClipReference> split_model_clip(std::string_view text) {
+    const std::size_t at = text.rfind('@');
+    if (at == std::string_view::npos) return std::nullopt;
+    return ModelClipReference{std::string(text.substr(0, at)), std::string(text.substr(at + 1))};
+}
+
+std::optional<ModelClipFiles> model_clip_files(std::string_view pack_root,
+                                               std::string_view location) {
+    if (location.find('#') != std::string_view::npos) return std::nullopt;
+    ModelClipFiles files;
+    files.location = parse_resource_location(location);
+    if (files.location.path.rfind("builtin/", 0) == 0) return std::nullopt;
+    files.model = asset_path({std::string(pack_root), "models", files.location}, ".json");
+    files.armature = asset_path({std::string(pack_root), "armatures", files.location}, ".json");
+    return files;
+}
+
+std::optional<std::string> pack_root_of(std::string_view file_path) {
+    const std::string_view marker = "assets/";
+    for (std::size_t at = file_path.rfind(marker); at != std::string_view::npos;
+         at = at == 0 ? std::string_view::npos : file_path.rfind(marker, at - 1)) {
+        if (at != 0 && file_path[at - 1] != '/') continue;
+        const std::string_view rest = file_path.substr(at + marker.size());
+        const std::size_t slash = rest.find('/');
+        if (slash == std::string_view::npos || slash == 0) continue;
+        return std::string(file_path.substr(0, at));
+    }
+    return std::nullopt;
+}
+
 bool forge_can_find(const AssetFile& file) {
     return lower_ascii(file.location.domain) == file.location.domain &&
            lower_ascii(file.location.path) == file.location.path;

@@ -50,6 +50,30 @@ std::optional<std::string> parent_model_path(std::string_view pack_root, std::st
 // The PNG a texture location names: `ns:p` is `assets/ns/textures/p.png`.
 std::string texture_path(std::string_view pack_root, std::string_view texture);
 
+// A model clip reference `<location>@<clip>` of an ASM, split at the last '@' (the clip name may
+// be empty and never holds an '@'). Nothing when the text has no '@'.
+struct ModelClipReference {
+    std::string location;  // as written
+    std::string clip;
+};
+std::optional<ModelClipReference> split_model_clip(std::string_view text);
+
+// The files Forge's VanillaLoader reads for a model clip reference's location, in the pack at
+// `pack_root`: `ns:P` is the model `assets/ns/models/P.json` and the armature
+// `assets/ns/armatures/P.json` (lower-cased, nothing trimmed). Nothing when no JSON model is
+// loaded for it: a `#variant` location (a blockstate, no clips) or a `builtin/` one.
+struct ModelClipFiles {
+    ResourceLocation location;  // as Forge reads it (lower-cased)
+    std::string model;
+    std::string armature;
+};
+std::optional<ModelClipFiles> model_clip_files(std::string_view pack_root,
+                                               std::string_view location);
+
+// The pack root of a file (the text before its last `assets/<ns>/` part), or nothing when the
+// path has no such part.
+std::optional<std::string> pack_root_of(std::string_view file_path);
+
 // Forge looks files up by lower-cased locations, so on a case-sensitive file system (a mod jar)
 // it never finds a file whose domain or sub-path has upper-case letters.
 bool forge_can_find(const AssetFile& file);
