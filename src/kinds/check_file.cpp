@@ -14,7 +14,7 @@ namespace armlint {
 namespace {
 
 FileCheck check_armature(Source& source, const CheckOptions& options) {
-    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}};
+    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<armature::Handler> walker(stream, armature::grammar(), out.sink,
                                            options.build_armature, options.forge);
@@ -48,7 +48,7 @@ FileCheck check_model(Source& source, const CheckOptions& options) {
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<model::Handler> walker(stream, model::grammar(), errors);
     walker.run(stream);
-    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}};
+    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     out.facts.kind = FileKind::block_model;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.model = walker.handler().take_facts();
