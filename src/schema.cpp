@@ -200,6 +200,13 @@ void write_structure(Writer& w, const NodeSpec& spec) {
         case Shape::text:
             write_text(w, spec);
             return;
+        case Shape::tagged:  // (ASMs only, which have no schema yet): a string or an array
+            w.Key("type");
+            w.StartArray();
+            w.String("string");
+            w.String("array");
+            w.EndArray();
+            return;
         case Shape::any:
             return;  // armlint never reads the value, so any JSON value is fine
     }

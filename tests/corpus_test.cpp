@@ -85,7 +85,8 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
         for (const Finding& f : list) {
             ++counts[f.code];
             if (f.code[0] == 'C' && f.code == "C303") continue;
-            if (f.code == "J210" || f.code == "J211" || f.code == "S011" || f.code == "M603")
+            if (f.code == "J210" || f.code == "J211" || f.code == "S011" || f.code == "M603" ||
+                f.code == "A711")
                 continue;
             problems.push_back(path.substr(path.rfind('/') + 1) + " " + f.code + " " +
                                std::to_string(f.line) + ":" + std::to_string(f.column) + " " +
@@ -109,7 +110,32 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
     EXPECT_EQ(counts["M603"],
               3);  // infos: parents outside the pack (block/cube_all, builtin/entity)
     EXPECT_EQ(counts["M604"] + counts["M605"], 0);
-    EXPECT_EQ(problems.size(), 34u) << ::testing::PrintToString(problems);
+    // The state machines (../shared/asm-behaviour.md, "Found in the corpus"): Botania's lexicon
+    // has two states without clips that transitions lead to; Big-Capacitors' blockCrusher has
+    // references with a leading `/` and upper case, an undefined `#default`, a state `default`
+    // without a clip and a transition key `stopped` that is no state; ElementTimes' anidemo
+    // writes `.json`; EmergingTechnology's harvester_old names 17 clips the armature lacks; Solar
+    // repeats `transitions`. Also: the references of simple_chest and ForgeCraft's pump and
+    // testpump reach armatures without a model (M601), so Forge finds no clip there either.
+    EXPECT_EQ(counts["A715"], 25);
+    EXPECT_EQ(counts["A702"], 3);
+    EXPECT_EQ(counts["A704"], 3);
+    EXPECT_EQ(counts["A703"], 1);
+    EXPECT_EQ(counts["A710"], 1);
+    EXPECT_EQ(counts["K101"], 2);
+    // Every ASM of the corpus loads in Forge: no load-time rule fires.
+    for (const char* load : {"A701", "A705", "A706", "A707", "A708", "A713", "A716", "A717"})
+        EXPECT_EQ(counts[load], 0) << load;
+    for (const char* expected : {"lexicon_firstperson.json A702 7:33 /states/2",
+                                 "lexicon_firstperson.json A702 7:44 /states/3",
+                                 "blockCrusher.json A710 9:39 /clips/starting/1",
+                                 "blockCrusher.json A703 20:5 /transitions/stopped",
+                                 "anidemo.json A715 6:26 /clips/default/1",
+                                 "phenomena_asm.json K101 21:9 /transitions/default"}) {
+        EXPECT_NE(std::find(problems.begin(), problems.end(), expected), problems.end())
+            << expected << " in " << ::testing::PrintToString(problems);
+    }
+    EXPECT_EQ(problems.size(), 69u) << ::testing::PrintToString(problems);
     for (const char* expected :
          {"myanim_arm.json M602 4:18 ", "myanim_arm.json M602 5:18 ",
           "harvesterarm.json M602 33:13 ", "harvesterarm.json M602 46:13 ",

@@ -73,6 +73,7 @@ const Found* find(const Findings& all, const std::string& file, const std::strin
 }
 
 const std::string kDemo = "assets/packdemo/";
+const std::string kAsm = "assets/asmpack/";
 
 TEST(PackSamples, EveryPackRuleFiresWhereExpected) {
     int exit_code = 0;
@@ -92,6 +93,10 @@ TEST(PackSamples, EveryPackRuleFiresWhereExpected) {
         {kDemo + "models/block/spring_core.json", "M604", 2, 13, "models/block/spring.json", 2},
         {kDemo + "armatures/block/broken.json", "M605", 1, 1, "models/block/broken.json", 4},
         {kDemo + "armatures/block/BigGear.json", "M606", 1, 1, "", 0},
+        // A state machine's references into the pack.
+        {kAsm + "asms/block/chest.json", "A715", 8, 23, "", 0},
+        {kAsm + "asms/block/chest.json", "A716", 10, 13, "armatures/block/lidless.json", 1},
+        {kAsm + "asms/block/chest.json", "A717", 7, 23, "armatures/block/chest.json", 20},
     };
     for (const Case& c : cases) {
         const Found* f = find(all, c.file, c.code);
@@ -310,7 +315,8 @@ TEST(PackForge, OriginVariablesAreUnknownBeforeTheyExisted) {
 
 TEST(PackSummaryLine, SaysWhatThePackRunRead) {
     const auto run = run_armlint({"check", "samples/pack"});
-    EXPECT_NE(run.out.find("\npack: 9 armatures, 10 models read; 8 checked against their model\n"),
+    EXPECT_NE(run.out.find("\npack: 11 armatures, 1 state machine, 12 models read; 10 checked "
+                           "against their model\n"),
               std::string::npos)
         << run.out.substr(run.out.size() > 400 ? run.out.size() - 400 : 0);
     const auto outside = run_armlint({"check", "samples/good"});

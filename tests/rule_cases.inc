@@ -50,3 +50,17 @@
 {"E505", 29, 9, "/clips/spin/events/0.50"},  // duplicate-event-time
 {"E506", 34, 16, "/clips/open/events/0.5"},  // event-not-string
 {"E507", 34, 16, "/clips/open/events/0.5"},  // unknown-special-event
+{"A701", 9, 18, "/start_state"},  // unknown-start-state
+{"A702", 6, 24, "/states/1"},  // state-without-clip
+{"A703", 10, 5, "/transitions/stopped"},  // transition-from-unknown-state
+{"A704", 9, 24, "/transitions/idle/1"},  // transition-to-unknown-state
+{"A705", 5, 18, "/clips/spinning/0"},  // invalid-clip
+{"A706", 5, 13, "/clips/open"},  // clip-without-at
+{"A707", 3, 21, "/parameters/cycle_length"},  // invalid-time-value
+{"A708", 3, 17, "/parameters/progress"},  // missing-operator-argument
+{"A709", 3, 17, "/parameters/progress"},  // extra-operator-argument
+{"A710", 5, 15, "/clips/closed"},  // undefined-clip
+{"A711", 3, 24, "/parameters/progress/1"},  // parameter-from-code
+{"A713", 4, 15, "/clips/closed"},  // reference-cycle
+{"A714", 4, 5, "/clips/identity"},  // unreachable-identity-name
+{"A712", 3, 24, "/parameters/progress/1"},  // undefined-parameter (with asm-parameters declared)

@@ -29,12 +29,12 @@ TEST_P(RuleExample, BadFiresAndGoodDoesNot) {
     const std::string good = example_document(rule, rule.good);
     ASSERT_NE(bad, good) << rule.code << ": the target `" << rule.example_target
                          << "` is not in the base armature";
-    const auto bad_checked = check_text(bad);
+    const auto bad_checked = check_text(bad, testing::options_for_examples(rule.id));
     EXPECT_FALSE(bad_checked.with_code(rule.code).empty())
         << rule.code << " does not fire on its bad example:\n"
         << bad << "\n"
         << bad_checked.describe();
-    const auto good_checked = check_text(good);
+    const auto good_checked = check_text(good, testing::options_for_examples(rule.id));
     EXPECT_TRUE(good_checked.with_code(rule.code).empty())
         << rule.code << " fires on its good example:\n"
         << good << "\n"

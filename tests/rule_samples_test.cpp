@@ -44,7 +44,7 @@ TEST_P(RuleSample, FiresAtTheOffendingToken) {
     const RuleCase* expected = case_for(rule.code);
     ASSERT_NE(expected, nullptr) << "no case for " << rule.code << " in rule_cases.inc";
     const std::string path = source_dir() + "/samples/bad/" + std::string(rule.name) + ".json";
-    const auto checked = check_file(path);
+    const auto checked = check_file(path, testing::options_for_examples(rule.id));
     const auto found = checked.with_code(rule.code);
     ASSERT_FALSE(found.empty()) << path << " does not trigger " << rule.code << ":\n"
                                 << checked.describe();

@@ -57,6 +57,8 @@ std::string type_of(Shape shape) {
         case Shape::enumeration:
         case Shape::text:
             return "string";
+        case Shape::tagged:  // not in the armature grammar
+            return "string or array";
         case Shape::any:
             return "";
     }
@@ -162,7 +164,12 @@ TEST(Schema, AsmKeysAreTheOnesTheCheckerRecognises) {
     for (std::string_view key : armature::kAsmRootKeys) {
         const auto checked = check_text("{\"" + std::string(key) + "\": [], \"clips\": {}}");
         EXPECT_EQ(checked.with_code("S011").size(), 1u) << key << "\n" << checked.describe();
-        EXPECT_EQ(checked.diagnostics.size(), 1u) << key << "\n" << checked.describe();
+        // Checked as a state machine: only syntax, key and state machine rules, no armature ones.
+        for (const Diagnostic& d : checked.diagnostics) {
+            const char family = rule_info(d.rule).code[0];
+            EXPECT_TRUE(family == 'S' || family == 'K' || family == 'A') << key << "\n"
+                                                                         << checked.describe();
+        }
     }
     const auto other = check_text(R"({"state": [], "clips": {}})");
     EXPECT_TRUE(other.with_code("S011").empty()) << other.describe();

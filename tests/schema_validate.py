@@ -104,10 +104,21 @@ PACK = {
     "parent-cycle": "a property of model files",
     "unreadable-model": "a property of model files",
     "uppercase-path": "the file's own path",
+    "model-clip-not-found": "whether other files exist and have the clip",
+    "armature-without-clips": "a property of another file",
+    "transition-event-target": "the events of another file",
 }
 
+# Animation state machines: the armature schema's if/then accepts them unchecked (there is no
+# ASM schema yet), so their samples and examples must pass it.
+ASM_RULES = {name: "an animation state machine, which the armature schema does not check" for name in (
+    "unknown-start-state", "state-without-clip", "transition-from-unknown-state",
+    "transition-to-unknown-state", "invalid-clip", "clip-without-at", "invalid-time-value",
+    "missing-operator-argument", "extra-operator-argument", "undefined-clip",
+    "parameter-from-code", "undefined-parameter", "reference-cycle", "unreachable-identity-name")}
+
 GROUPS = {"structural": STRUCTURAL, "syntax": SYNTAX, "beyond schema": BEYOND_SCHEMA,
-          "accepted": ACCEPTED, "pack": PACK}
+          "accepted": ACCEPTED, "pack": PACK, "asm": ASM_RULES}
 
 BASE = """{"joints": {"lid": {"0": [1.0]}},
  "clips": {"open": {"loop": true,
@@ -177,7 +188,8 @@ EDGE_CASES = [
     ("a clip with an empty variable clip list",
      edit('"clips": {', '"clips": {"rest": {"loop": false, "joint_clips": {"lid": []}, "events": {}},'),
      True),
-] + [("an ASM with " + key, "{" + ASM.replace('"states"', '"' + key + '"') + "}", True)
+] + [("an ASM with " + key, "{" + ASM.replace('"states"', '"' + key + '"') + "}", True, False)
+     # The schema leaves ASMs alone; armlint checks them as ASMs (these lack required keys).
      for key in ("parameters", "states", "transitions", "start_state")]
 EDGE_CASES = [case if len(case) == 4 else case + (case[2],) for case in EDGE_CASES]
 

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "armlint/armature.hpp"
@@ -17,8 +18,12 @@
 namespace armlint {
 
 struct CheckOptions {
-    bool build_armature = false;              // keep joints, clips and samples for `armlint sample`
-    bool build_state_machine = false;         // keep an ASM's parameters, clips, states, ...
+    bool build_armature = false;       // keep joints, clips and samples for `armlint sample`
+    bool build_state_machine = false;  // keep an ASM's parameters, clips, states, ...
+    // The ASM parameters the mod's code supplies (configuration `asm-parameters`). When declared,
+    // an undefined `#parameter` not in it is an error (A712) instead of an info (A711).
+    bool asm_parameters_declared = false;
+    std::vector<std::string> asm_parameters;
     ForgeTarget forge = kDefaultForgeTarget;  // --forge: the variables Forge knows
     FileRules rules;  // the policy for this file (default: every rule, as shipped)
     std::size_t max_diagnostics = kDefaultDiagnosticCap;  // warnings and infos kept per file

@@ -56,11 +56,26 @@ struct ModelFacts {
     Span problem_span;
 };
 
+struct StateMachineFacts {
+    // A `<location>@<clip>` clip string (resolved across the pack).
+    struct ModelClip {
+        std::string location;  // as written, before the last '@'
+        std::string clip;      // after it
+        Span span;             // the string
+        std::string pointer;
+        std::vector<std::string> states;  // the usable states whose clip trees reach it
+    };
+    std::vector<ModelClip> model_clips;
+    std::vector<std::string> states;  // the usable states: listed in `states`, with a clip
+    std::vector<std::pair<std::string, std::string>> transitions;  // every from -> to edge
+};
+
 struct FileFacts {
     FileKind kind = FileKind::armature;
-    bool syntax_ok = false;  // the whole file was read as JSON
-    ArmatureFacts armature;  // when kind == armature
-    ModelFacts model;        // when kind == block_model
+    bool syntax_ok = false;           // the whole file was read as JSON
+    ArmatureFacts armature;           // when kind == armature
+    ModelFacts model;                 // when kind == block_model
+    StateMachineFacts state_machine;  // when kind == state_machine
 };
 
 }  // namespace armlint

@@ -27,6 +27,7 @@ enum class Shape : std::uint8_t {
     boolean,      // true/false (Forge also accepts a string, via Boolean.parseBoolean)
     enumeration,  // a string from `values`
     text,         // any string
+    tagged,       // an array whose first element, a string, picks one of `forms`; or a scalar
     any,          // anything (not read)
 };
 
@@ -82,6 +83,18 @@ struct Snippet {
     std::string_view body;
 };
 
+// One form of a tagged array, `["head", argument, ...]` (an ASM clip or time value). The head
+// is matched exactly (case-sensitive), or by `head_pattern` when set; the arguments are the nodes
+// listed, exactly that many, or one `each_argument` per character of the head.
+struct TaggedForm {
+    std::string_view head;                   // the exact head, or a name for the pattern form
+    std::span<const NodeId> arguments = {};  // fixed arity: one node per argument
+    const TextPattern* head_pattern =
+        nullptr;               // heads this matches take one argument per character
+    NodeId each_argument = 0;  // the node of each such argument
+    std::string_view description = {};
+};
+
 inline constexpr std::uint32_t kUnbounded = std::numeric_limits<std::uint32_t>::max();
 
 struct NodeSpec {
@@ -102,6 +115,12 @@ struct NodeSpec {
     const TextPattern* key_pattern = nullptr;             // map: keys written without a problem
     std::optional<NumberRange> key_range = {};            // map: keys that are numbers, their range
     DuplicateKeys duplicates = DuplicateKeys::last_wins;  // object and map
+    // tagged: its forms, and the node of the head (the first element, a string). A scalar in a
+    // tagged node's place (a string or a number) is the kind's to read.
+    std::span<const TaggedForm> forms = {};
+    // list: a lone scalar in its place counts as a list of that one element (Forge's
+    // transitions take "b" or ["b", "c"]).
+    bool single_as_list = false;
     // Gson 2.8.0 builds this value as a tree, recursively: very deep nesting below it overflows
     // the stack (rule S008). Values bound by streaming are skipped without recursion.
     bool parsed_as_tree = false;
@@ -127,6 +146,8 @@ struct Grammar {
     const Field* find_field(NodeId object, std::string_view key) const;
     // The index in the object's fields of the field holding `value`, or -1.
     int field_index(NodeId object, NodeId value) const;
+    // The form of a tagged node whose head is `head`, or -1.
+    int find_form(NodeId tagged, std::string_view head) const;
 };
 
 // Grammar tables are indexed by NodeId: entry i describes node i.

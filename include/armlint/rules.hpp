@@ -86,8 +86,27 @@ enum class RuleId : std::uint16_t {
     parent_cycle,
     unreadable_model,
     uppercase_path,
+    // A: animation state machines (ASMs), and their references to models and armatures
+    unknown_start_state,
+    state_without_clip,
+    transition_from_unknown_state,
+    transition_to_unknown_state,
+    invalid_clip,
+    clip_without_at,
+    invalid_time_value,
+    missing_operator_argument,
+    extra_operator_argument,
+    undefined_clip,
+    parameter_from_code,
+    undefined_parameter,
+    reference_cycle,
+    unreachable_identity_name,
+    model_clip_not_found,
+    armature_without_clips,
+    transition_event_target,
 };
-inline constexpr std::size_t kRuleCount = static_cast<std::size_t>(RuleId::uppercase_path) + 1;
+inline constexpr std::size_t kRuleCount =
+    static_cast<std::size_t>(RuleId::transition_event_target) + 1;
 
 struct Rule {
     RuleId id;

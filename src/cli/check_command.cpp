@@ -40,6 +40,8 @@ RunOptions run_options(const CheckSettings& settings, const RunSettings& run,
     options.forge =
         *forge_target_from_name(settings.forge.empty() ? run.config.forge : settings.forge);
     options.lowest_shown = run.policy.lowest_shown;
+    options.asm_parameters_declared = run.config.asm_parameters.has_value();
+    if (run.config.asm_parameters) options.asm_parameters = *run.config.asm_parameters;
     return options;
 }
 

@@ -14,9 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::string_view kTopLevelKeys[] = {"select",           "ignore",  "severity", "fail-on",
-                                              "max-warnings",     "include", "exclude",  "rules",
-                                              "per-file-ignores", "forge"};
+constexpr std::string_view kTopLevelKeys[] = {
+    "select",  "ignore", "severity",         "fail-on", "max-warnings",  "include",
+    "exclude", "rules",  "per-file-ignores", "forge",   "asm-parameters"};
 
 class Reader {
   public:
@@ -71,6 +71,8 @@ class Reader {
                       "`forge` is a Minecraft version: \"1.10\", \"1.11\", \"1.11.2\", "
                       "\"1.12\" or \"1.12.2\"");
             }
+        } else if (name == "asm-parameters") {
+            config_.asm_parameters = strings(node, name);
         } else if (name == "rules") {
             read_rules(node);
         } else if (name == "per-file-ignores") {

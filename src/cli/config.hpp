@@ -38,6 +38,9 @@ struct Config {
     std::optional<Severity> severity;  // the lowest severity reported
     std::optional<std::size_t> max_warnings;
     std::string forge = "1.12.2";  // the Minecraft version whose Forge the files are for
+    // The ASM parameters the mod's code supplies (`#click_time`, ...); set: undefined others are
+    // errors (A712) instead of one info per file (A711).
+    std::optional<std::vector<std::string>> asm_parameters;
 };
 
 struct ConfigSearch {

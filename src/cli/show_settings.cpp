@@ -69,6 +69,10 @@ std::string describe_settings(const CheckSettings& settings, const RunSettings& 
                               : "# max-warnings is not set\n";
     out += fmt::format("exit-zero = {}\n", gates.exit_zero);
     out += fmt::format("include = {}\n", quoted_list(run.config.include));
+    out += run.config.asm_parameters
+               ? fmt::format("asm-parameters = {}\n", quoted_list(*run.config.asm_parameters))
+               : std::string(
+                     "# asm-parameters: not declared (undefined ones are listed as infos, A711)\n");
     out += fmt::format("exclude = {}\n", quoted_list(run.config.exclude));
     out += fmt::format("no-ignore = {}\n", settings.no_ignore);
     out += fmt::format("force-exclude = {}\n", settings.force_exclude);

@@ -17,4 +17,15 @@ int Grammar::field_index(NodeId object, NodeId value) const {
     return -1;
 }
 
+int Grammar::find_form(NodeId tagged, std::string_view head) const {
+    const auto forms = node(tagged).forms;
+    for (std::size_t i = 0; i < forms.size(); ++i) {
+        const TaggedForm& f = forms[i];
+        if (f.head_pattern != nullptr ? f.head_pattern->matches(head) : f.head == head) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
 }  // namespace armlint

@@ -22,6 +22,7 @@ enum class FrameMode : std::uint8_t {
     list,        // an array of the node's element
     pair_list,   // a map written as [[key, value], ...]
     pair_entry,  // one [key, value] of a pair_list
+    tagged,      // ["head", argument, ...]: `field` is the form the head picked (-1: none)
     skip,        // a value Forge does not bind, or one of the wrong kind
 };
 

@@ -26,6 +26,8 @@ std::string_view shape_expectation(Shape shape) {
         case Shape::enumeration:
         case Shape::text:
             return "a string";
+        case Shape::tagged:
+            return "a string or an array";
         case Shape::any:
             return "any value";
     }
@@ -93,6 +95,16 @@ bool WalkerCore::classify(NodeId slot, Scalar& s) {
                 s.pattern_ok = node.pattern == nullptr || node.pattern->matches(s.text);
             }
             return true;
+        case Shape::tagged:
+            // A string (or a number, where the kind takes one) names or is the value.
+            if (s.kind == JsonKind::string) return true;
+            if (s.kind == JsonKind::number) {
+                s.storage = scalar_text_before(s.span.end);
+                s.text = s.storage;
+                return true;
+            }
+            wrong_kind(slot, s.kind, s.span);
+            return false;
         default:
             wrong_kind(slot, s.kind, s.span);
             return false;

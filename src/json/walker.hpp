@@ -164,12 +164,18 @@ class Walker : public WalkerCore {
     }
 
     void deliver(NodeId slot, JsonKind kind, std::string_view text, double value, Span span) {
+        if (spec(slot).single_as_list) slot = spec(slot).element;
         Scalar s;
         s.kind = kind;
         s.text = text;
         s.number = value;
         s.span = span;
-        if (classify(slot, s)) handler_.scalar(slot, s);
+        const bool ok = classify(slot, s);
+        Frame* tagged = frames().empty() ? nullptr : &top();
+        if (tagged != nullptr && tagged->mode == FrameMode::tagged && tagged->count == 1) {
+            select_form(*tagged, s);
+        }
+        if (ok) handler_.scalar(slot, s);
     }
 
     void take_map_key(Frame& frame, std::string_view key, bool pair_form) {

@@ -55,6 +55,19 @@ Slot WalkerCore::next_slot(JsonKind kind, Span span) {
             report(RuleId::wrong_kind, span, value_pointer(),
                    "a pair has exactly two elements, [key, value]; this is a third one");
             return {SlotKind::value, grammar_.ignored};
+        case FrameMode::tagged: {
+            ++frame.count;
+            const NodeSpec& s = spec(frame.node);
+            if (frame.count == 1) return {SlotKind::value, s.element};  // the head
+            if (frame.field < 0) return {SlotKind::value, grammar_.ignored};
+            const TaggedForm& form = s.forms[static_cast<std::size_t>(frame.field)];
+            const std::size_t argument = frame.count - 2;
+            if (form.head_pattern != nullptr) return {SlotKind::value, form.each_argument};
+            if (argument < form.arguments.size()) {
+                return {SlotKind::value, form.arguments[argument]};
+            }
+            return {SlotKind::value, grammar_.ignored};  // one too many: the kind reports it
+        }
         case FrameMode::skip:
             if (kind == JsonKind::object || kind == JsonKind::array) {
                 ++frame.skip_depth;
@@ -87,6 +100,10 @@ bool WalkerCore::open_container(JsonKind kind, NodeId slot, std::size_t begin) {
         case Shape::list:
             if (is_object) break;
             push(slot, FrameMode::list, begin);
+            return true;
+        case Shape::tagged:
+            if (is_object) break;
+            push(slot, FrameMode::tagged, begin);
             return true;
         case Shape::any:
             push(grammar_.ignored, FrameMode::skip, begin);
@@ -233,6 +250,10 @@ KeyEntry& WalkerCore::map_key(Frame& frame, std::string_view key, bool pair_form
     frame.entry_is_duplicate = duplicate;
     frame.child = s.element;
     return seen;
+}
+
+void WalkerCore::select_form(Frame& frame, const Scalar& head) {
+    frame.field = head.kind == JsonKind::string ? grammar_.find_form(frame.node, head.text) : -1;
 }
 
 bool WalkerCore::key_matches(const Frame& frame, std::string_view key) const {

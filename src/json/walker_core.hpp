@@ -102,6 +102,8 @@ class WalkerCore {
     // A key of a map (or of a pair): its entry in the map's key set and whether it is new.
     KeyEntry& map_key(Frame& frame, std::string_view key, bool pair_form, bool& duplicate);
     bool key_matches(const Frame& frame, std::string_view key) const;
+    // The first element of a tagged array arrived: the form it picks (frame.field, -1: none).
+    void select_form(Frame& frame, const Scalar& head);
     // The checks every kind shares for a value in a leaf slot; false when nothing is left to do.
     bool classify(NodeId slot, Scalar& scalar);
     void null_value(NodeId slot, Span span);

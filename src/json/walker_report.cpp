@@ -48,6 +48,7 @@ std::string WalkerCore::pointer_upto(std::size_t frame_count, bool include_last_
             case FrameMode::list:
             case FrameMode::pair_list:
             case FrameMode::pair_entry:
+            case FrameMode::tagged:
                 if (f.count > 0) out += fmt::format("/{}", f.count - 1);
                 break;
             case FrameMode::skip:

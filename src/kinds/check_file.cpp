@@ -4,14 +4,45 @@
 #include "armlint/armature_grammar.hpp"
 #include "armlint/check.hpp"
 #include "armlint/model_grammar.hpp"
+#include "armlint/state_machine_grammar.hpp"
 #include "json/chunked_stream.hpp"
 #include "json/walker.hpp"
 #include "kinds/armature/handler.hpp"
 #include "kinds/model/handler.hpp"
+#include "kinds/state_machine/handler.hpp"
 
 namespace armlint {
 
 namespace {
+
+// `found_in_armatures`: the file was checked as an armature first and turned out to be an ASM
+// (rule S011 says so, as an info, at its first byte).
+FileCheck check_state_machine(Source& source, const CheckOptions& options,
+                              std::optional<Span> found_in_armatures) {
+    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
+    if (found_in_armatures) {
+        Diagnostic d;
+        d.rule = RuleId::asm_file;
+        d.severity = rule_info(d.rule).severity;
+        d.span = *found_in_armatures;
+        d.message = "this is an animation state machine, not an armature; it is checked as one";
+        d.help = std::string(rule_info(d.rule).fix);
+        d.note = std::string(rule_info(d.rule).forge);
+        out.sink.add(std::move(d));
+    }
+    json::ChunkedStream stream(source, options.chunk_size);
+    machine::HandlerOptions handler_options{options.asm_parameters_declared,
+                                            &options.asm_parameters};
+    json::Walker<machine::Handler> walker(stream, machine::grammar(), out.sink, handler_options);
+    walker.run(stream);
+    out.facts.kind = FileKind::state_machine;
+    out.facts.syntax_ok = walker.syntax_ok();
+    out.facts.state_machine = walker.handler().take_facts();
+    if (options.build_state_machine && walker.syntax_ok() && !out.sink.has_errors()) {
+        out.state_machine = walker.handler().take_machine();
+    }
+    return out;
+}
 
 FileCheck check_armature(Source& source, const CheckOptions& options) {
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
@@ -19,8 +50,12 @@ FileCheck check_armature(Source& source, const CheckOptions& options) {
     json::Walker<armature::Handler> walker(stream, armature::grammar(), out.sink,
                                            options.build_armature, options.forge);
     walker.run(stream);
-    out.facts.kind =
-        walker.handler().is_state_machine() ? FileKind::state_machine : FileKind::armature;
+    if (walker.handler().is_state_machine()) {
+        // Read it again as what it is; its findings as an armature mean nothing.
+        const std::size_t begin = walker.root_begin();
+        return check_state_machine(source, options, Span::exact_range(begin, begin + 1));
+    }
+    out.facts.kind = FileKind::armature;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.armature = walker.handler().take_facts();
     if (options.build_armature && walker.syntax_ok() && !walker.handler().is_state_machine()) {
@@ -67,6 +102,8 @@ FileCheck check_file(Source& source, FileKind kind, const CheckOptions& options)
     switch (kind) {
         case FileKind::block_model:
             return check_model(source, options);
+        case FileKind::state_machine:
+            return check_state_machine(source, options, std::nullopt);
         case FileKind::armature:
         default:
             return check_armature(source, options);

@@ -78,9 +78,13 @@ bool kind_by_folder(std::string_view folders, FileKind& kind) {
                 : rest.substr(slash + 1, rest.find('/', slash + 1) - slash - 1);
         if (folder == "armatures") return kind = FileKind::armature, true;
         if (folder == "models") return kind = FileKind::block_model, true;
+        if (folder == "asms") return kind = FileKind::state_machine, true;
     }
     if (folders.find("/armatures/") != std::string_view::npos) {
         return kind = FileKind::armature, true;
+    }
+    if (folders.find("/asms/") != std::string_view::npos) {
+        return kind = FileKind::state_machine, true;
     }
     return false;
 }

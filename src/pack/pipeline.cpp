@@ -10,6 +10,7 @@
 #include "core/parallel.hpp"
 #include "pack/model_rules.hpp"
 #include "pack/pack_index.hpp"
+#include "pack/state_machine_rules.hpp"
 
 namespace armlint {
 
@@ -21,6 +22,7 @@ struct Checked {
     std::unique_ptr<FileCheck> check;  // nullptr: unreadable
     std::string read_error;
     bool reported = true;  // models only when phase 2 reports something on them
+    bool quiet = false;    // read for another file's rules: its own findings are not wanted
 };
 
 // Reads and checks one file, and places its diagnostics while it is open.
@@ -33,7 +35,13 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
     }
     CheckOptions check_options;
     if (options.rules_for) check_options.rules = options.rules_for(c.input);
+    if (c.quiet) {
+        for (const Rule& r : all_rules())
+            check_options.rules.turn_off(r.id);
+    }
     check_options.forge = options.forge;
+    check_options.asm_parameters_declared = options.asm_parameters_declared;
+    check_options.asm_parameters = options.asm_parameters;
     FileCheck check = check_file(*source, c.input.kind, check_options);
     if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
         c.read_error = file->error();
@@ -108,8 +116,11 @@ class Run {
         for (Checked* c : batch)
             index_facts(*c);
         read_needed_models();  // phase 2
-        pack::check_models(index_, read_model(),
-                           [&](FileId id) -> DiagnosticSink& { return checked_[id]->check->sink; });
+        const pack::SinkOf sink_of = [&](FileId id) -> DiagnosticSink& {
+            return checked_[id]->check->sink;
+        };
+        pack::check_models(index_, read_model(), sink_of);
+        pack::check_state_machines(index_, read_file(), sink_of);
         for (auto& [id, c] : checked_) {  // phase 3
             if (!c->reported && c->check && c->check->sink.kept_count() == 0) continue;
             result.reports.push_back(finish(sources_, *c, options_.lowest_shown));
@@ -142,9 +153,12 @@ class Run {
     void index_facts(Checked& c) {
         if (!c.check) return;
         const FileFacts& facts = c.check->facts;
-        if (c.input.kind == FileKind::armature) {
+        if (c.input.kind == FileKind::armature && !c.quiet) {
             ++summary_.armatures;
             if (facts.kind == FileKind::state_machine) ++summary_.state_machines;
+        } else if (c.input.kind == FileKind::state_machine) {
+            ++summary_.armatures;  // counted as files of the armature folders' kind, then
+            ++summary_.state_machines;
         } else if (c.input.kind == FileKind::block_model) {
             ++summary_.models_read;
         }
@@ -199,6 +213,20 @@ class Run {
             check_one(sources_, options_, c);
             index_facts(c);
             return m.facts;
+        };
+    }
+
+    // Any file's facts for the ASM rules (an armature a `<model>@<clip>` names), reading it now,
+    // quietly, if it was not checked.
+    pack::ReadFile read_file() {
+        return [this](pack::PackEntry& e) -> const FileFacts* {
+            if (e.facts != nullptr) return e.facts;
+            if (checked_.count(e.id)) return nullptr;
+            Checked& c = add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id)}, false);
+            c.quiet = true;
+            check_one(sources_, options_, c);
+            index_facts(c);
+            return e.facts;
         };
     }
 

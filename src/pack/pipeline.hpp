@@ -27,13 +27,16 @@ struct RunOptions {
     std::vector<std::string> asset_folders;            // --assets: parents from elsewhere
     ForgeTarget forge = kDefaultForgeTarget;           // --forge
     Severity lowest_shown = Severity::info;            // --severity, for unreadable files too
+    // The ASM parameters the mod's code supplies (configuration `asm-parameters`), if declared.
+    bool asm_parameters_declared = false;
+    std::vector<std::string> asm_parameters;
     // Called from the checking threads as files finish (done, total); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };
 
 struct PackSummary {
-    std::size_t armatures = 0;       // files checked as armatures
-    std::size_t state_machines = 0;  // of the checked files, those that are ASMs
+    std::size_t armatures = 0;       // files checked as armatures (ASMs among them included)
+    std::size_t state_machines = 0;  // of the checked files, those that are ASMs (anywhere)
     std::size_t models_read = 0;     // models read for the cross-file rules
     std::size_t matched = 0;         // armatures checked against their model
     std::size_t archives = 0;

@@ -45,10 +45,13 @@ std::string render_statistics(const std::vector<FileReport>& reports) {
                                                                           counts.end());
     std::stable_sort(rows.begin(), rows.end(),
                      [](const auto& a, const auto& b) { return a.second.first > b.second.first; });
+    std::size_t width = 26;  // the name column: as wide as the longest name shown
+    for (const auto& [rule, entry] : rows)
+        width = std::max(width, rule_info(rule).name.size());
     std::string out;
     for (const auto& [rule, entry] : rows) {
         const Rule& r = rule_info(rule);
-        out += fmt::format("{:>6}  {}  {:<26} {}\n", entry.first, r.code, r.name,
+        out += fmt::format("{:>6}  {}  {:<{}} {}\n", entry.first, r.code, r.name, width,
                            severity_name(entry.second));
     }
     return out;

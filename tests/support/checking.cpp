@@ -32,6 +32,15 @@ std::string Checked::describe() const {
     return out;
 }
 
+CheckOptions options_for_examples(RuleId rule) {
+    CheckOptions options;
+    if (rule == RuleId::undefined_parameter) {
+        options.asm_parameters_declared = true;
+        options.asm_parameters = {"click_time", "cycle_length"};
+    }
+    return options;
+}
+
 Checked check_text(const std::string& json, CheckOptions options) {
     MemorySource source("test.json", json);
     Checked checked;

@@ -24,6 +24,9 @@ struct Checked {
 };
 
 Checked check_text(const std::string& json, CheckOptions options = {});
+// The options a rule's examples and sample assume: the defaults, except for A712, which needs
+// the configuration's `asm-parameters` (click_time and cycle_length).
+CheckOptions options_for_examples(RuleId rule);
 Checked check_file(const std::string& path, CheckOptions options = {});
 std::string read_file(const std::string& path);
 std::string source_dir();                                        // the project's root

@@ -1,0 +1,234 @@
+// The rules on a whole ASM file: states, start state and transitions name states with clips,
+// `#clip` and `#parameter` references resolve, no reference loops, and the `identity` name
+// (asm-behaviour.md §2 "States, clips, transitions", "References"; §3).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "armlint/suggest.hpp"
+#include "armlint/utf8.hpp"
+#include "kinds/state_machine/handler.hpp"
+
+namespace armlint::machine {
+
+namespace {
+
+template <typename Items>
+std::vector<std::string_view> names_of(const Items& items) {
+    std::vector<std::string_view> out;
+    for (const auto& item : items)
+        out.push_back(item.name);
+    return out;
+}
+
+bool contains(const std::vector<std::string_view>& names, std::string_view name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+void suggest(Diagnostic* d, std::string_view written, const std::vector<std::string_view>& names) {
+    if (d == nullptr) return;
+    if (auto best = closest_name(written, names)) {
+        d->help = fmt::format("did you mean `{}`?", shown(*best));
+    }
+}
+
+}  // namespace
+
+void Handler::check_states() {
+    const std::vector<std::string_view> clips = names_of(clip_names_);
+    const std::vector<std::string_view> states = names_of(state_names_);
+    std::set<std::string> usable;
+    for (const Named& state : state_names_) {
+        if (contains(clips, state.name)) {
+            if (usable.insert(state.name).second) facts_.states.push_back(state.name);
+            continue;
+        }
+        Diagnostic* d = walker_.report(
+            RuleId::state_without_clip, state.span, state.pointer,
+            fmt::format("state `{}` has no clip of the same name", shown(state.name)));
+        if (d != nullptr) {
+            d->help = fmt::format("add `\"{}\": \"#identity\"` (or its animation) to `clips`",
+                                  shown(state.name));
+        }
+    }
+    if (!start_ || !states_seen_) return;
+    if (!contains(states, start_->name)) {
+        Diagnostic* d = walker_.report(
+            RuleId::unknown_start_state, start_->span, start_->pointer,
+            fmt::format("the start state `{}` is not in `states`", shown(start_->name)));
+        suggest(d, start_->name, states);
+    } else if (!contains(clips, start_->name)) {
+        walker_.report(RuleId::unknown_start_state, start_->span, start_->pointer,
+                       fmt::format("the start state `{}` has no clip", shown(start_->name)));
+    }
+}
+
+void Handler::check_transitions() {
+    const std::vector<std::string_view> states = names_of(state_names_);
+    for (const Named& from : from_names_) {
+        if (contains(states, from.name)) continue;
+        Diagnostic* d = walker_.report(
+            RuleId::transition_from_unknown_state, from.span, from.pointer,
+            fmt::format("`{}` is not a state: its transitions are never used", shown(from.name)));
+        suggest(d, from.name, states);
+    }
+    std::vector<std::string_view> usable(facts_.states.begin(), facts_.states.end());
+    for (const Reference& target : targets_) {
+        facts_.transitions.emplace_back(target.owner, target.name);
+        if (contains(usable, target.name)) continue;
+        const bool listed = contains(states, target.name);
+        Diagnostic* d = walker_.report(
+            RuleId::transition_to_unknown_state, target.span, target.pointer,
+            listed ? fmt::format("the transition target `{}` has no clip", shown(target.name))
+                   : fmt::format("the transition target `{}` is not a state", shown(target.name)));
+        if (!listed) suggest(d, target.name, states);
+    }
+}
+
+void Handler::check_clip_references() {
+    const std::vector<std::string_view> clips = names_of(clip_names_);
+    for (const Reference& ref : clip_refs_) {
+        if (ref.name.empty()) {
+            walker_.report(RuleId::undefined_clip, ref.span, ref.pointer,
+                           "a bare `#` names no clip");
+            continue;
+        }
+        if (contains(clips, ref.name)) continue;
+        Diagnostic* d =
+            walker_.report(RuleId::undefined_clip, ref.span, ref.pointer,
+                           fmt::format("`#{}` names no clip of this file", shown(ref.name)));
+        suggest(d, ref.name, clips);
+    }
+}
+
+void Handler::check_parameter_references() {
+    const std::vector<std::string_view> defined = names_of(parameter_names_);
+    std::vector<std::string_view> known = defined;
+    if (options_.asm_parameters != nullptr) {
+        for (const std::string& p : *options_.asm_parameters)
+            known.push_back(p);
+    }
+    std::vector<const Reference*> from_code;
+    std::set<std::string> listed;
+    for (const Reference& ref : parameter_refs_) {
+        if (contains(defined, ref.name)) continue;
+        if (options_.asm_parameters_declared) {
+            if (contains(known, ref.name)) continue;
+            Diagnostic* d = walker_.report(
+                RuleId::undefined_parameter, ref.span, ref.pointer,
+                fmt::format("`#{}` is defined neither in `parameters` nor in `asm-parameters`",
+                            shown(ref.name)));
+            suggest(d, ref.name, known);
+            continue;
+        }
+        if (listed.insert(ref.name).second) from_code.push_back(&ref);
+    }
+    if (from_code.empty()) return;
+    std::string names, toml;
+    for (const Reference* ref : from_code) {
+        names += fmt::format("{}`#{}`", names.empty() ? "" : ", ", shown(ref->name));
+        toml += fmt::format("{}\"{}\"", toml.empty() ? "" : ", ", shown(ref->name));
+    }
+    Diagnostic* d = walker_.report(
+        RuleId::parameter_from_code, from_code.front()->span, from_code.front()->pointer,
+        fmt::format("{} {} not defined in `parameters`: the mod's code must supply {}", names,
+                    from_code.size() == 1 ? "is" : "are", from_code.size() == 1 ? "it" : "them"));
+    if (d == nullptr) return;
+    d->help = fmt::format(
+        "if the code passes {} to loadASM, declare {} in armlint.toml: asm-parameters = [{}]",
+        from_code.size() == 1 ? "it" : "them", from_code.size() == 1 ? "it" : "them", toml);
+    for (std::size_t i = 1; i < from_code.size(); ++i) {
+        d->related.push_back(Related::at(
+            from_code[i]->span, fmt::format("`#{}` is used here", shown(from_code[i]->name))));
+    }
+}
+
+// A reference whose target leads back to its owner closes a loop: Forge recurses until the
+// stack overflows. Each loop is reported once, at the reference that closes it.
+void Handler::check_cycles() {
+    auto check = [&](const std::vector<Reference>& refs, std::string_view what) {
+        std::set<std::string> reported;
+        // Does following references from `from` reach `target`?
+        std::function<bool(const std::string&, const std::string&, std::set<std::string>&)>
+            reaches = [&](const std::string& from, const std::string& target,
+                          std::set<std::string>& seen) {
+                if (from == target) return true;
+                if (!seen.insert(from).second) return false;
+                for (const Reference& r : refs) {
+                    if (r.owner == from && reaches(r.name, target, seen)) return true;
+                }
+                return false;
+            };
+        for (const Reference& ref : refs) {
+            if (ref.owner.empty() || reported.contains(ref.owner)) continue;
+            std::set<std::string> seen;
+            if (!reaches(ref.name, ref.owner, seen)) continue;
+            for (const std::string& member : seen)
+                reported.insert(member);
+            reported.insert(ref.owner);
+            walker_.report(RuleId::reference_cycle, ref.span, ref.pointer,
+                           ref.name == ref.owner
+                               ? fmt::format("the {} `{}` refers to itself", what, shown(ref.owner))
+                               : fmt::format("`#{}` leads back to the {} `{}` that refers to it",
+                                             shown(ref.name), what, shown(ref.owner)));
+        }
+    };
+    check(clip_refs_, "clip");
+    check(parameter_refs_, "parameter");
+}
+
+void Handler::check_identity_names() {
+    auto check = [&](const std::vector<Named>& names, std::string_view what) {
+        for (const Named& n : names) {
+            if (n.name != "identity") continue;
+            walker_.report(RuleId::unreachable_identity_name, n.span, n.pointer,
+                           fmt::format("`#identity` always means the identity {}: this {} can "
+                                       "never be referenced",
+                                       what, what));
+        }
+    };
+    check(clip_names_, "clip");
+    check(parameter_names_, "parameter");
+}
+
+// Which states can fire each model clip's events: the model clips reached from the state's own
+// clip, through `#clip` references and the clip forms, except below an `apply` whose time is a
+// constant (its clip is held at one time, so no event of it ever fires).
+void Handler::collect_model_clip_states() {
+    for (const std::string& state : facts_.states) {
+        std::set<std::string> visited;
+        std::function<void(const ClipNode&, bool)> visit = [&](const ClipNode& node, bool held) {
+            switch (node.form) {
+                case ClipNode::Form::model:
+                    if (held) return;
+                    for (StateMachineFacts::ModelClip& m : facts_.model_clips) {
+                        if (m.span.begin == node.offset &&
+                            std::find(m.states.begin(), m.states.end(), state) == m.states.end()) {
+                            m.states.push_back(state);
+                        }
+                    }
+                    return;
+                case ClipNode::Form::reference:
+                    if (!visited.insert(node.name).second) return;
+                    if (const ClipNode* target = machine_.clip(node.name)) visit(*target, held);
+                    return;
+                case ClipNode::Form::apply:
+                    if (node.clips.empty()) return;
+                    visit(node.clips[0],
+                          held || (!node.values.empty() &&
+                                   node.values[0].form == TimeValue::Form::constant));
+                    return;
+                default:
+                    for (const ClipNode& child : node.clips)
+                        visit(child, held);
+                    return;
+            }
+        };
+        visited.insert(state);
+        if (const ClipNode* root = machine_.clip(state)) visit(*root, false);
+    }
+}
+
+}  // namespace armlint::machine

@@ -1,0 +1,233 @@
+#include "pack/state_machine_rules.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "armlint/suggest.hpp"
+#include "armlint/utf8.hpp"
+
+namespace armlint::pack {
+
+namespace {
+
+std::string lower(std::string_view text) {
+    std::string out(text);
+    for (char& c : out) {
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    }
+    return out;
+}
+
+Diagnostic make(RuleId rule, const StateMachineFacts::ModelClip& ref, std::string message) {
+    const Rule& r = rule_info(rule);
+    Diagnostic d;
+    d.rule = rule;
+    d.severity = r.severity;
+    d.span = ref.span;
+    d.pointer = ref.pointer;
+    d.message = std::move(message);
+    d.help = std::string(r.fix);
+    d.note = std::string(r.forge);
+    return d;
+}
+
+Related related(const PackEntry& file, Span span, std::string message) {
+    span.file = file.id;
+    return Related::at(span, std::move(message));
+}
+
+std::string written(const StateMachineFacts::ModelClip& ref) {
+    return printable(ref.location + "@" + ref.clip);
+}
+
+// The location the modder probably meant, when the written one misses by a known mistake: a
+// leading '/', a `.json` suffix, upper-case letters in the file name, a one-letter or wrong
+// namespace. Empty when none fits.
+std::string near_miss(PackIndex& index, const std::string& tree, const ResourceLocation& loc,
+                      const std::string& clip) {
+    std::string path = loc.path;
+    std::string mistakes;
+    if (path.starts_with('/')) mistakes += " without the leading `/`";
+    while (path.starts_with('/'))
+        path.erase(0, 1);
+    if (path.ends_with(".json")) {
+        path.resize(path.size() - 5);
+        mistakes += mistakes.empty() ? " without `.json`" : " and `.json`";
+    }
+    auto suggestion = [&](const std::string& domain, const std::string& p) {
+        return fmt::format("did you mean `{}:{}@{}`{}?", printable(domain), printable(p),
+                           printable(clip), mistakes);
+    };
+    if (path != loc.path && index.find(tree, "armatures", {loc.domain, path}) != nullptr) {
+        return suggestion(loc.domain, path);
+    }
+    for (const PackEntry* a : index.in_folder(tree, "armatures", loc.domain)) {
+        if (lower(a->asset.location.path) == path) {
+            return fmt::format(
+                "the armature is `armatures/{}.json`, but Forge looks up `{}:{}` in lower case "
+                "and never finds it: rename the files (armature and model) to lower case{}",
+                printable(a->asset.location.path), printable(loc.domain), printable(path),
+                mistakes.empty() ? std::string()
+                                 : ", and write `" + printable(loc.domain) + ":" + printable(path) +
+                                       "@" + printable(clip) + "`" + mistakes);
+        }
+    }
+    for (const PackEntry* a : index.entries_of(FileKind::armature)) {
+        if (a->tree == tree && a->asset.location.path == path &&
+            a->asset.location.domain != loc.domain) {
+            return suggestion(a->asset.location.domain, path);
+        }
+    }
+    return {};
+}
+
+class StateMachineRules {
+  public:
+    StateMachineRules(PackIndex& index, const ReadFile& read, const SinkOf& sink_of)
+        : index_(index), read_(read), sink_of_(sink_of) {}
+
+    void check(const PackEntry& machine) {
+        const StateMachineFacts& facts = machine.facts->state_machine;
+        for (const StateMachineFacts::ModelClip& ref : facts.model_clips)
+            check_reference(machine, facts, ref);
+    }
+
+  private:
+    void add(const PackEntry& machine, Diagnostic&& d) { sink_of_(machine.id).add(std::move(d)); }
+
+    void not_found(const PackEntry& machine, const StateMachineFacts::ModelClip& ref,
+                   std::string why, std::string help) {
+        Diagnostic d = make(RuleId::model_clip_not_found, ref,
+                            fmt::format("`{}` finds no clip: {}", written(ref), why));
+        if (!help.empty()) d.help = std::move(help);
+        add(machine, std::move(d));
+    }
+
+    void check_reference(const PackEntry& machine, const StateMachineFacts& facts,
+                         const StateMachineFacts::ModelClip& ref) {
+        if (ref.location.find('#') != std::string::npos) {
+            not_found(machine, ref,
+                      "a location with `#` names a blockstate variant, and those have no clips",
+                      "name the block model itself, `<namespace>:block/<name>@<clip>`");
+            return;
+        }
+        const ResourceLocation loc = parse_resource_location(ref.location);
+        if (loc.path.rfind("builtin/", 0) == 0) {
+            not_found(machine, ref, "a `builtin/` model has no clips", {});
+            return;
+        }
+        // Forge's B3D loader takes `.b3d` paths (in namespaces a mod registered): such a model
+        // has one clip, `main`. OBJ models have none.
+        if (loc.path.ends_with(".b3d")) {
+            if (ref.clip != "main") {
+                not_found(machine, ref, "a B3D model's only clip is `main`",
+                          fmt::format("write `{}@main`", printable(ref.location)));
+            }
+            return;
+        }
+        if (loc.path.ends_with(".obj")) {
+            not_found(machine, ref, "an OBJ model has no clips", {});
+            return;
+        }
+        const std::string shown_armature =
+            fmt::format("assets/{}/armatures/{}.json", printable(loc.domain), printable(loc.path));
+        PackEntry* armature = index_.find(machine.tree, "armatures", loc);
+        if (armature == nullptr) {
+            not_found(machine, ref, fmt::format("there is no armature `{}`", shown_armature),
+                      near_miss(index_, machine.tree, loc, ref.clip));
+            return;
+        }
+        if (index_.find(machine.tree, "models", loc) == nullptr) {
+            not_found(machine, ref,
+                      fmt::format("there is no model `assets/{}/models/{}.json`, so Forge never "
+                                  "reads the armature",
+                                  printable(loc.domain), printable(loc.path)),
+                      "add the block model of the same name (Forge reads armatures through "
+                      "their model)");
+            return;
+        }
+        const FileFacts* read = read_(*armature);
+        if (read == nullptr || !read->syntax_ok || read->kind != FileKind::armature) {
+            Diagnostic d = make(RuleId::model_clip_not_found, ref,
+                                fmt::format("`{}` finds no clip: the armature `{}` cannot be read",
+                                            written(ref), shown_armature));
+            d.related.push_back(related(*armature, Span::exact_range(0, 1), "the armature"));
+            add(machine, std::move(d));
+            return;
+        }
+        const ArmatureFacts& a = read->armature;
+        if (!a.has_clips) {
+            Diagnostic d = make(RuleId::armature_without_clips, ref,
+                                fmt::format("the armature `{}` has no `clips`", shown_armature));
+            d.related.push_back(related(*armature, Span::exact_range(0, 1), "the armature"));
+            add(machine, std::move(d));
+            return;
+        }
+        const auto clip =
+            std::find_if(a.clips.begin(), a.clips.end(),
+                         [&](const ArmatureFacts::Clip& c) { return c.name == ref.clip; });
+        if (clip == a.clips.end()) {
+            std::vector<std::string_view> names;
+            for (const ArmatureFacts::Clip& c : a.clips)
+                names.push_back(c.name);
+            Diagnostic d = make(RuleId::model_clip_not_found, ref,
+                                fmt::format("the armature `{}` has no clip `{}`", shown_armature,
+                                            printable(ref.clip)));
+            d.help = did_you_mean(ref.clip, names, "its clips are");
+            d.related.push_back(related(*armature, Span::exact_range(0, 1), "the armature"));
+            add(machine, std::move(d));
+            return;
+        }
+        check_transition_events(machine, facts, ref, *armature, *clip);
+    }
+
+    // Each `!transition:NAME` of the clip, for each state that plays it.
+    void check_transition_events(const PackEntry& machine, const StateMachineFacts& facts,
+                                 const StateMachineFacts::ModelClip& ref, const PackEntry& armature,
+                                 const ArmatureFacts::Clip& clip) {
+        constexpr std::string_view kPrefix = "!transition:";
+        for (const ArmatureFacts::Event& event : clip.events) {
+            if (!event.text.starts_with(kPrefix)) continue;
+            const std::string target = event.text.substr(kPrefix.size());
+            const bool usable =
+                std::find(facts.states.begin(), facts.states.end(), target) != facts.states.end();
+            for (const std::string& state : ref.states) {
+                const bool edge = std::find(facts.transitions.begin(), facts.transitions.end(),
+                                            std::pair(state, target)) != facts.transitions.end();
+                if (usable && edge) continue;
+                Diagnostic d = make(
+                    RuleId::transition_event_target, ref,
+                    usable ? fmt::format("state `{}` plays `{}`, whose event `{}` needs a "
+                                         "transition from `{}` to `{}`",
+                                         printable(state), written(ref), printable(event.text),
+                                         printable(state), printable(target))
+                           : fmt::format("state `{}` plays `{}`, whose event `{}` names no state "
+                                         "with a clip",
+                                         printable(state), written(ref), printable(event.text)));
+                d.help = usable ? fmt::format("add `\"{}\"` to the transitions of `{}`",
+                                              printable(target), printable(state))
+                                : std::string(rule_info(RuleId::transition_event_target).fix);
+                d.related.push_back(related(armature, event.span, "the event"));
+                add(machine, std::move(d));
+            }
+        }
+    }
+
+    PackIndex& index_;
+    const ReadFile& read_;
+    const SinkOf& sink_of_;
+};
+
+}  // namespace
+
+void check_state_machines(PackIndex& index, const ReadFile& read, const SinkOf& sink_of) {
+    StateMachineRules rules(index, read, sink_of);
+    for (FileKind kind : {FileKind::armature, FileKind::state_machine}) {
+        for (PackEntry* e : index.entries_of(kind)) {
+            if (e->facts != nullptr && e->facts->kind == FileKind::state_machine) rules.check(*e);
+        }
+    }
+}
+
+}  // namespace armlint::pack
