@@ -162,13 +162,16 @@ TEST(SampleCli, ADirectoryIsAUsageError) {
         << run.err;
 }
 
-TEST(SampleCli, AnAnimationStateMachineIsRefused) {
+// An ASM is sampled through a state (cli_sample_asm_test.cpp). Until the ASM parser builds its
+// StateMachine, sample says that it could not build one.
+TEST(SampleCli, AnAnimationStateMachineIsNotReadAsAnArmature) {
     const auto run = run_armlint({"sample", "samples/bad/asm-file.json"});
-    EXPECT_EQ(run.exit_code, 2);
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(run.err,
-              "armlint: samples/bad/asm-file.json: it is an animation state machine; "
-              "sampling ASMs is not supported yet\n");
+    EXPECT_EQ(run.err.find("not supported"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("joints"), std::string::npos) << run.err;
+    if (run.exit_code != 0) {
+        EXPECT_TRUE(run.out.empty()) << run.out;
+        EXPECT_NE(run.err.find("samples/bad/asm-file.json"), std::string::npos) << run.err;
+    }
 }
 
 std::size_t widest_line(const std::string& text) {

@@ -310,7 +310,7 @@ TEST(PackForge, OriginVariablesAreUnknownBeforeTheyExisted) {
 
 TEST(PackSummaryLine, SaysWhatThePackRunRead) {
     const auto run = run_armlint({"check", "samples/pack"});
-    EXPECT_NE(run.out.find("\npack: 9 armatures, 10 models read; 8 checked against their model\n"),
+    EXPECT_NE(run.out.find("\npack: 10 armatures, 11 models read; 9 checked against their model\n"),
               std::string::npos)
         << run.out.substr(run.out.size() > 400 ? run.out.size() - 400 : 0);
     const auto outside = run_armlint({"check", "samples/good"});

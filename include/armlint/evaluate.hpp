@@ -28,6 +28,16 @@ enum class EvalErrorKind : std::uint8_t {
     poll_hangs,               // pastEvents spins forever on a stuck float counter ("Hang")
     poll_never_ends,          // pastEvents' iterator cycles through the events forever
     unknown_clip,             // a request names a clip the armature does not have
+    // Animation state machines (evaluate_state_machine.hpp, asm-behaviour.md §3):
+    unresolved_parameter,  // IllegalArgumentException "Couldn't resolve parameter value <name>"
+    unresolved_clip,       // IllegalArgumentException "Couldn't resolve clip <name>"
+    missing_argument,      // IndexOutOfBoundsException: fewer arguments than operator characters
+    stack_overflow,        // StackOverflowError: a reference cycle (clips or parameters)
+    unknown_state,         // IllegalStateException "unknown state: X" (a !transition: target)
+    no_transition,         // IllegalArgumentException "no transition from current clip ..."
+    // Not a Forge failure: Forge computes a value here that armlint does not reproduce yet
+    // (slerp's TRSRTransformation blend). Never replaced by a made-up number.
+    not_evaluated,
 };
 std::string_view eval_error_kind_name(EvalErrorKind kind);
 

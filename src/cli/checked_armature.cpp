@@ -15,13 +15,18 @@ namespace armlint::cli {
 
 std::optional<Armature> checked_armature(Source& source, const std::string& name,
                                          std::string_view doing, std::string_view refused_as,
-                                         int& exit_status) {
+                                         int& exit_status, bool* state_machine) {
     CheckOptions options;
     options.build_armature = true;
     CheckResult checked = check_source(source, options);
     if (auto* file = dynamic_cast<FileSource*>(&source); file && file->failed()) {
         print_error("cannot read " + name + ": " + file->error());
         exit_status = kExitUsage;
+        return std::nullopt;
+    }
+    if (checked.facts.kind == FileKind::state_machine && state_machine != nullptr) {
+        *state_machine = true;
+        exit_status = kExitClean;
         return std::nullopt;
     }
     if (checked.facts.kind == FileKind::state_machine) {

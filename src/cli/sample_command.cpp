@@ -16,6 +16,7 @@
 #include "armlint/utf8.hpp"
 #include "cli/checked_armature.hpp"
 #include "cli/commands.hpp"
+#include "cli/sample_state_machine.hpp"
 #include "cli/terminal.hpp"
 #include "cli/usage.hpp"
 
@@ -32,7 +33,9 @@ struct SampleSettings {
     std::vector<std::string> joints;
     bool matrix = false;
     bool elements = false;
-    std::vector<std::string> polls;  // "FROM:TO" pieces
+    std::vector<std::string> polls;   // "FROM:TO" pieces
+    std::string state;                // an ASM's state; empty: its start state
+    std::vector<std::string> params;  // an ASM's custom parameters, "name=value"
     std::string format = "table";
     unsigned jobs = 0;  // 0: one per core
 };
@@ -193,20 +196,48 @@ std::unique_ptr<Source> open_input(const SampleSettings& s, std::string& name) {
     return source;
 }
 
+SampleFormat sample_format(const SampleSettings& s) {
+    return s.format == "json"  ? SampleFormat::json
+           : s.format == "csv" ? SampleFormat::csv
+                               : SampleFormat::table;
+}
+
+// An ASM is sampled through one state's clip tree: --state and --param, never --clip.
+int run_state_machine_sample(Source& source, const SampleSettings& s, const std::string& name) {
+    if (!s.clips.empty()) {
+        print_error(name +
+                    " is an animation state machine: choose what it plays with --state "
+                    "NAME, not --clip");
+        return kExitUsage;
+    }
+    StateSampleSettings settings;
+    settings.path = s.file == "-" ? s.stdin_filename : s.file;
+    settings.name = name;
+    settings.state = s.state;
+    settings.params = s.params;
+    settings.format = sample_format(s);
+    if (!build_request(s, settings.request)) return kExitUsage;
+    return run_sample_state_machine(source, settings);
+}
+
 int run_sample(const SampleSettings& s) {
     std::string name;
     std::unique_ptr<Source> source = open_input(s, name);
     if (!source) return kExitUsage;
     int status = kExitClean;
+    bool state_machine = false;
     const std::optional<Armature> armature =
-        checked_armature(*source, name, "sampling", "it is not sampled", status);
+        checked_armature(*source, name, "sampling", "it is not sampled", status, &state_machine);
+    if (state_machine) return run_state_machine_sample(*source, s, name);
     if (!armature) return status;
+    if (!s.state.empty() || !s.params.empty()) {
+        print_error("--state and --param are for animation state machines; " + name +
+                    " is an armature (choose its clips with --clip)");
+        return kExitUsage;
+    }
     SampleRequest request;
     if (!build_request(s, request) || !names_exist(*armature, s, name)) return kExitUsage;
-    const SampleFormat format = s.format == "json"  ? SampleFormat::json
-                                : s.format == "csv" ? SampleFormat::csv
-                                                    : SampleFormat::table;
-    const auto errors = stream_report(*armature, name, request, format, s.jobs);
+    const auto errors = stream_report(*armature, name, request, sample_format(s), s.jobs);
     for (const std::string& m : errors)
         std::fprintf(stderr, "error: %s\n", printable(m).c_str());
     return errors.empty() ? kExitClean : kExitErrors;
@@ -218,7 +249,8 @@ Runner add_sample_command(CLI::App& app) {
     auto s = std::make_shared<SampleSettings>();
     CLI::App* cmd = app.add_subcommand(
         "sample", "Evaluate clips at chosen times exactly as Forge 1.12.2 does (float32)");
-    cmd->add_option("FILE", s->file, "The armature file, or - for standard input")
+    cmd->add_option("FILE", s->file,
+                    "The armature or animation state machine file, or - for standard input")
         ->option_text("REQUIRED")
         ->required();
     cmd->add_option("--stdin-filename", s->stdin_filename,
@@ -226,6 +258,11 @@ Runner add_sample_command(CLI::App& app) {
         ->option_text("NAME");
     add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
                     "Clips to sample; default: every clip");
+    cmd->add_option("--state", s->state,
+                    "ASM only: the state whose clip tree is sampled (default: start_state)")
+        ->option_text("NAME");
+    add_list_option(cmd, "--param", s->params, "NAME=VALUE[,NAME=VALUE...]",
+                    "ASM only: parameters the mod's code supplies, e.g. click_time=2.5");
     add_list_option(cmd, "--at", s->times, "T[,T...]", "Times to sample, e.g. 0,0.25,0.5");
     cmd->add_option("--steps", s->steps,
                     "Without --at: sample t = 0, 1/N, ..., (N-1)/N (default: 8)")

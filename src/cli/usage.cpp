@@ -75,7 +75,7 @@ std::optional<ListValue> list_option_before(const std::string& word) {
     for (std::size_t i = 1; i < args.size(); ++i) {
         if (args[i] != word) continue;
         for (const std::string list :
-             {"--select", "--ignore", "--clip", "--joint", "--at", "--poll"}) {
+             {"--select", "--ignore", "--clip", "--joint", "--at", "--poll", "--param"}) {
             if (args[i - 1].starts_with(list + "="))
                 return ListValue{list, args[i - 1].substr(list.size() + 1)};
             if (i >= 2 && args[i - 2] == list) return ListValue{list, args[i - 1]};

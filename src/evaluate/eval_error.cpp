@@ -5,9 +5,11 @@
 namespace armlint {
 
 std::string_view eval_error_kind_name(EvalErrorKind kind) {
-    static constexpr std::array<std::string_view, 7> kNames = {
-        "sample_out_of_bounds", "duplicate_variable", "empty_weights", "duplicate_element_index",
-        "poll_hangs",           "poll_never_ends",    "unknown_clip",
+    static constexpr std::array<std::string_view, 14> kNames = {
+        "sample_out_of_bounds", "duplicate_variable", "empty_weights",  "duplicate_element_index",
+        "poll_hangs",           "poll_never_ends",    "unknown_clip",   "unresolved_parameter",
+        "unresolved_clip",      "missing_argument",   "stack_overflow", "unknown_state",
+        "no_transition",        "not_evaluated",
     };
     return kNames[static_cast<std::size_t>(kind)];
 }

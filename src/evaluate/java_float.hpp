@@ -49,4 +49,18 @@ inline int clamp_int(int value, int min, int max) {
     return value > max ? max : value;
 }
 
+// Math.min(float, float): NaN if either is NaN, and -0 is below +0.
+inline float min_float(float a, float b) {
+    if (std::isnan(a)) return a;
+    if (a == 0.0f && b == 0.0f && std::signbit(b)) return b;
+    return a <= b ? a : b;
+}
+
+// Math.max(float, float): NaN if either is NaN, and +0 is above -0.
+inline float max_float(float a, float b) {
+    if (std::isnan(a)) return a;
+    if (a == 0.0f && b == 0.0f && std::signbit(a)) return b;
+    return a >= b ? a : b;
+}
+
 }  // namespace armlint::java

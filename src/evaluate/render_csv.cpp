@@ -17,22 +17,11 @@
 
 #include "armlint/float_format.hpp"
 #include "armlint/sample_report.hpp"
+#include "output_escape.hpp"
 
 namespace armlint {
 
 namespace {
-
-std::string csv_field(std::string_view text) {
-    bool needs_quotes = text.find_first_of(",\"\r\n") != std::string_view::npos ||
-                        (!text.empty() && (text.front() == ' ' || text.back() == ' '));
-    if (!needs_quotes) return std::string(text);
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"') out += '"';
-        out += c;
-    }
-    return out + "\"";
-}
 
 void add_row(std::string& out, std::string_view clip, std::string_view t, std::string_view subject,
              std::string_view field, std::string_view value) {

@@ -1,0 +1,98 @@
+#include "cli/sample_state_machine.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "armlint/java_numbers.hpp"
+#include "armlint/state_sample_report.hpp"
+#include "armlint/utf8.hpp"
+#include "cli/commands.hpp"
+#include "cli/load_state_machine.hpp"
+#include "cli/model_armatures.hpp"
+#include "cli/terminal.hpp"
+#include "pack/resource_location.hpp"
+
+namespace armlint::cli {
+
+namespace {
+
+// --param name=value, as the constants the mod's code would pass to loadASM.
+bool parse_params(const std::vector<std::string>& params, CustomParameters& custom) {
+    for (const std::string& param : params) {
+        const auto equals = param.find('=');
+        std::optional<float> value;
+        if (equals != std::string::npos && equals > 0) {
+            value = java_parse_float(param.substr(equals + 1));
+        }
+        if (!value) {
+            print_error("--param: `" + printable(param) + "` is not NAME=NUMBER");
+            return false;
+        }
+        custom[param.substr(0, equals)] = *value;
+    }
+    return true;
+}
+
+std::string usable_states(const StateMachine& machine) {
+    std::string out;
+    for (const std::string& state : machine.states) {
+        if (usable_state(machine, state)) out += (out.empty() ? "" : ", ") + printable(state);
+    }
+    return out.empty() ? "(none)" : out;
+}
+
+bool choose_state(const StateMachine& machine, const StateSampleSettings& s, std::string& state,
+                  const std::string& name) {
+    state = s.state.empty() ? machine.start_state : s.state;
+    if (usable_state(machine, state)) return true;
+    print_error("no state `" + printable(state) + "` with a clip in " + name +
+                "; its states are: " + usable_states(machine));
+    return false;
+}
+
+void print_notes(const StateSampleReport& report, const ModelArmatures& armatures) {
+    if (!report.model_missing) return;
+    const auto at = report.reference.rfind('@');
+    const std::string location = report.reference.substr(0, at);
+    const std::string clip = report.reference.substr(at + 1);
+    std::fprintf(stderr, "note: %s\n", armatures.missing_note(location, clip).c_str());
+}
+
+}  // namespace
+
+int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
+    int status = kExitClean;
+    const std::optional<StateMachine> machine = load_state_machine(source, s.name, status);
+    if (!machine) return status;
+    CustomParameters custom;
+    StateSampleRequest request;
+    if (!parse_params(s.params, custom) || !choose_state(*machine, s, request.state, s.name)) {
+        return kExitUsage;
+    }
+    request.times = s.request.times;
+    request.poll_windows = s.request.poll_windows;
+    request.armature = s.request;
+    ModelArmatures armatures(pack::pack_root_of(s.path));
+    MachineContext context{*machine, custom, [&armatures](const std::string& location) {
+                               return armatures.find(location);
+                           }};
+    StateSampleReport report = sample_state(context, s.name, request);
+    report.table_width = terminal_width(STDOUT_FILENO);
+    if (report.armature) {
+        const auto at = report.reference.rfind('@');
+        report.armature->file = printable(armatures.armature_file(report.reference.substr(0, at)));
+        report.armature->table_width = report.table_width;
+    }
+    write_stdout(render_state_sample(report, s.format));
+    print_notes(report, armatures);
+    std::vector<std::string> errors, not_evaluated;
+    collect_state_errors(report, errors, not_evaluated);
+    for (const std::string& m : not_evaluated)
+        std::fprintf(stderr, "note: not evaluated by armlint yet: %s\n", printable(m).c_str());
+    for (const std::string& m : errors)
+        std::fprintf(stderr, "error: %s\n", printable(m).c_str());
+    return errors.empty() ? kExitClean : kExitErrors;
+}
+
+}  // namespace armlint::cli

@@ -1,0 +1,238 @@
+// `armlint sample ASM` output. Table: the state, what it plays, the clip time of each ASM time,
+// the played armature clip exactly as `armlint sample ARMATURE --at <clip times>` prints it, and
+// the state's events with what Forge does with each. CSV: the armature sample's columns, with
+// rows for the state (clip "state:NAME") before the armature clip's rows. JSON: one line,
+//   {"file":…,"state":…,"plays":"loc@clip" or null,"model_missing":…,"times":[{"t":…,
+//    "clip_time":… or null}],"armature":{the armature sample document} or null,
+//    "events":[{"from":…,"to":…,"fired":[{"text":…,"offset":…,"effect":…,"target":…}],
+//    "state_after":…}]}
+// with "error":{"kind":…,"message":…} on whatever failed, as in the armature sample.
+#include <utility>
+
+#include "armlint/float_format.hpp"
+#include "armlint/state_sample_report.hpp"
+#include "armlint/utf8.hpp"
+#include "output_escape.hpp"
+#include "text_table.hpp"
+
+namespace armlint {
+
+namespace {
+
+std::string effect_text(const StateEvent& event) {
+    std::string text(state_event_effect_name(event.effect));
+    if (!event.target.empty()) text += " to " + printable(event.target);
+    return text;
+}
+
+std::string plays_line(const StateSampleReport& report) {
+    if (!report.reference.empty()) {
+        std::string line = printable(report.reference);
+        if (report.model_missing) line += ", which Forge does not find: it plays the identity clip";
+        return line;
+    }
+    for (const StateTimeSample& t : report.times) {
+        if (!t.error) return "the identity clip (#identity: no motion, no events)";
+    }
+    return "unknown: no time evaluated";
+}
+
+std::string render_times(const StateSampleReport& report) {
+    TextTable table;
+    table.columns = {{"t", true}, {"clip time", true}};
+    for (const StateTimeSample& t : report.times) {
+        table.rows.push_back({format_float(t.t), t.error       ? "error"
+                                                 : t.clip_time ? format_float(*t.clip_time)
+                                                               : "-"});
+    }
+    return "times\n" + render_text_table(table, 1, report.table_width);
+}
+
+std::string render_events(const StateSampleReport& report) {
+    TextTable table;
+    table.columns = {
+        {"from", true}, {"to", true}, {"event", false}, {"offset", true}, {"effect", false}};
+    for (const StatePollSample& p : report.polls) {
+        const std::string from = format_float(p.window.from);
+        const std::string to = format_float(p.window.to);
+        if (p.poll.events.empty()) {
+            table.rows.push_back({from, to, p.poll.error ? "error" : "(none)", "", ""});
+        }
+        for (std::size_t i = 0; i < p.poll.events.size(); ++i) {
+            const StateEvent& e = p.poll.events[i];
+            table.rows.push_back({i == 0 ? from : "", i == 0 ? to : "", printable(e.event.text),
+                                  format_float(e.event.offset), effect_text(e)});
+        }
+    }
+    return "state events\n" + render_text_table(table, 2, report.table_width);
+}
+
+std::string render_state_errors(const StateSampleReport& report) {
+    std::string out;
+    for (const StateTimeSample& t : report.times) {
+        if (t.error)
+            out += "  t=" + format_float(t.t) + ": " + printable(t.error->message()) + "\n";
+    }
+    for (const StatePollSample& p : report.polls) {
+        if (!p.poll.error) continue;
+        out += "  poll " + format_float(p.window.from) + ".." + format_float(p.window.to) + ": " +
+               printable(p.poll.error->message()) + "\n";
+    }
+    return out.empty() ? out : "state errors\n" + out;
+}
+
+std::string render_table(const StateSampleReport& report) {
+    std::string out = "file: " + printable(report.file) + "\n";
+    out += "state: " + printable(report.state) + "\n";
+    out += "plays: " + plays_line(report) + "\n\n";
+    out += render_times(report);
+    if (report.armature) {
+        out += '\n';
+        out += render_sample(*report.armature, SampleFormat::table);
+    }
+    if (report.with_events) {
+        out += '\n';
+        out += render_events(report);
+    }
+    std::string errors = render_state_errors(report);
+    if (!errors.empty()) {
+        out += '\n';
+        out += errors;
+    }
+    return out;
+}
+
+void json_error(std::string& out, const EvalError& error) {
+    out += ",\"error\":{\"kind\":";
+    json_string(out, eval_error_kind_name(error.kind));
+    out += ",\"message\":";
+    json_string(out, error.message());
+    out += "}";
+}
+
+void json_times(std::string& out, const StateSampleReport& report) {
+    out += ",\"times\":[";
+    for (std::size_t i = 0; i < report.times.size(); ++i) {
+        const StateTimeSample& t = report.times[i];
+        out += i == 0 ? "{\"t\":" : ",{\"t\":";
+        append_float_json(out, t.t);
+        out += ",\"clip_time\":";
+        if (t.clip_time) {
+            append_float_json(out, *t.clip_time);
+        } else {
+            out += "null";
+        }
+        if (t.error) json_error(out, *t.error);
+        out += "}";
+    }
+    out += "]";
+}
+
+void json_poll(std::string& out, const StatePollSample& p) {
+    out += "{\"from\":";
+    append_float_json(out, p.window.from);
+    out += ",\"to\":";
+    append_float_json(out, p.window.to);
+    out += ",\"fired\":[";
+    for (std::size_t i = 0; i < p.poll.events.size(); ++i) {
+        const StateEvent& e = p.poll.events[i];
+        out += i == 0 ? "{\"text\":" : ",{\"text\":";
+        json_string(out, e.event.text);
+        out += ",\"offset\":";
+        append_float_json(out, e.event.offset);
+        out += ",\"effect\":";
+        json_string(out, state_event_effect_name(e.effect));
+        if (!e.target.empty()) {
+            out += ",\"target\":";
+            json_string(out, e.target);
+        }
+        out += "}";
+    }
+    out += "],\"state_after\":";
+    json_string(out, p.poll.state_after);
+    if (p.poll.error) json_error(out, *p.poll.error);
+    out += "}";
+}
+
+std::string render_json(const StateSampleReport& report) {
+    std::string out = "{\"file\":";
+    json_string(out, report.file);
+    out += ",\"state\":";
+    json_string(out, report.state);
+    out += ",\"plays\":";
+    if (report.reference.empty()) {
+        out += "null";
+    } else {
+        json_string(out, report.reference);
+    }
+    out += report.model_missing ? ",\"model_missing\":true" : ",\"model_missing\":false";
+    json_times(out, report);
+    out += ",\"armature\":";
+    if (report.armature) {
+        std::string armature = render_sample(*report.armature, SampleFormat::json);
+        while (!armature.empty() && armature.back() == '\n')
+            armature.pop_back();
+        out += armature;
+    } else {
+        out += "null";
+    }
+    if (report.with_events) {
+        out += ",\"events\":[";
+        for (std::size_t i = 0; i < report.polls.size(); ++i) {
+            if (i > 0) out += ",";
+            json_poll(out, report.polls[i]);
+        }
+        out += "]";
+    }
+    return out + "}\n";
+}
+
+void csv_row(std::string& out, std::string_view clip, std::string_view t, std::string_view subject,
+             std::string_view field, std::string_view value) {
+    out += csv_field(clip) + "," + csv_field(t) + "," + csv_field(subject) + "," +
+           csv_field(field) + "," + csv_field(value) + "\n";
+}
+
+std::string render_csv(const StateSampleReport& report) {
+    std::string out = "clip,t,joint,variable,value\n";
+    const std::string clip = "state:" + report.state;
+    for (const StateTimeSample& t : report.times) {
+        const std::string at = format_float(t.t);
+        if (t.error) {
+            csv_row(out, clip, at, "", "error", t.error->message());
+        } else {
+            csv_row(out, clip, at, "", "clip_time", t.clip_time ? format_float(*t.clip_time) : "");
+        }
+    }
+    for (const StatePollSample& p : report.polls) {
+        const std::string to = format_float(p.window.to);
+        const std::string window = "[" + format_float(p.window.from) + ":" + to + "]";
+        csv_row(out, clip, to, "poll" + window, "fired", std::to_string(p.poll.events.size()));
+        for (const StateEvent& e : p.poll.events) {
+            csv_row(out, clip, to, "event" + window, e.event.text, format_float(e.event.offset));
+            csv_row(out, clip, to, "effect" + window, e.event.text,
+                    std::string(state_event_effect_name(e.effect)) +
+                        (e.target.empty() ? "" : " to " + e.target));
+        }
+        csv_row(out, clip, to, "poll" + window, "state_after", p.poll.state_after);
+        if (p.poll.error) csv_row(out, clip, to, "poll" + window, "error", p.poll.error->message());
+    }
+    if (report.armature) render_sample_csv_piece(out, *report.armature, SamplePiece::clips);
+    return out;
+}
+
+}  // namespace
+
+std::string render_state_sample(const StateSampleReport& report, SampleFormat format) {
+    switch (format) {
+        case SampleFormat::csv:
+            return render_csv(report);
+        case SampleFormat::json:
+            return render_json(report);
+        case SampleFormat::table:
+            break;
+    }
+    return render_table(report);
+}
+
+}  // namespace armlint

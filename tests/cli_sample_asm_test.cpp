@@ -1,0 +1,71 @@
+// `armlint sample ASM` through the real binary, on the asmdemo sample pack.
+#include <gtest/gtest.h>
+
+#include "support/process.hpp"
+
+namespace armlint {
+namespace {
+
+using testing::run_armlint;
+
+const std::string kAsm = "samples/pack/assets/asmdemo/asms/block/fan.json";
+const std::string kArmature = "samples/pack/assets/asmdemo/armatures/block/fan.json";
+
+// Until the ASM parser is merged, check_file builds no StateMachine and sample refuses the file.
+bool state_machine_not_built(const testing::ProcessResult& run) {
+    return run.exit_code != 0 && run.err.find("could not be built") != std::string::npos;
+}
+
+// Issue #12, "done when": the state `idle` is ["apply", "asmdemo:block/fan@idle",
+// ["/", "#cycle_length"]] with cycle_length 1, so it prints exactly the armature clip's sample.
+TEST(SampleAsmCli, AStateThatPlaysAClipUnchangedPrintsTheClipsSample) {
+    const std::vector<std::string> common = {"--at", "0,0.25,0.5,0.875", "--poll", "0:0.9",
+                                             "--matrix"};
+    std::vector<std::string> state = {"sample", kAsm, "--state", "idle"};
+    state.insert(state.end(), common.begin(), common.end());
+    std::vector<std::string> direct = {"sample", kArmature, "--clip", "idle"};
+    direct.insert(direct.end(), common.begin(), common.end());
+    const auto through_state = run_armlint(state);
+    if (state_machine_not_built(through_state)) {
+        GTEST_SKIP() << "the ASM parser is not on this branch yet (FileCheck.state_machine is "
+                        "not filled): "
+                     << through_state.err;
+    }
+    const auto clip = run_armlint(direct);
+    ASSERT_EQ(clip.exit_code, 0) << clip.err;
+    EXPECT_EQ(through_state.exit_code, 0) << through_state.err;
+    EXPECT_NE(through_state.out.find(clip.out), std::string::npos) << "clip:\n"
+                                                                   << clip.out << "\nstate:\n"
+                                                                   << through_state.out;
+    EXPECT_NE(through_state.out.find("!transition:spinning"), std::string::npos);
+}
+
+TEST(SampleAsmCli, UnknownStatesAndMissingParametersAreReported) {
+    const auto unknown = run_armlint({"sample", kAsm, "--state", "nope"});
+    if (state_machine_not_built(unknown)) GTEST_SKIP() << "no ASM parser yet: " << unknown.err;
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_NE(unknown.err.find("its states are: idle, spinning, stopped"), std::string::npos)
+        << unknown.err;
+    const auto missing = run_armlint({"sample", kAsm, "--state", "spinning", "--poll", "0:1"});
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.err.find("Couldn't resolve parameter value click_time"), std::string::npos)
+        << missing.err;
+    const auto supplied = run_armlint(
+        {"sample", kAsm, "--state", "spinning", "--param", "click_time=2.5", "--poll", "2:3"});
+    EXPECT_EQ(supplied.exit_code, 0) << supplied.err;
+    EXPECT_NE(supplied.out.find("spun_up"), std::string::npos) << supplied.out;
+}
+
+TEST(SampleAsmCli, AsmAndArmatureOptionsDoNotMix) {
+    const auto clip = run_armlint({"sample", kAsm, "--clip", "idle"});
+    EXPECT_EQ(clip.exit_code, 2);
+    EXPECT_NE(clip.err.find("--state NAME, not --clip"), std::string::npos) << clip.err;
+    const auto state = run_armlint({"sample", kArmature, "--state", "idle"});
+    EXPECT_EQ(state.exit_code, 2);
+    EXPECT_NE(state.err.find("--state and --param are for animation state machines"),
+              std::string::npos)
+        << state.err;
+}
+
+}  // namespace
+}  // namespace armlint
