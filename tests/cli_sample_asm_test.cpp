@@ -19,7 +19,7 @@ bool state_machine_not_built(const testing::ProcessResult& run) {
 // Issue #12, "done when": the state `idle` is ["apply", "asmdemo:block/fan@idle",
 // ["/", "#cycle_length"]] with cycle_length 1, so it prints exactly the armature clip's sample.
 TEST(SampleAsmCli, AStateThatPlaysAClipUnchangedPrintsTheClipsSample) {
-    const std::vector<std::string> common = {"--at", "0,0.25,0.5,0.875", "--poll", "0:0.9",
+    const std::vector<std::string> common = {"--at", "0,0.25,0.5,0.875", "--poll", "0.5:0.8",
                                              "--matrix"};
     std::vector<std::string> state = {"sample", kAsm, "--state", "idle"};
     state.insert(state.end(), common.begin(), common.end());

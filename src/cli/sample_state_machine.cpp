@@ -89,7 +89,7 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     std::vector<std::string> errors, not_evaluated;
     collect_state_errors(report, errors, not_evaluated);
     for (const std::string& m : not_evaluated)
-        std::fprintf(stderr, "note: not evaluated by armlint yet: %s\n", printable(m).c_str());
+        std::fprintf(stderr, "note: %s\n", printable(m).c_str());
     for (const std::string& m : errors)
         std::fprintf(stderr, "error: %s\n", printable(m).c_str());
     return errors.empty() ? kExitClean : kExitErrors;

@@ -31,19 +31,24 @@ std::string plays_line(const StateSampleReport& report) {
         if (report.model_missing) line += ", which Forge does not find: it plays the identity clip";
         return line;
     }
+    bool not_evaluated = false;
     for (const StateTimeSample& t : report.times) {
         if (!t.error) return "the identity clip (#identity: no motion, no events)";
+        not_evaluated |= t.error->kind == EvalErrorKind::not_evaluated;
     }
-    return "unknown: no time evaluated";
+    return not_evaluated ? "a slerp blend (not evaluated by armlint yet)"
+                         : "unknown: no time evaluated";
 }
 
 std::string render_times(const StateSampleReport& report) {
     TextTable table;
     table.columns = {{"t", true}, {"clip time", true}};
     for (const StateTimeSample& t : report.times) {
-        table.rows.push_back({format_float(t.t), t.error       ? "error"
-                                                 : t.clip_time ? format_float(*t.clip_time)
-                                                               : "-"});
+        std::string cell = t.clip_time ? format_float(*t.clip_time) : "-";
+        if (t.error) {
+            cell = t.error->kind == EvalErrorKind::not_evaluated ? "not evaluated" : "error";
+        }
+        table.rows.push_back({format_float(t.t), cell});
     }
     return "times\n" + render_text_table(table, 1, report.table_width);
 }
@@ -67,18 +72,24 @@ std::string render_events(const StateSampleReport& report) {
     return "state events\n" + render_text_table(table, 2, report.table_width);
 }
 
+// The errors (and, under "notes", what armlint does not evaluate) with where they happened.
 std::string render_state_errors(const StateSampleReport& report) {
-    std::string out;
+    std::string errors, notes;
+    auto add = [&](const EvalError& error, const std::string& where) {
+        std::string& into = error.kind == EvalErrorKind::not_evaluated ? notes : errors;
+        into += "  " + where + ": " + printable(error.message()) + "\n";
+    };
     for (const StateTimeSample& t : report.times) {
-        if (t.error)
-            out += "  t=" + format_float(t.t) + ": " + printable(t.error->message()) + "\n";
+        if (t.error) add(*t.error, "t=" + format_float(t.t));
     }
     for (const StatePollSample& p : report.polls) {
         if (!p.poll.error) continue;
-        out += "  poll " + format_float(p.window.from) + ".." + format_float(p.window.to) + ": " +
-               printable(p.poll.error->message()) + "\n";
+        add(*p.poll.error,
+            "poll " + format_float(p.window.from) + ".." + format_float(p.window.to));
     }
-    return out.empty() ? out : "state errors\n" + out;
+    std::string out = errors.empty() ? "" : "state errors\n" + errors;
+    if (!notes.empty()) out += (out.empty() ? "notes\n" : "\nnotes\n") + notes;
+    return out;
 }
 
 std::string render_table(const StateSampleReport& report) {

@@ -50,8 +50,9 @@ EvalResult<PlayChain> resolve_form(const ClipNode& node, ClipWalk& walk) {
             }
             return state_machine_error(
                 EvalErrorKind::not_evaluated,
-                "slerp blends two TRSRTransformations (lerped translation and scale, slerped "
-                "rotations), which armlint does not reproduce bit for bit yet: not evaluated");
+                "slerp is not evaluated by armlint yet: Forge blends two TRSRTransformations "
+                "(lerped translation and scale, slerped rotations), which armlint does not "
+                "reproduce bit for bit");
         }
     }
     return PlayChain{&node, {}};
