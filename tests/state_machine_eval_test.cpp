@@ -130,6 +130,21 @@ TEST(ClipTree, ReferenceCyclesAreStackOverflows) {
     EXPECT_EQ(polled.error().kind, EvalErrorKind::stack_overflow);
 }
 
+TEST(ClipTree, DeepTreesStopWithStackOverflowInsteadOfRecursingOn) {
+    Fixture f;
+    ClipNode deep = identity_clip();
+    TimeValue value = identity_value();
+    for (std::size_t i = 0; i <= kMaxEvaluationDepth; ++i) {
+        deep = apply(std::move(deep), number(0));
+        value = compose(identity_value(), std::move(value));
+    }
+    EXPECT_EQ(play_error(f, deep).kind, EvalErrorKind::stack_overflow);
+    auto polled = clip_events(deep, 0.0f, 1.0f, f.context());
+    ASSERT_FALSE(polled.has_value());
+    EXPECT_EQ(polled.error().kind, EvalErrorKind::stack_overflow);
+    EXPECT_EQ(play_error(f, apply(identity_clip(), value)).kind, EvalErrorKind::stack_overflow);
+}
+
 TEST(ClipTree, ReferencesResolveBeforeTimeValuesAreEvaluated) {
     Fixture f;
     // Forge builds the joint clip (resolving #nope) before it evaluates #missing.
@@ -229,6 +244,40 @@ TEST(StatePoll, AnUnlistedEdgeOrAnUnknownStateThrows) {
     ASSERT_TRUE(poll.error);
     EXPECT_EQ(poll.error->kind, EvalErrorKind::unknown_state);
     EXPECT_NE(poll.error->message().find("unknown state: helper_state"), std::string::npos);
+}
+
+TEST(StatePoll, SpecialEventsAreHandledOldestFirstFromTheNewState) {
+    Fixture f;
+    // Over (-1, 0] the nested triggers return [!transition:b, !transition:c] (newest first, as
+    // the merge orders equal offsets): c is handled first, then b from c.
+    auto fires = [](ClipNode clip, const char* event) {
+        return trigger_positive(std::move(clip), identity_value(), event);
+    };
+    f.machine.clips = {{"a", fires(fires(identity_clip(), "!transition:b"), "!transition:c")},
+                       {"b", identity_clip()},
+                       {"c", identity_clip()}};
+    f.machine.states = {"a", "b", "c"};
+    f.machine.transitions = {{"a", "c"}, {"c", "b"}};
+    StatePoll poll = poll_state("a", -1.0f, 0.0f, f.context());
+    ASSERT_FALSE(poll.error) << poll.error->message();
+    ASSERT_EQ(poll.events.size(), 2u);
+    EXPECT_EQ(poll.events[0].target, "b");
+    EXPECT_EQ(poll.events[1].target, "c");
+    EXPECT_EQ(poll.state_after, "b");
+    // Without c -> b the second one throws; the first one has happened.
+    f.machine.transitions = {{"a", "c"}};
+    poll = poll_state("a", -1.0f, 0.0f, f.context());
+    ASSERT_TRUE(poll.error);
+    EXPECT_EQ(poll.error->kind, EvalErrorKind::no_transition);
+    EXPECT_EQ(poll.events[1].effect, StateEvent::Effect::transition);
+    EXPECT_EQ(poll.events[0].effect, StateEvent::Effect::failed);
+    EXPECT_EQ(poll.state_after, "c");
+    // Without a -> c the first throws and the newer one is never handled.
+    f.machine.transitions.clear();
+    poll = poll_state("a", -1.0f, 0.0f, f.context());
+    EXPECT_EQ(poll.events[1].effect, StateEvent::Effect::failed);
+    EXPECT_EQ(poll.events[0].effect, StateEvent::Effect::not_reached);
+    EXPECT_EQ(poll.state_after, "a");
 }
 
 TEST(StatePoll, OtherSpecialEventsAreLoggedAndDropped) {

@@ -3,6 +3,7 @@
 // machine is built by hand here (what the ASM parser builds from asms/block/fan.json); the
 // end-to-end variant through the binary is in cli_sample_asm_test.cpp.
 #include <gtest/gtest.h>
+#include <rapidjson/document.h>
 
 #include "armlint/state_sample_report.hpp"
 #include "support/checking.hpp"
@@ -96,6 +97,34 @@ TEST(StateSample, TheClipTimesAreTheTreesTimes) {
     ASSERT_TRUE(report.armature);
     EXPECT_EQ(report.armature->clips.at(0).samples.at(2).t, 0.125f);
     EXPECT_EQ(report.armature->clips.at(0).polls.at(0).window.to, 0.1875f);  // 0.75 / 4
+}
+
+TEST(StateSample, JsonAndCsvCarryTheStateAndTheArmatureClip) {
+    Demo d = demo(trigger_positive(
+        apply(model_clip("asmdemo:block/fan", "spin"), operators("/", {parameter("cycle_length")})),
+        operators("-", {number(0.5f)}), "!transition:spinning"));
+    d.machine.transitions = {{"spinning", "spinning"}};
+    const StateSampleReport report = sample_state(d.context(), "fan-asm.json", request());
+    rapidjson::Document json;
+    json.Parse(render_state_sample(report, SampleFormat::json).c_str());
+    ASSERT_FALSE(json.HasParseError());
+    EXPECT_STREQ(json["state"].GetString(), "spinning");
+    EXPECT_STREQ(json["plays"].GetString(), "asmdemo:block/fan@spin");
+    EXPECT_EQ(json["times"].Size(), 5u);
+    EXPECT_STREQ(json["armature"]["clips"][0]["name"].GetString(), "spin");
+    const auto& fired = json["events"][0]["fired"];
+    ASSERT_GE(fired.Size(), 1u);
+    EXPECT_STREQ(fired[0]["text"].GetString(), "!transition:spinning");
+    EXPECT_STREQ(fired[0]["effect"].GetString(), "transition");
+    EXPECT_STREQ(fired[0]["target"].GetString(), "spinning");
+    const std::string csv = render_state_sample(report, SampleFormat::csv);
+    EXPECT_EQ(csv.rfind("clip,t,joint,variable,value\nstate:spinning,0,,clip_time,0\n", 0), 0u)
+        << csv;
+    EXPECT_NE(csv.find("\nstate:spinning,0.75,effect[0:0.75],!transition:spinning,transition to "
+                       "spinning\n"),
+              std::string::npos)
+        << csv;
+    EXPECT_NE(csv.find("\nspin,0.5,blades,angle,180\n"), std::string::npos) << csv;
 }
 
 TEST(StateSample, ErrorsAndMissingModelsAreReported) {

@@ -36,7 +36,7 @@ struct MachineContext {
 
 // Deeper than this, armlint stops with stack_overflow (Forge's Java stack would too, somewhere;
 // a reference cycle reaches it first in Java and is reported as a cycle here).
-inline constexpr std::size_t kMaxEvaluationDepth = 4096;
+inline constexpr std::size_t kMaxEvaluationDepth = 1024;
 
 // ITimeValue.apply(input) in float32. `#name` is the file's parameter, else the custom one.
 EvalResult<float> evaluate_time_value(const TimeValue& value, float input,
