@@ -56,6 +56,17 @@ TEST(SampleAsmCli, UnknownStatesAndMissingParametersAreReported) {
     EXPECT_NE(supplied.out.find("spun_up"), std::string::npos) << supplied.out;
 }
 
+TEST(SampleAsmCli, JointsAreThoseOfThePlayedArmature) {
+    const auto unknown = run_armlint({"sample", kAsm, "--state", "idle", "--joint", "nope"});
+    if (state_machine_not_built(unknown)) GTEST_SKIP() << "no ASM parser yet: " << unknown.err;
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_TRUE(unknown.out.empty()) << unknown.out;
+    EXPECT_NE(unknown.err.find("its joints are: post, blades"), std::string::npos) << unknown.err;
+    const auto post = run_armlint({"sample", kAsm, "--state", "idle", "--joint", "post"});
+    EXPECT_EQ(post.exit_code, 0) << post.err;
+    EXPECT_NE(post.out.find("post.offset_y"), std::string::npos) << post.out;
+}
+
 TEST(SampleAsmCli, AsmAndArmatureOptionsDoNotMix) {
     const auto clip = run_armlint({"sample", kAsm, "--clip", "idle"});
     EXPECT_EQ(clip.exit_code, 2);

@@ -51,6 +51,33 @@ bool choose_state(const StateMachine& machine, const StateSampleSettings& s, std
     return false;
 }
 
+// --joint names a joint of the armature the state plays (as for `sample ARMATURE`).
+bool joints_exist(const Armature& armature, const std::vector<std::string>& wanted,
+                  const std::string& file) {
+    std::string names;
+    auto known = [&armature](const std::string& joint) {
+        for (const Joint& j : armature.joints) {
+            if (j.name == joint) return true;
+        }
+        for (const Clip& clip : armature.clips) {
+            for (const JointClip& jc : clip.joint_clips) {
+                if (jc.joint == joint) return true;
+            }
+        }
+        return false;
+    };
+    for (const std::string& joint : wanted) {
+        if (known(joint)) continue;
+        for (const Joint& j : armature.joints)
+            names += (names.empty() ? "" : ", ") + printable(j.name);
+        print_error("no joint `" + printable(joint) + "` in " + file +
+                    ", the armature the state plays; its joints are: " +
+                    (names.empty() ? "(none)" : names));
+        return false;
+    }
+    return true;
+}
+
 void print_notes(const StateSampleReport& report, const ModelArmatures& armatures) {
     if (!report.model_missing) return;
     const auto at = report.reference.rfind('@');
@@ -80,9 +107,12 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     StateSampleReport report = sample_state(context, s.name, request);
     report.table_width = terminal_width(STDOUT_FILENO);
     if (report.armature) {
-        const auto at = report.reference.rfind('@');
-        report.armature->file = printable(armatures.armature_file(report.reference.substr(0, at)));
+        const std::string location = report.reference.substr(0, report.reference.rfind('@'));
+        report.armature->file = printable(armatures.armature_file(location));
         report.armature->table_width = report.table_width;
+        if (!joints_exist(*armatures.find(location), s.request.joints, report.armature->file)) {
+            return kExitUsage;
+        }
     }
     write_stdout(render_state_sample(report, s.format));
     print_notes(report, armatures);
