@@ -75,7 +75,8 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/fix/*.cpp)
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
 # The file that instantiates RapidJSON's reader with each kind's walker: GCC's default budget for
 # inlining into one translation unit stops short of RapidJSON's own whitespace skipper once the

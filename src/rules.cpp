@@ -34,7 +34,8 @@ constexpr Rule kRules[] = {
      "Gson in lenient mode skips the comment; the file loads.",
      R"(Remove the comment, or move the explanation into an unused key such as `"_comment"`.)",
      "{\"joints\": {}, // the lid\n \"clips\": {}}",
-     R"({"joints": {}, "_comment": "the lid", "clips": {}})", ""},
+     R"({"joints": {}, "_comment": "the lid", "clips": {}})", "", FixKind::safe,
+     "Deletes the comment (with its line when nothing else is on it)."},
     {trailing_comma, "S003", "trailing-comma", E, SYN, "A comma before a closing bracket or brace.",
      "A trailing comma is not JSON. In an object Gson rejects it outright; in an array lenient "
      "Gson "
@@ -43,7 +44,7 @@ constexpr Rule kRules[] = {
      "null makes the model fail to load (IllegalArgumentException in `samples`/weights, "
      "NullPointerException in a joint's variable list).",
      "Delete the comma.", R"("samples": [0, 90,])", R"("samples": [0, 90])",
-     R"("samples": [0, 90])"},
+     R"("samples": [0, 90])", FixKind::safe, "Deletes the comma."},
     {invalid_utf8, "S004", "invalid-utf8", W, SYN, "A string contains bytes that are not UTF-8.",
      "Armature files must be UTF-8. Invalid bytes usually mean the file was saved in a legacy "
      "encoding, so names may not match what the Java code or another file uses.",
@@ -63,7 +64,8 @@ constexpr Rule kRules[] = {
      R"(JsonIOException/JsonSyntaxException ("document not fully consumed"): the animation is )"
      "skipped.",
      "Move the comment inside the object or delete it.", R"({"joints": {}, "clips": {}} // end)",
-     R"({"joints": {}, "clips": {}})", ""},
+     R"({"joints": {}, "clips": {}})", "", FixKind::safe,
+     "Deletes the comment after the top-level value."},
     {top_level_not_object, "S007", "top-level-not-object", E, SYN,
      "The top-level value is not an object.",
      "An armature file is one JSON object with the keys `joints` and `clips`.",
@@ -90,7 +92,8 @@ constexpr Rule kRules[] = {
     {byte_order_mark, "S010", "byte-order-mark", I, SYN, "The file starts with a UTF-8 BOM.",
      "A byte order mark is allowed but unnecessary in UTF-8; some JSON tools reject it.",
      "Forge skips the BOM.", "Save the file as UTF-8 without BOM.",
-     "\xEF\xBB\xBF{\"joints\": {}, \"clips\": {}}", R"({"joints": {}, "clips": {}})", ""},
+     "\xEF\xBB\xBF{\"joints\": {}, \"clips\": {}}", R"({"joints": {}, "clips": {}})", "",
+     FixKind::safe, "Deletes the byte order mark."},
     {asm_file, "S011", "asm-file", I, SYN,
      "The file is an animation state machine, not an armature.",
      "Forge recognises files by how they are loaded, not by folder: a file with `parameters`, "
@@ -109,12 +112,16 @@ constexpr Rule kRules[] = {
      "variable-clip objects the earlier value is discarded unread. At the top level both copies "
      "are bound in order, so an invalid first copy still fails the load.",
      "Delete one of the two entries, or merge them.", R"("0": [1.0], "0": [0.5])", R"("0": [0.5])",
-     R"("0": [1.0])"},
+     R"("0": [1.0])", FixKind::safe,
+     "Deletes the copy Forge ignores (the earlier one); in a map only when the two copies are next "
+     "to each other, since there the first one's position counts."},
     {unknown_key, "K102", "unknown-key", W, VAL, "A key that Forge does not read.",
      "Only the documented keys have an effect; an unknown key is usually a typo of a real one.",
      "Gson ignores unknown keys at every level, so the intended setting silently has no effect.",
      "Use the key the documentation names (see the suggestion), or delete it.",
-     R"("interp": "nearest")", R"("interpolation": "nearest")", R"("interpolation": "nearest")"},
+     R"("interp": "nearest")", R"("interpolation": "nearest")", R"("interpolation": "nearest")",
+     FixKind::unsafe,
+     "Renames the key to the one known key it is closest to, when there is exactly one."},
     {missing_key, "K103", "missing-key", E, VAL, "A required key is missing.",
      "`joints` and `clips` (top level), `joint_clips` and `events` (clip), `variable`, `type`, "
      "`interpolation` and `samples` (variable clip) are required.",
@@ -124,7 +131,9 @@ constexpr Rule kRules[] = {
      "`interpolation` or `samples` on every evaluation (NullPointerException).",
      "Add the key; an empty object `{}` is fine for `events` and `joint_clips`.",
      R"("joint_clips": {...})", R"("joint_clips": {...}, "events": {})",
-     R"("joint_clips": {...}, "events": {"0.5": "opened"})"},
+     R"("joint_clips": {...}, "events": {"0.5": "opened"})", FixKind::safe,
+     "Adds `\"events\": {}` to a clip or `\"type\": \"uniform\"` to a variable clip; other keys "
+     "have no evident value."},
     {null_value, "K104", "null-value", E, VAL, "`null` where Forge binds a value.",
      "null is never a valid joint, clip, weight, sample, event text, variable clip or setting.",
      "Guava's immutable maps and lists throw NullPointerException at load (the model fails); null "
@@ -144,7 +153,9 @@ constexpr Rule kRules[] = {
      "is an object. Gson also accepts `[[key, value], ...]`, but no other tool understands it.",
      "Gson's map adapter loads the pair form like the object form.", "Write the map as an object.",
      R"("joints": [["lid", {"0": [1.0]}]])", R"("joints": {"lid": {"0": [1.0]}})",
-     R"("joints": {"lid": {"0": [1.0]}})"},
+     R"("joints": {"lid": {"0": [1.0]}})", FixKind::safe,
+     "Rewrites the pairs as an object with the same keys in the same order (not when a key "
+     "repeats)."},
     {duplicate_pair_key, "K107", "duplicate-pair-key", E, VAL,
      "A key repeated in a map written as pairs.",
      "In the pair-array form Gson builds the map itself and refuses repeated keys.",
@@ -157,7 +168,8 @@ constexpr Rule kRules[] = {
      "the grammar says float and strict tools disagree.",
      R"(The string is parsed as a number (`" 2 "`, `"1e1"` and `"0x1p-1"` all work).)",
      "Remove the quotes.", R"("samples": [0, "90"])", R"("samples": [0, 90])",
-     R"("samples": [0, 90])"},
+     R"("samples": [0, 90])", FixKind::safe,
+     "Writes the number without quotes, as the same double."},
     {invalid_number, "K109", "invalid-number", E, VAL,
      "A string where a number is expected that is not a number.",
      "Forge reads a string in `samples` or a weight array with Double.parseDouble.",
@@ -185,7 +197,8 @@ constexpr Rule kRules[] = {
      "an element; `+2` and `01` work but look like mistakes.",
      "Integer.parseInt accepts the key; a negative index never matches, so the entry does nothing.",
      "Write the plain index (`2`, `1`).", R"("lid": {"+0": [1.0]})", R"("lid": {"0": [1.0]})",
-     R"("lid": {"0": [1.0]})"},
+     R"("lid": {"0": [1.0]})", FixKind::safe,
+     "Writes the index as the plain integer Integer.parseInt reads (not for negative ones)."},
     {empty_weights, "J204", "empty-weights", E, VAL, "A weight array with no weight.",
      R"(Each element entry needs exactly one weight: `"0": [1.0]`.)",
      "Forge reads weights[0]: ArrayIndexOutOfBoundsException at render time, as soon as the joint "
@@ -195,7 +208,8 @@ constexpr Rule kRules[] = {
     {extra_weights, "J205", "extra-weights", W, VAL, "A weight array with more than one weight.",
      "The documentation expects exactly one value in the array.",
      "Only the first weight is used; the rest are ignored.", "Keep only the first weight.",
-     R"("lid": {"0": [1.0, 0.5]})", R"("lid": {"0": [1.0]})", R"("lid": {"0": [1.0]})"},
+     R"("lid": {"0": [1.0, 0.5]})", R"("lid": {"0": [1.0]})", R"("lid": {"0": [1.0]})",
+     FixKind::safe, "Deletes every weight after the first."},
     {non_finite_weight, "J206", "non-finite-weight", E, VAL,
      "A weight that is NaN, infinite or beyond float range.",
      "A weight is averaged into the element's matrix.",
@@ -208,7 +222,7 @@ constexpr Rule kRules[] = {
      "Forge divides by the sum of weights: a lone weight of 2 acts like 1; negative weights can "
      "cancel other joints or make the element untransformed (sum <= 1e-5).",
      "Use a weight between 0 and 1.", R"("lid": {"0": [2]})", R"("lid": {"0": [1.0]})",
-     R"("lid": {"0": [1.0]})"},
+     R"("lid": {"0": [1.0]})", FixKind::unsafe, "Clamps the weight into [0, 1]."},
     {zero_weight, "J208", "zero-weight", W, VAL, "A weight of 0.",
      "A joint with weight 0 contributes nothing to the element.",
      "If no other joint moves the element, the sum of weights is below 1e-5 and the element is "
@@ -220,7 +234,8 @@ constexpr Rule kRules[] = {
      "A clip can only move joints that exist; an undeclared name is usually a typo.",
      "Forge evaluates the variables but no element follows them: the clip does nothing there.",
      "Declare the joint under `joints` or fix the name.", R"("joint_clips": {"lidd": [)",
-     R"("joint_clips": {"lid": [)", R"("joint_clips": {"lid": [)"},
+     R"("joint_clips": {"lid": [)", R"("joint_clips": {"lid": [)", FixKind::unsafe,
+     "Renames the joint to the one declared joint it is closest to, when there is exactly one."},
     {unused_joint, "J210", "unused-joint", I, VAL, "A joint that no clip animates.",
      "Every declared joint is usually moved by at least one clip.",
      "The joint's elements are never transformed.", "Animate the joint in a clip, or remove it.",
@@ -236,12 +251,14 @@ constexpr Rule kRules[] = {
      "The documentation lists `loop` for every clip; leaving it out hides a decision.",
      "Missing or null means false: the clip does not loop (and its time still wraps at 1).",
      R"(Write `"loop": true` or `"loop": false`.)", R"({"joint_clips")",
-     R"({"loop": true, "joint_clips")", R"({"loop": true, "joint_clips")"},
+     R"({"loop": true, "joint_clips")", R"({"loop": true, "joint_clips")", FixKind::safe,
+     "Adds `\"loop\": false` (or replaces `null` with `false`), what Forge reads."},
     {loop_as_string, "C302", "loop-as-string", W, VAL, "`loop` written as a string.",
      "`loop` is a boolean.",
      R"(Boolean.parseBoolean: only "true" in any case is true; "yes" or "1" mean false.)",
      "Write `true` or `false` without quotes.", R"("loop": "true")", R"("loop": true)",
-     R"("loop": true)"},
+     R"("loop": true)", FixKind::safe,
+     "Writes the boolean Boolean.parseBoolean reads from the string."},
     {empty_clip, "C303", "empty-clip", I, VAL, "A clip that animates nothing and fires no events.",
      "Such clips are sometimes used as a rest pose on purpose; otherwise they are unfinished.",
      "The clip is the identity: nothing moves.", "Add joint clips or events, or remove it.",
@@ -264,19 +281,21 @@ constexpr Rule kRules[] = {
      "Gson turns an unknown name into null; EnumSet.add(null) throws NullPointerException when the "
      "clip is first used, and the clip fails on every later use too.",
      "Use one of the 14 names (see the suggestion).", R"("variable": "Angle")",
-     R"("variable": "angle")", R"("variable": "angle")"},
+     R"("variable": "angle")", R"("variable": "angle")", FixKind::unsafe,
+     "Replaces the name with the one variable it is closest to, when there is exactly one."},
     {type_not_uniform, "V402", "type-not-uniform", E, VAL, R"(`type` is not "uniform".)",
      R"(The documentation: the type attribute is currently ignored, but must be "uniform".)",
      R"(Forge never reads `type`; any value behaves like "uniform".)",
      R"(Write `"type": "uniform"`.)", R"("type": "keyframed")", R"("type": "uniform")",
-     R"("type": "uniform")"},
+     R"("type": "uniform")", FixKind::safe, "Writes `\"uniform\"` (Forge never reads `type`)."},
     {unknown_interpolation, "V403", "unknown-interpolation", E, VAL,
      "`interpolation` is not `linear` or `nearest`.",
      "Only `linear` and `nearest` exist (case-sensitive).",
      "Gson turns an unknown name into null; every evaluation of that variable throws "
      "NullPointerException at render time.",
      "Use `linear` or `nearest`.", R"("interpolation": "LINEAR")", R"("interpolation": "linear")",
-     R"("interpolation": "linear")"},
+     R"("interpolation": "linear")", FixKind::unsafe,
+     "Replaces the name with the one interpolation it is closest to, when there is exactly one."},
     {empty_samples, "V404", "empty-samples", E, VAL, "`samples` is an empty array.",
      "A variable needs at least one sample.",
      "Every evaluation throws ArrayIndexOutOfBoundsException at render time.",
@@ -344,13 +363,16 @@ constexpr Rule kRules[] = {
      R"(Write times as plain decimals (`0.5`). Forms like `" 0.5"`, `+0.5`, `5e-1`, `0x1p-1` or )"
      "`0.5f` work in Java only.",
      "Float.parseFloat accepts the form.", "Write the plain decimal.", R"("+0.5": "opened")",
-     R"("0.5": "opened")", R"("0.5": "opened")"},
+     R"("0.5": "opened")", R"("0.5": "opened")", FixKind::safe,
+     "Writes the time in its plain form, the same float."},
     {duplicate_event_time, "E505", "duplicate-event-time", W, VAL,
      "Two event times that are the same float.",
      R"(`"0.5"` and `"0.50"` are different keys but the same time.)",
      "The events collapse: the key later in the file wins and the other event never fires.",
      "Keep one event per time.", R"("0.5": "opened", "0.50": "closed")", R"("0.5": "opened")",
-     R"("0.5": "opened")"},
+     R"("0.5": "opened")", FixKind::safe,
+     "Deletes the earlier event, which Forge replaces with the later one (only for times that are "
+     "the same float)."},
     {event_not_string, "E506", "event-not-string", W, VAL, "An event text that is not a string.",
      "Event texts are strings.",
      R"(Gson converts numbers and booleans to text (`5` becomes "5", but `-0` becomes "0").)",
@@ -458,6 +480,18 @@ std::string example_document(const Rule& rule, std::string_view fragment) {
     }
     return std::string(base.substr(0, from)) + replacement +
            std::string(base.substr(to + after.size()));
+}
+
+std::string_view fix_kind_name(FixKind kind) {
+    switch (kind) {
+        case FixKind::none:
+            return "none";
+        case FixKind::safe:
+            return "safe";
+        case FixKind::unsafe:
+            return "unsafe";
+    }
+    return "none";
 }
 
 std::span<const Rule> all_rules() {

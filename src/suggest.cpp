@@ -60,6 +60,22 @@ std::optional<std::string_view> closest_name(std::string_view written,
     return best;
 }
 
+std::optional<std::string_view> sole_closest_name(std::string_view written,
+                                                  std::span<const std::string_view> candidates) {
+    const std::optional<std::string_view> best = closest_name(written, candidates);
+    if (!best) return std::nullopt;
+    const std::string folded = lower(written);
+    const std::size_t distance = edit_distance(folded, lower(*best));
+    for (std::string_view c : candidates) {
+        if (c == *best) continue;
+        const std::string other = lower(c);
+        if (other == folded) return std::nullopt;
+        if (folded.size() >= 3 && other.starts_with(folded)) return std::nullopt;
+        if (edit_distance(folded, other) <= distance) return std::nullopt;
+    }
+    return best;
+}
+
 std::string did_you_mean(std::string_view written, std::span<const std::string_view> candidates,
                          std::string_view fallback) {
     if (auto best = closest_name(written, candidates)) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,34 @@ struct Related {
     static Related at(Span span, std::string message) { return {span, std::move(message), {}, {}}; }
 };
 
+// A fix is byte-range edits of the file the diagnostic belongs to (clang's fix-its), made where
+// the diagnostic is made. Safe: the fixed file does in Forge what the original does, or the
+// original fails and the fix has one evident meaning. Unsafe: a guess (--unsafe-fixes).
+enum class Applicability : std::uint8_t { safe, unsafe };
+std::string_view applicability_name(Applicability a);
+
+struct Edit {
+    Span span;  // the bytes replaced (an insertion when begin == end)
+    // When set, the edit ends where this token begins instead (a member up to the next key);
+    // locate() resolves it into span.end.
+    std::optional<Span> until;
+    std::string content;  // what replaces them
+    Position start;       // filled by locate()
+    Position end;
+
+    static Edit replace(Span span, std::string content) {
+        return {span, std::nullopt, std::move(content), {}, {}};
+    }
+    static Edit insert(std::size_t at, std::string content) {
+        return {Span::exact_range(at, at), std::nullopt, std::move(content), {}, {}};
+    }
+};
+
+struct Fix {
+    Applicability applicability = Applicability::safe;
+    std::vector<Edit> edits;  // non-overlapping; applied all together or not at all
+};
+
 struct Diagnostic {
     RuleId rule = RuleId::not_json;
     Severity severity = Severity::error;
@@ -74,6 +103,7 @@ struct Diagnostic {
     // Set when a later duplicate key discards the value this diagnostic is about (Forge
     // never binds it), so the diagnostic is not reported.
     bool discarded = false;
+    std::optional<Fix> fix;
 };
 
 // Warnings and infos kept per file; the rest are counted.
@@ -107,6 +137,16 @@ struct FileReport {
     Tally tally;                          // every diagnostic the policy kept, shown or not
     bool unreadable = false;              // the path could not be read (exit status 2)
     std::string read_error;
+    // Where the checked bytes came from, for --fix: a file on disk (its path), standard input,
+    // or an archive member (never rewritten).
+    enum class Origin : std::uint8_t { file, standard_input, archive_member };
+    Origin origin = Origin::file;
+    std::string file_path;  // the file on disk, when origin is file
+    // With RunOptions::fix, for a file with fixes: its bytes and what the fixes make of them
+    // (the pipeline changes nothing; the CLI writes), and the rule of each fix applied.
+    std::optional<std::string> original_text;
+    std::optional<std::string> fixed_text;
+    std::vector<RuleId> fixed;
 };
 
 struct Summary {

@@ -48,6 +48,9 @@ struct Field {
     NodeId value;
     Presence presence;
     RuleId when_missing = RuleId::missing_key;  // for required and expected fields
+    // The value `check --fix` adds when the field is missing: only where the file means the
+    // same with it (what Forge reads for a missing one) or has one evident meaning. Empty: none.
+    std::string_view added_when_missing = {};
 };
 
 // The numbers a number node takes without an error or a warning. Forge casts every number to a

@@ -20,6 +20,11 @@ std::optional<Severity> severity_from_name(std::string_view name);
 // other files too, and run on the facts of a whole pack (src/pack/).
 enum class RuleKind : std::uint8_t { syntax, value, pack };
 
+// Whether armlint can fix a rule's findings itself (`check --fix`), and how sure the fix is:
+// safe fixes are applied by --fix, unsafe ones only with --unsafe-fixes as well.
+enum class FixKind : std::uint8_t { none, safe, unsafe };
+std::string_view fix_kind_name(FixKind kind);
+
 enum class RuleId : std::uint16_t {
     // S: syntax and encoding
     not_json,
@@ -105,6 +110,9 @@ struct Rule {
     // occurrence). A `...` in it stands for the text in between, which a `...` in a fragment
     // keeps. Empty: the fragments are whole files. See example_document().
     std::string_view example_target;
+    FixKind fix_kind = FixKind::none;  // what `check --fix` can do about it
+    // For a fixable rule: what the fix does, when it applies (explain prints it).
+    std::string_view automatic_fix = {};
 };
 
 // The armature every rule's example is an edit of: no rule fires on it.

@@ -17,6 +17,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 std::optional<std::string_view> closest_name(std::string_view written,
                                              std::span<const std::string_view> candidates);
 
+// closest_name, when no other candidate is as close: the one name a fix may put in its place.
+std::optional<std::string_view> sole_closest_name(std::string_view written,
+                                                  std::span<const std::string_view> candidates);
+
 // The help line for a name nobody knows: "did you mean `x`?" when a candidate is close, else
 // `fallback` followed by every candidate ("`a`, `b`, `c`").
 std::string did_you_mean(std::string_view written, std::span<const std::string_view> candidates,

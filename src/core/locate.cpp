@@ -43,6 +43,20 @@ void resolve_begin(Source& source, Span& span) {
     span.start = SpanStart::exact;
 }
 
+// An edit's bytes, exact: its begin, and its end where it runs up to the start of a token.
+void resolve_edits(Source& source, Fix& fix, std::vector<std::size_t>& targets) {
+    for (Edit& e : fix.edits) {
+        resolve_begin(source, e.span);
+        if (e.until) {
+            resolve_begin(source, *e.until);
+            e.span.end = e.until->begin;
+            e.until.reset();
+        }
+        targets.push_back(e.span.begin);
+        targets.push_back(e.span.end);
+    }
+}
+
 struct Placed {
     Position position;
     std::size_t line_start = 0;
@@ -123,6 +137,7 @@ void locate(Source& source, std::vector<Diagnostic>& diagnostics) {
             targets.push_back(r.span.begin);
             targets.push_back(r.span.end);
         }
+        if (d.fix) resolve_edits(source, *d.fix, targets);
     }
     const auto placed = place_offsets(source, std::move(targets));
     auto place = [&](const Span& span, Location& location, bool excerpt) {
@@ -135,6 +150,12 @@ void locate(Source& source, std::vector<Diagnostic>& diagnostics) {
         place(d.span, d.location, true);
         for (Related& r : d.related) {
             if (r.span.file == kThisFile) place(r.span, r.location, false);
+        }
+        if (d.fix) {
+            for (Edit& e : d.fix->edits) {
+                e.start = placed.at(e.span.begin).position;
+                e.end = placed.at(e.span.end).position;
+            }
         }
     }
     std::stable_sort(diagnostics.begin(), diagnostics.end(),

@@ -1,0 +1,132 @@
+#include "fix/make_fix.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace armlint {
+
+std::string_view applicability_name(Applicability a) {
+    return a == Applicability::safe ? "safe" : "unsafe";
+}
+
+}  // namespace armlint
+
+namespace armlint::fix {
+
+namespace {
+
+bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
+
+// JSON's number grammar: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
+bool is_json_number(std::string_view s, bool& integer) {
+    std::size_t i = 0;
+    integer = true;
+    if (i < s.size() && s[i] == '-') ++i;
+    if (i >= s.size() || !is_digit(s[i])) return false;
+    if (s[i] == '0') {
+        ++i;
+    } else {
+        while (i < s.size() && is_digit(s[i]))
+            ++i;
+    }
+    if (i < s.size() && s[i] == '.') {
+        integer = false;
+        ++i;
+        if (i >= s.size() || !is_digit(s[i])) return false;
+        while (i < s.size() && is_digit(s[i]))
+            ++i;
+    }
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        integer = false;
+        ++i;
+        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+        if (i >= s.size() || !is_digit(s[i])) return false;
+        while (i < s.size() && is_digit(s[i]))
+            ++i;
+    }
+    return i == s.size();
+}
+
+// Double.parseDouble trims every character up to ' ' from both ends.
+std::string_view java_trim(std::string_view s) {
+    while (!s.empty() && static_cast<unsigned char>(s.front()) <= ' ')
+        s.remove_prefix(1);
+    while (!s.empty() && static_cast<unsigned char>(s.back()) <= ' ')
+        s.remove_suffix(1);
+    return s;
+}
+
+}  // namespace
+
+Fix one_edit(Applicability applicability, Edit edit) {
+    Fix fix;
+    fix.applicability = applicability;
+    fix.edits.push_back(std::move(edit));
+    return fix;
+}
+
+void attach(Diagnostic* d, Fix fix) {
+    if (d != nullptr) d->fix = std::move(fix);
+}
+
+std::string json_string(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (u < 0x20) {
+            out += fmt::format("\\u{:04x}", u);
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::optional<std::string> json_number_literal(std::string_view written, double value) {
+    if (!std::isfinite(value)) return std::nullopt;
+    const std::string_view trimmed = java_trim(written);
+    bool integer = false;
+    // Gson reads an integer literal as a long, so `-0` would lose its sign.
+    const bool negative_zero = value == 0 && std::signbit(value);
+    if (is_json_number(trimmed, integer) && !(integer && negative_zero)) {
+        return std::string(trimmed);
+    }
+    if (negative_zero) return "-0.0";
+    return fmt::format("{}", value);
+}
+
+std::string plain_decimal(float value) {
+    if (value == 0) return "0";
+    std::string shortest = fmt::format("{}", value);
+    const std::size_t e = shortest.find('e');
+    if (e == std::string::npos) return shortest;
+    // d.ddde±N: move the point N places.
+    const int exponent = std::atoi(shortest.c_str() + e + 1);
+    std::string mantissa = shortest.substr(0, e);
+    const bool negative = !mantissa.empty() && mantissa[0] == '-';
+    if (negative) mantissa.erase(0, 1);
+    std::string digits;
+    for (char c : mantissa) {
+        if (c != '.') digits += c;
+    }
+    const int point = 1 + exponent;  // digits before the point
+    std::string out;
+    if (point <= 0) {
+        out = "0." + std::string(static_cast<std::size_t>(-point), '0') + digits;
+    } else if (static_cast<std::size_t>(point) >= digits.size()) {
+        out = digits + std::string(static_cast<std::size_t>(point) - digits.size(), '0');
+    } else {
+        out = digits.substr(0, static_cast<std::size_t>(point)) + "." +
+              digits.substr(static_cast<std::size_t>(point));
+    }
+    return negative ? "-" + out : out;
+}
+
+}  // namespace armlint::fix

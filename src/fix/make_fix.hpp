@@ -1,0 +1,31 @@
+// What a check site needs to attach a fix to its diagnostic: the replacement texts written the
+// way Forge reads them back. The edits themselves are plain data (diagnostic.hpp).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "armlint/diagnostic.hpp"
+
+namespace armlint::fix {
+
+// A fix of one edit.
+Fix one_edit(Applicability applicability, Edit edit);
+// Attaches `fix` to `d` when `d` was kept (report() returns nullptr for diagnostics it only
+// counts).
+void attach(Diagnostic* d, Fix fix);
+
+// `text` as a JSON string literal, quotes included.
+std::string json_string(std::string_view text);
+
+// A JSON number literal that Gson reads as `value` where a float is expected: `written` itself
+// (trimmed) when it already is one, else the shortest form of the double. None for NaN and the
+// infinities, which JSON cannot write.
+std::optional<std::string> json_number_literal(std::string_view written, double value);
+
+// `value` in plain decimal notation (no exponent, no sign for 0), the shortest text that
+// Float.parseFloat reads back as the same float.
+std::string plain_decimal(float value);
+
+}  // namespace armlint::fix
