@@ -17,6 +17,10 @@ namespace armlint::json {
 // what it builds).
 struct KeyEntry {
     std::size_t key_end = 0;  // one past the key token's closing quote
+    // The latest copy of the key so far, and the key that followed its member (0: none yet):
+    // deleting the copy means deleting from one to the other.
+    std::size_t copy_key_end = 0;
+    std::size_t follower_key_end = 0;
     DiagnosticSink::Mark diag_begin;
     DiagnosticSink::Mark diag_end;
     std::size_t user = SIZE_MAX;

@@ -6,6 +6,7 @@
 #include <cctype>
 
 #include "armlint/utf8.hpp"
+#include "fix/make_fix.hpp"
 #include "json/token_start.hpp"
 #include "json/walker_core.hpp"
 
@@ -36,9 +37,56 @@ void WalkerCore::scan_comments(std::size_t token_end, bool is_string) {
         comment_gap_ = last_token_end_;
         char next = 0;
         stream_.byte_at(slash + 1, next);
-        report(RuleId::comment, Span::exact_range(slash, slash + 2), container_pointer(),
-               next == '*' ? "block comment `/* */`" : "line comment `//`");
+        Diagnostic* d =
+            report(RuleId::comment, Span::exact_range(slash, slash + 2), container_pointer(),
+                   next == '*' ? "block comment `/* */`" : "line comment `//`");
+        if (const std::optional<Span> gap = comment_run(slash)) {
+            fix::attach(d, fix::one_edit(Applicability::safe, Edit::replace(*gap, "")));
+        }
     }
+}
+
+// The comments from the one at `slash` to the next token, with the blanks around them: the
+// whole lines when they have nothing else on them, else from after the previous token. None
+// when a comment runs past the bytes at hand.
+std::optional<Span> WalkerCore::comment_run(std::size_t slash) const {
+    char c = 0, next = 0;
+    auto at = [this](std::size_t i, char& ch) { return stream_.byte_at(i, ch); };
+    std::size_t i = slash, comments_end = slash;
+    while (at(i, c)) {
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+            ++i;
+            continue;
+        }
+        if (c != '/' || !at(i + 1, next) || (next != '/' && next != '*')) break;
+        if (next == '/') {
+            i += 2;
+            while (at(i, c) && c != '\n' && c != '\r')
+                ++i;
+        } else {
+            i += 2;
+            bool closed = false;
+            while (!closed && at(i, c)) {
+                closed = c == '*' && at(i + 1, next) && next == '/';
+                i += closed ? 2 : 1;
+            }
+            if (!closed) return std::nullopt;
+        }
+        comments_end = i;
+    }
+    if (comments_end == slash) return std::nullopt;
+    std::size_t begin = slash;
+    while (begin > last_token_end_ && at(begin - 1, c) && (c == ' ' || c == '\t'))
+        --begin;
+    std::size_t end = comments_end;
+    while (at(end, c) && (c == ' ' || c == '\t'))
+        ++end;
+    const bool line_starts = begin == 0 || (at(begin - 1, c) && c == '\n');
+    if (line_starts && at(end, c) && (c == '\n' || c == '\r')) {
+        end += c == '\r' && at(end + 1, next) && next == '\n' ? 2 : 1;
+        return Span::exact_range(begin, end);
+    }
+    return Span::exact_range(begin, comments_end);
 }
 
 // The opening quote of the string token ending at `string_end`. A string too long to look back
@@ -90,6 +138,8 @@ void WalkerCore::check_trailing_comma(std::size_t close_offset) {
     Diagnostic* d =
         report(RuleId::trailing_comma, Span::exact_range(comma, comma + 1), container_pointer(),
                fmt::format("trailing comma before `{}`", in_array ? ']' : '}'));
+    fix::attach(d, fix::one_edit(Applicability::safe,
+                                 Edit::replace(Span::exact_range(comma, comma + 1), "")));
     if (d != nullptr) {
         d->note = in_array ? "Lenient Gson reads an extra null element here; Forge cannot bind it "
                              "and the model fails to load."
@@ -224,10 +274,29 @@ bool WalkerCore::report_huge_number(Span span) {
     return true;
 }
 
+// Everything after the top-level value from its end on (only blanks and comments are there),
+// keeping the file's last line break.
+Edit WalkerCore::trailing_comment_deletion(std::size_t slash) const {
+    char c = 0;
+    std::size_t begin = slash;
+    while (begin > last_token_end_ && stream_.byte_at(begin - 1, c) &&
+           (c == ' ' || c == '\t' || c == '\n' || c == '\r')) {
+        --begin;
+    }
+    const std::size_t end = stream_.bytes_loaded();
+    std::string ending;
+    if (end > 0 && stream_.byte_at(end - 1, c) && c == '\n') {
+        ending = end > 1 && stream_.byte_at(end - 2, c) && c == '\r' ? "\r\n" : "\n";
+    }
+    return Edit::replace(Span::exact_range(begin, end), ending);
+}
+
 bool WalkerCore::finish(bool parse_ok, int error_code, std::size_t error_offset) {
     if (stream_.starts_with_bom()) {
-        report(RuleId::byte_order_mark, Span::exact_range(0, 3), "",
-               "the file starts with a UTF-8 byte order mark");
+        Diagnostic* d = report(RuleId::byte_order_mark, Span::exact_range(0, 3), "",
+                               "the file starts with a UTF-8 byte order mark");
+        fix::attach(d,
+                    fix::one_edit(Applicability::safe, Edit::replace(Span::exact_range(0, 3), "")));
     }
     if (!parse_ok) {
         report_parse_error(error_code, error_offset);
@@ -242,8 +311,9 @@ bool WalkerCore::finish(bool parse_ok, int error_code, std::size_t error_offset)
         const std::size_t slash = stream_.next_slash();
         while (stream_.has_pending_slashes())
             stream_.pop_slash();
-        report(RuleId::comment_after_value, Span::exact_range(slash, slash + 2), "",
-               "comment after the top-level value");
+        Diagnostic* d = report(RuleId::comment_after_value, Span::exact_range(slash, slash + 2), "",
+                               "comment after the top-level value");
+        fix::attach(d, fix::one_edit(Applicability::safe, trailing_comment_deletion(slash)));
         return false;
     }
     syntax_ok_ = true;

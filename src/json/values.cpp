@@ -7,6 +7,7 @@
 
 #include "armlint/java_numbers.hpp"
 #include "armlint/utf8.hpp"
+#include "fix/make_fix.hpp"
 #include "json/walker_core.hpp"
 
 namespace armlint::json {
@@ -136,8 +137,11 @@ std::optional<double> WalkerCore::float_from_string(std::string_view text, Span 
                fmt::format("`\"{}\"` is not a number", shown(text)));
         return std::nullopt;
     }
-    report(RuleId::number_as_string, span, value_pointer(),
-           fmt::format("the number `{}` is written as a string", shown(text)));
+    Diagnostic* d = report(RuleId::number_as_string, span, value_pointer(),
+                           fmt::format("the number `{}` is written as a string", shown(text)));
+    if (const std::optional<std::string> literal = fix::json_number_literal(text, *value)) {
+        fix::attach(d, fix::one_edit(Applicability::safe, Edit::replace(span, *literal)));
+    }
     return value;
 }
 

@@ -155,6 +155,7 @@ class Walker : public WalkerCore {
         const Slot slot = next_slot(kind, span);
         check_too_many(span);
         if (slot.kind == SlotKind::pair_key) {
+            rewrite_pair_key(kind, text, span);
             take_map_key(
                 top(), kind == JsonKind::number ? scalar_text_before(span.end) : std::string(text),
                 true);

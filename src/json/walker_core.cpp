@@ -30,9 +30,11 @@ Slot WalkerCore::next_slot(JsonKind kind, Span span) {
         case FrameMode::pair_list:
             ++frame.count;
             if (kind == JsonKind::array) {
+                rewrite_pair_open(span.end - 1);
                 push(frame.node, FrameMode::pair_entry, span.end - 1);
                 return {SlotKind::none, 0};
             }
+            pair_rewrite_impossible();
             report(RuleId::wrong_kind, span, value_pointer(),
                    fmt::format("expected a [key, value] pair in the {}, found {}",
                                spec(frame.node).label, kind_name(kind)));
@@ -46,12 +48,17 @@ Slot WalkerCore::next_slot(JsonKind kind, Span span) {
                     kind == JsonKind::boolean) {
                     return {SlotKind::pair_key, 0};
                 }
+                pair_rewrite_impossible();
                 report(
                     RuleId::wrong_kind, span, value_pointer(),
                     fmt::format("the key of a pair must be a string, found {}", kind_name(kind)));
                 return {SlotKind::value, grammar_.ignored};
             }
-            if (frame.count == 2) return {SlotKind::value, frame.child};
+            if (frame.count == 2) {
+                rewrite_pair_separator();
+                return {SlotKind::value, frame.child};
+            }
+            pair_rewrite_impossible();
             report(RuleId::wrong_kind, span, value_pointer(),
                    "a pair has exactly two elements, [key, value]; this is a third one");
             return {SlotKind::value, grammar_.ignored};
@@ -79,8 +86,11 @@ bool WalkerCore::open_container(JsonKind kind, NodeId slot, std::size_t begin) {
             if (is_object) {
                 push(slot, FrameMode::map, begin);
             } else {
-                report(RuleId::pair_array_map, span, value_pointer(),
-                       fmt::format("the {} is written as an array of [key, value] pairs", s.label));
+                start_pair_rewrite(
+                    report(RuleId::pair_array_map, span, value_pointer(),
+                           fmt::format("the {} is written as an array of [key, value] pairs",
+                                       s.label)),
+                    begin);
                 push(slot, FrameMode::pair_list, begin);
             }
             return true;
@@ -160,6 +170,7 @@ Frame* WalkerCore::closing_frame() {
     }
     close_member(frame);
     if (frame.mode == FrameMode::pair_entry && frame.count < 2) {
+        pair_rewrite_impossible();
         report(RuleId::wrong_kind, Span::exact_range(frame.begin, bracket_end()),
                container_pointer(), "a pair needs two elements, [key, value]");
     }
@@ -168,6 +179,9 @@ Frame* WalkerCore::closing_frame() {
 
 void WalkerCore::pop_frame() {
     const Frame& frame = frames_.back();
+    if (frame.mode == FrameMode::pair_list || frame.mode == FrameMode::pair_entry) {
+        rewrite_pair_close(frame, stream_.Tell());
+    }
     if (frame.mode == FrameMode::object) field_slots_.resize(frame.first_field_slot);
     if (frame.mode == FrameMode::map || frame.mode == FrameMode::pair_list) --open_maps_;
     frames_.pop_back();
@@ -182,7 +196,7 @@ void WalkerCore::set_key(Frame& frame, std::string_view key) {
 }
 
 const Field* WalkerCore::object_key(Frame& frame, std::string_view key, bool& duplicate) {
-    close_member(frame);
+    close_member(frame, true);
     set_key(frame, key);
     duplicate = false;
     const NodeSpec& s = spec(frame.node);
@@ -191,18 +205,20 @@ const Field* WalkerCore::object_key(Frame& frame, std::string_view key, bool& du
     if (field == nullptr) {
         frame.child = grammar_.ignored;
         frame.field = -1;
-        if (!key.starts_with(kCommentKeyPrefix)) report_unknown_key(s, key, key_span);
+        if (!key.starts_with(kCommentKeyPrefix)) report_unknown_key(frame, key, key_span);
         return nullptr;
     }
     const int index = static_cast<int>(field - s.fields.data());
     KeyEntry& seen = field_slots_[frame.first_field_slot + static_cast<std::size_t>(index)];
     if (frame.has_field(index)) {
         duplicate = true;
-        report_duplicate_key(s, key, key_span, seen.key_end);
+        report_duplicate_key(s, key, key_span, seen);
         if (s.duplicates == DuplicateKeys::last_wins) discard(seen.diag_begin, seen.diag_end);
     } else {
         seen.key_end = frame.key_end;
     }
+    seen.copy_key_end = frame.key_end;
+    seen.follower_key_end = 0;
     frame.present |= 1u << index;
     frame.field = index;
     seen.diag_begin = seen.diag_end = sink_.mark();
@@ -211,7 +227,7 @@ const Field* WalkerCore::object_key(Frame& frame, std::string_view key, bool& du
 }
 
 KeyEntry& WalkerCore::map_key(Frame& frame, std::string_view key, bool pair_form, bool& duplicate) {
-    close_member(frame);
+    close_member(frame, !pair_form);
     if (!pair_form) set_key(frame, key);
     const std::size_t key_end = stream_.Tell();
     const NodeSpec& s = spec(frame.node);
@@ -222,12 +238,15 @@ KeyEntry& WalkerCore::map_key(Frame& frame, std::string_view key, bool pair_form
     if (inserted) {
         seen.key_end = key_end;
     } else if (pair_form) {
+        pair_rewrite_impossible();  // Gson fails on it: the object form would load
         report(RuleId::duplicate_pair_key, Span::string_token(key_end), value_pointer(),
                fmt::format("`{}` appears twice in the {} written as pairs", shown(key), s.label));
     } else {
-        report_duplicate_key(s, key, Span::string_token(key_end), seen.key_end);
+        report_duplicate_key(s, key, Span::string_token(key_end), seen);
         if (s.duplicates == DuplicateKeys::last_wins) discard(seen.diag_begin, seen.diag_end);
     }
+    seen.copy_key_end = pair_form ? 0 : key_end;
+    seen.follower_key_end = 0;
     seen.diag_begin = seen.diag_end = sink_.mark();
     frame.entry = index;
     frame.entry_is_duplicate = duplicate;
@@ -242,16 +261,19 @@ bool WalkerCore::key_matches(const Frame& frame, std::string_view key) const {
 
 // Called when the member after the current key is complete: remembers which diagnostics its
 // value produced, so that a later duplicate key can discard them.
-void WalkerCore::close_member(Frame& frame) {
+// `by_key`: the next key closes it (the stream is at that key's end), not the closing bracket.
+void WalkerCore::close_member(Frame& frame, bool by_key) {
+    KeyEntry* entry = nullptr;
     if (frame.mode == FrameMode::object) {
         if (frame.field >= 0) {
-            field_slots_[frame.first_field_slot + static_cast<std::size_t>(frame.field)].diag_end =
-                sink_.mark();
+            entry = &field_slots_[frame.first_field_slot + static_cast<std::size_t>(frame.field)];
         }
     } else if (frame.mode == FrameMode::map || frame.mode == FrameMode::pair_entry) {
-        if (frame.entry != kNoEntry)
-            key_sets_[frame.key_set].entry(frame.entry).diag_end = sink_.mark();
+        if (frame.entry != kNoEntry) entry = &key_sets_[frame.key_set].entry(frame.entry);
     }
+    if (entry == nullptr) return;
+    entry->diag_end = sink_.mark();
+    if (by_key && frame.mode != FrameMode::pair_entry) entry->follower_key_end = stream_.Tell();
 }
 
 }  // namespace armlint::json

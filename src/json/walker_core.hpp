@@ -112,21 +112,41 @@ class WalkerCore {
     bool finish(bool parse_ok, int error_code, std::size_t error_offset);
     void check_trailing_comma(std::size_t close_offset);
     void check_utf8(std::string_view text, std::size_t end);
+    // A pair's key, for the K106 fix (pair_rewrite.cpp).
+    void rewrite_pair_key(JsonKind kind, std::string_view text, Span span);
 
   private:
     void push(NodeId node, FrameMode mode, std::size_t begin);
     void check_depth();
     void set_key(Frame& frame, std::string_view key);
-    void close_member(Frame& frame);
+    void close_member(Frame& frame, bool by_key = false);
     std::optional<double> float_from_string(std::string_view text, Span span);
-    void report_unknown_key(const NodeSpec& spec, std::string_view key, Span span);
+    void report_unknown_key(const Frame& frame, std::string_view key, Span span);
     void report_duplicate_key(const NodeSpec& spec, std::string_view key, Span span,
-                              std::size_t first_key_end);
+                              const KeyEntry& earlier);
     // syntax.cpp
     void scan_comments(std::size_t token_end, bool is_string);
     std::size_t find_string_begin(std::size_t string_end) const;
+    std::optional<Span> comment_run(std::size_t slash) const;
+    Edit trailing_comment_deletion(std::size_t slash) const;
     void report_parse_error(int error_code, std::size_t offset);
     bool report_huge_number(Span span);
+
+    // pair_rewrite.cpp: the object form of each open map written as pairs, built as its pairs
+    // arrive and attached to its K106 diagnostic when it closes.
+    struct PairRewrite {
+        std::size_t diagnostic = SIZE_MAX;  // its place in the sink, when kept
+        std::vector<Edit> edits;
+        bool possible = true;
+    };
+    void start_pair_rewrite(Diagnostic* reported, std::size_t open_bracket);
+    void rewrite_pair_open(std::size_t open_bracket);
+    void rewrite_pair_separator();
+    void rewrite_pair_close(const Frame& frame, std::size_t close_bracket);
+    void pair_rewrite_impossible() {
+        if (!pair_rewrites_.empty()) pair_rewrites_.back().possible = false;
+    }
+    std::vector<PairRewrite> pair_rewrites_;
 
     ChunkedStream& stream_;
     const Grammar& grammar_;

@@ -2,10 +2,12 @@
 // every kind shares (unknown, duplicate and missing keys).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
+#include "fix/make_fix.hpp"
 #include "json/pointer.hpp"
 #include "json/token_start.hpp"
 #include "json/walker_core.hpp"
@@ -75,7 +77,8 @@ std::string WalkerCore::scalar_text_before(std::size_t end) const {
     return text;
 }
 
-void WalkerCore::report_unknown_key(const NodeSpec& s, std::string_view key, Span span) {
+void WalkerCore::report_unknown_key(const Frame& frame, std::string_view key, Span span) {
+    const NodeSpec& s = spec(frame.node);
     Diagnostic* d = report(RuleId::unknown_key, span, value_pointer(),
                            fmt::format("unknown key `{}` in the {}", shown(key), s.label));
     if (d == nullptr) return;
@@ -86,14 +89,32 @@ void WalkerCore::report_unknown_key(const NodeSpec& s, std::string_view key, Spa
                            fmt::format("delete it, or start it with `{}` to keep it as a comment; "
                                        "the {} keys are ",
                                        kCommentKeyPrefix, s.label));
+    // The rename, unless the object already has that key (it would become a duplicate).
+    if (const auto sole = sole_closest_name(key, known)) {
+        const auto index =
+            static_cast<int>(std::find(known.begin(), known.end(), *sole) - known.begin());
+        if (!frame.has_field(index)) {
+            d->fix =
+                fix::one_edit(Applicability::unsafe, Edit::replace(span, fix::json_string(*sole)));
+        }
+    }
 }
 
 void WalkerCore::report_duplicate_key(const NodeSpec& s, std::string_view key, Span span,
-                                      std::size_t first_key_end) {
+                                      const KeyEntry& earlier) {
     Diagnostic* d = report(RuleId::duplicate_key, span, value_pointer(),
                            fmt::format("duplicate key `{}`", shown(key)));
     if (d == nullptr) return;
-    d->related.push_back(Related::at(Span::string_token(first_key_end), "first defined here"));
+    d->related.push_back(Related::at(Span::string_token(earlier.key_end), "first defined here"));
+    // Forge ignores the earlier copy: delete it, up to the key after it. In a map the kept value
+    // sits where the first key was, so only a copy right before this one can go unnoticed.
+    const bool in_order = s.shape != Shape::map || earlier.follower_key_end == span.end;
+    if (s.duplicates == DuplicateKeys::last_wins && earlier.copy_key_end != 0 &&
+        earlier.follower_key_end != 0 && in_order) {
+        Edit deletion = Edit::replace(Span::string_token(earlier.copy_key_end), "");
+        deletion.until = Span::string_token(earlier.follower_key_end);
+        d->fix = fix::one_edit(Applicability::safe, std::move(deletion));
+    }
     switch (s.duplicates) {
         case DuplicateKeys::last_wins:
             d->note = s.shape == Shape::map
@@ -119,6 +140,14 @@ void WalkerCore::report_missing_fields(const Frame& frame, std::string_view name
         if (frame.has_field(static_cast<int>(i)) || field.presence == Presence::optional) continue;
         Diagnostic* d = report(field.when_missing, span, container_pointer(),
                                fmt::format("the {} has no `{}`", name, field.key));
+        if (d != nullptr && !field.added_when_missing.empty()) {
+            // After the last member, so that the new one joins its line.
+            const std::string member =
+                fmt::format("\"{}\": {}", field.key, field.added_when_missing);
+            d->fix = fix::one_edit(
+                Applicability::safe,
+                Edit::insert(last_token_end_, frame.has_key ? ", " + member : member));
+        }
         if (d == nullptr || field.presence != Presence::required) continue;
         const NodeSpec& value = spec(field.value);
         if (!value.default_json.empty()) {

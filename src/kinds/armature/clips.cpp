@@ -46,6 +46,8 @@ void Handler::on_loop(const json::Scalar& value) {
         d->note = fmt::format("Forge reads it with Boolean.parseBoolean: \"{}\" means {}.",
                               shown(value.text), loops ? "true" : "false");
         d->help = fmt::format("write `\"loop\": {}`", loops ? "true" : "false");
+        d->fix =
+            fix::one_edit(Applicability::safe, Edit::replace(value.span, loops ? "true" : "false"));
     }
 }
 

@@ -49,6 +49,11 @@ void Handler::check_references() {
         if (auto best = closest_name(ref.joint, declared)) {
             d->help = fmt::format("did you mean `{}`?", shown(*best));
         }
+        if (auto sole = sole_closest_name(ref.joint, declared)) {
+            d->fix = fix::one_edit(
+                Applicability::unsafe,
+                Edit::replace(Span::string_token(ref.key_end), fix::json_string(*sole)));
+        }
     }
 }
 

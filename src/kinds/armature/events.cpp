@@ -1,6 +1,7 @@
 // Checks of `events`: event times (Float.parseFloat at clip init) and texts.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "armlint/evaluate.hpp"
@@ -29,6 +30,10 @@ void Handler::start_events(const json::Frame& frame) {
     clip_.event_owner.clear();
     clip_.event_entries = 0;
     clip_.events_begin = frame.begin;
+    time_fixes_.clear();
+    duplicate_time_fixes_.clear();
+    event_key_repeated_ = false;
+    raw_event_times_.clear();
     if (current_clip_index_ < facts_.clips.size()) facts_.clips[current_clip_index_].events.clear();
     if (current_clip_) current_clip_->events.clear();
 }
@@ -42,6 +47,7 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
                             bool duplicate, bool plain) {
     current_event_ = SIZE_MAX;
     if (duplicate) {
+        event_key_repeated_ = true;
         const std::size_t i = entry.user;  // index into clip_.event_times
         if (i < clip_.event_owner.size() && clip_.event_owner[i] == map.entry) {
             current_event_ = clip_.event_model_index[i];
@@ -57,6 +63,7 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
                        fmt::format("`\"{}\"` is not an event time", shown(key)));
         return;
     }
+    raw_event_times_.push_back(*time);
     if (!std::isfinite(*time)) {
         walker_.report(RuleId::non_finite_event_time, span, walker_.value_pointer(),
                        fmt::format("the event time `{}` is not finite", shown(key)));
@@ -68,6 +75,13 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
                 walker_.report(RuleId::unusual_event_time, span, walker_.value_pointer(),
                                fmt::format("the event time is written as `\"{}\"`", shown(key)))) {
             d->help = fmt::format("write `\"{}\"`", plain_time(*time));
+            // -0 stays a key of its own in Forge: writing it as 0 could merge two events.
+            if (!std::signbit(*time)) {
+                d->fix = fix::one_edit(
+                    Applicability::safe,
+                    Edit::replace(span, fmt::format("\"{}\"", fix::plain_decimal(*time))));
+                time_fixes_.emplace_back(walker_.sink().kept_count() - 1, *time);
+            }
         }
     }
     // An earlier time that collapses with this one (the same Float key), else one that fires at
@@ -94,6 +108,15 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
                     "Forge keeps both events (the Float keys -0 and 0 differ) and fires "
                     "both at the same time.";
             }
+            // The later raw key replaces the earlier one: the earlier member can go, up to the
+            // key after it.
+            const json::KeyEntry& earlier = walker_.key_set_of(map).entry(clip_.event_owner[same]);
+            if (collapses && earlier.follower_key_end != 0) {
+                Edit deletion = Edit::replace(Span::string_token(earlier.copy_key_end), "");
+                deletion.until = Span::string_token(earlier.follower_key_end);
+                d->fix = fix::one_edit(Applicability::safe, std::move(deletion));
+                duplicate_time_fixes_.push_back(walker_.sink().kept_count() - 1);
+            }
         }
     }
     if (collapses) {
@@ -113,6 +136,24 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
         if (current_clip_) current_clip_->events.push_back(Event{*time, {}});
     }
     clip_.event_model_index.push_back(current_event_);
+}
+
+// The time fixes hold when each raw key is written once (a repeated key keeps its value at its
+// first position, which deleting or rewriting a copy would move), and a rewritten time shares
+// its float with no other key (which of them wins depends on their order).
+void Handler::end_events() {
+    auto drop = [this](std::size_t i) { walker_.sink().kept(i).fix.reset(); };
+    for (const auto& [i, time] : time_fixes_) {
+        const auto same = std::count_if(raw_event_times_.begin(), raw_event_times_.end(),
+                                        [&](float t) { return same_instant(t, time); });
+        if (event_key_repeated_ || same > 1) drop(i);
+    }
+    if (event_key_repeated_) {
+        for (std::size_t i : duplicate_time_fixes_)
+            drop(i);
+    }
+    time_fixes_.clear();
+    duplicate_time_fixes_.clear();
 }
 
 void Handler::on_event_text(const json::Scalar& value) {

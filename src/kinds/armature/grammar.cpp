@@ -26,13 +26,15 @@ constexpr Field kRootFields[] = {
     {"$schema", +schema_ref, optional},
 };
 constexpr Field kClipFields[] = {
-    {"loop", +loop, expected, RuleId::missing_loop},
+    // Forge reads a missing `loop` as false; a missing `events` fails the clip's first use only
+    // and then works as no events.
+    {"loop", +loop, expected, RuleId::missing_loop, "false"},
     {"joint_clips", +joint_clip_map, required},
-    {"events", +event_map, required},
+    {"events", +event_map, required, RuleId::missing_key, "{}"},
 };
 constexpr Field kTrackFields[] = {
     {"variable", +variable, required},
-    {"type", +type, required},
+    {"type", +type, required, RuleId::missing_key, "\"uniform\""},  // Forge never reads it
     {"interpolation", +interpolation, required},
     {"samples", +samples, required},
 };

@@ -27,6 +27,8 @@ void Handler::open(json::Frame& frame) {
             break;
         case Node::joint:
             element_indices_.clear();
+            index_fixes_.clear();
+            indices_collide_ = false;
             break;
         case Node::weights:
             start_weights();
@@ -67,6 +69,12 @@ void Handler::close(const json::Frame& frame) {
         case Node::joint:
             end_joint(frame);
             break;
+        case Node::weights:
+            end_weights(frame);
+            break;
+        case Node::event_map:
+            end_events();
+            break;
         case Node::clip:
             end_clip(frame);
             break;
@@ -95,10 +103,11 @@ void Handler::too_few(const json::Frame& frame) {
     }
 }
 
+// Reported when the array closes (end_weights), where the fix knows where it ends.
 void Handler::too_many(const json::Frame& frame, Span span) {
     if (node_of(frame.node) != Node::weights) return;
-    walker_.report(RuleId::extra_weights, span, walker_.value_pointer(),
-                   "the weight array has more than one weight; only the first is used");
+    extra_weight_ = span;
+    extra_weight_pointer_ = walker_.value_pointer();
 }
 
 void Handler::unknown_field(json::Frame& frame, std::string_view key) {
@@ -162,11 +171,15 @@ bool Handler::null_value(NodeId slot, Span span) {
         if (Diagnostic* d = walker_.report(RuleId::missing_loop, span, walker_.value_pointer(),
                                            "`loop` is null")) {
             d->note = "Forge treats a null `loop` as false: the clip does not loop.";
+            d->fix = fix::one_edit(Applicability::safe, Edit::replace(span, "false"));
         }
         return true;
     }
     if (node_of(slot) == Node::type) {
-        walker_.report(RuleId::type_not_uniform, span, walker_.value_pointer(), "`type` is null");
+        fix::attach(walker_.report(RuleId::type_not_uniform, span, walker_.value_pointer(),
+                                   "`type` is null"),
+                    fix::one_edit(Applicability::safe,
+                                  Edit::replace(span, std::string(spec(Node::type).default_json))));
         return true;
     }
     return false;

@@ -16,6 +16,7 @@
 #include "armlint/armature.hpp"
 #include "armlint/armature_grammar.hpp"
 #include "armlint/facts.hpp"
+#include "fix/make_fix.hpp"
 #include "json/walker.hpp"
 
 namespace armlint::armature {
@@ -100,6 +101,7 @@ class Handler : public json::KindHandler {
     void on_element_index(std::string_view key, json::KeyEntry& entry, bool duplicate, bool plain);
     void start_weights();
     void on_weight(const json::Scalar& value);
+    void end_weights(const json::Frame& frame);
     void end_joint(const json::Frame& frame);
     // clips.cpp
     void on_clip_name(std::string_view name, json::KeyEntry& entry, bool duplicate);
@@ -111,6 +113,7 @@ class Handler : public json::KindHandler {
     void on_event_time(const json::Frame& map, std::string_view key, json::KeyEntry& entry,
                        bool duplicate, bool plain);
     void on_event_text(const json::Scalar& value);
+    void end_events();
     // tracks.cpp
     void on_joint_clip_name(std::string_view name, json::KeyEntry& entry, bool duplicate);
     void start_track();
@@ -136,7 +139,20 @@ class Handler : public json::KindHandler {
     std::vector<Reference> references_;
     NameSet animated_joints_;
     std::unordered_map<std::int32_t, std::size_t> element_indices_;  // of the current joint
+    // Fixes that hold only if no later key contradicts them, kept by their diagnostic's place in
+    // the sink and dropped when the container closes if one does: index keys rewritten to a
+    // plain index (unless two keys of the joint name one element), event times rewritten or
+    // deleted (unless the events share a float or a raw key repeats).
+    std::vector<std::size_t> index_fixes_;
+    bool indices_collide_ = false;
+    std::vector<std::pair<std::size_t, float>> time_fixes_;
+    std::vector<std::size_t> duplicate_time_fixes_;
+    bool event_key_repeated_ = false;
+    std::vector<float> raw_event_times_;  // every raw key's time, collapsed or not
     std::size_t weight_count_ = 0;
+    std::size_t first_weight_end_ = 0;
+    std::optional<Span> extra_weight_;  // the first weight after weights[0], and its pointer
+    std::string extra_weight_pointer_;
     ClipState clip_;
     TrackListState track_list_;
     TrackState track_;

@@ -54,10 +54,15 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
                                       fmt::format("element index written as `{}`", key))) {
             d->help = fmt::format("write `\"{}\"`", *index);
             d->note = fmt::format("Integer.parseInt reads it as element {}.", *index);
+            d->fix = fix::one_edit(Applicability::safe,
+                                   Edit::replace(span, fmt::format("\"{}\"", *index)));
+            index_fixes_.push_back(walker_.sink().kept_count() - 1);
         }
     }
     auto [first, inserted] = element_indices_.try_emplace(*index, span.end);
     if (!inserted) {
+        // Forge fails on the pair (IllegalArgumentException); one plain key would hide it.
+        indices_collide_ = true;
         Diagnostic* d =
             walker_.report(RuleId::colliding_element_index, span, walker_.value_pointer(),
                            fmt::format("`{}` names element {} a second time", key, *index));
@@ -77,6 +82,8 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
 
 void Handler::start_weights() {
     weight_count_ = 0;
+    first_weight_end_ = 0;
+    extra_weight_.reset();
     if (current_element_) current_element_->weights.clear();
 }
 
@@ -86,6 +93,7 @@ void Handler::on_weight(const json::Scalar& value) {
     ++weight_count_;
     const float weight = java_double_to_float(value.number);
     if (current_element_) current_element_->weights.push_back(weight);
+    if (weight_count_ == 1) first_weight_end_ = value.span.end;
     if (weight_count_ != 1 || value.in_range) return;
     const std::string written =
         value.quoted ? fmt::format("{}", value.number) : walker_.scalar_text_before(value.span.end);
@@ -101,13 +109,35 @@ void Handler::on_weight(const json::Scalar& value) {
     } else if (weight == 0) {
         walker_.report(RuleId::zero_weight, span, walker_.value_pointer(), "the weight is 0");
     } else {
-        walker_.report(RuleId::weight_out_of_range, span, walker_.value_pointer(),
-                       fmt::format("the weight `{}` is outside [0, 1]", written));
+        fix::attach(
+            walker_.report(RuleId::weight_out_of_range, span, walker_.value_pointer(),
+                           fmt::format("the weight `{}` is outside [0, 1]", written)),
+            fix::one_edit(Applicability::unsafe, Edit::replace(span, weight > 1 ? "1.0" : "0.0")));
     }
+}
+
+// Everything after weights[0] goes, up to the closing bracket (the walker is at it).
+void Handler::end_weights(const json::Frame&) {
+    if (!extra_weight_) return;
+    Diagnostic* d = walker_.report(RuleId::extra_weights, *extra_weight_, extra_weight_pointer_,
+                                   "the weight array has more than one weight; only the first is "
+                                   "used");
+    if (first_weight_end_ != 0) {
+        fix::attach(d,
+                    fix::one_edit(
+                        Applicability::safe,
+                        Edit::replace(Span::exact_range(first_weight_end_, walker_.offset()), "")));
+    }
+    extra_weight_.reset();
 }
 
 void Handler::end_joint(const json::Frame& frame) {
     current_element_ = nullptr;
+    if (indices_collide_) {
+        for (std::size_t i : index_fixes_)
+            walker_.sink().kept(i).fix.reset();
+    }
+    index_fixes_.clear();
     if (walker_.key_set_of(frame).size() == 0) {
         walker_.report(RuleId::empty_joint, Span::exact_range(frame.begin, frame.begin + 1),
                        walker_.container_pointer(), "the joint controls no model element");

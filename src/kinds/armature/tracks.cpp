@@ -55,8 +55,12 @@ void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
     const Node node = node_of(slot);
     if (node == Node::type) {
         if (value.value_index < 0) {
-            walker_.report(RuleId::type_not_uniform, value.span, walker_.value_pointer(),
-                           fmt::format("`type` is `{}`, not `uniform`", shown(value.text)));
+            fix::attach(
+                walker_.report(RuleId::type_not_uniform, value.span, walker_.value_pointer(),
+                               fmt::format("`type` is `{}`, not `uniform`", shown(value.text))),
+                fix::one_edit(
+                    Applicability::safe,
+                    Edit::replace(value.span, std::string(spec(Node::type).default_json))));
         }
         return;
     }
@@ -89,7 +93,12 @@ void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
                        value.span, walker_.value_pointer(),
                        fmt::format("unknown {} `{}`", is_variable ? "variable" : "interpolation",
                                    shown(value.text)));
-    if (d != nullptr) d->help = did_you_mean(value.text, walker_.spec(slot).values, "use one of: ");
+    if (d == nullptr) return;
+    d->help = did_you_mean(value.text, walker_.spec(slot).values, "use one of: ");
+    if (const auto best = sole_closest_name(value.text, walker_.spec(slot).values)) {
+        d->fix = fix::one_edit(Applicability::unsafe,
+                               Edit::replace(value.span, fix::json_string(*best)));
+    }
 }
 
 void Handler::start_samples(const json::Frame& frame) {
