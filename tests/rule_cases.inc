@@ -10,7 +10,7 @@
 {"S010", 1, 1, ""},  // byte-order-mark
 {"S011", 1, 1, ""},  // asm-file
 {"K101", 36, 7, "/clips/open/loop"},  // duplicate-key
-{"K102", 11, 7, "/clips/open/length"},  // unknown-key
+{"K102", 11, 7, "/clips/open/Loop"},  // unknown-key
 {"K103", 9, 13, "/clips/open"},  // missing-key
 {"K104", 34, 16, "/clips/open/events/0.5"},  // null-value
 {"K105", 17, 24, "/clips/open/joint_clips/lid/0/samples"},  // wrong-kind

@@ -25,6 +25,9 @@ class SourceManager {
     const std::string& path(FileId id) const { return entry(id).path; }
     bool in_archive(FileId id) const { return !entry(id).member.empty(); }
     const std::string& member(FileId id) const { return entry(id).member; }
+    bool is_standard_input(FileId id) const {
+        return entry(id).member.empty() && entry(id).bytes != nullptr;
+    }
     std::size_t size() const { return entries_.size(); }
 
     // The file's bytes; nullptr and `error` when it cannot be read (any more).

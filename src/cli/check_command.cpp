@@ -11,6 +11,7 @@
 #include "armlint/utf8.hpp"
 #include "cli/check_settings.hpp"
 #include "cli/commands.hpp"
+#include "cli/fix_files.hpp"
 #include "cli/progress.hpp"
 #include "cli/terminal.hpp"
 #include "cli/usage.hpp"
@@ -84,9 +85,18 @@ ReportOptions report_options(const CheckSettings& settings, const RunSettings& r
     return options;
 }
 
-// Every report goes to its target; false when a file could not be written.
+// Every report goes to its target; false when a file could not be written. `to_stderr`: what
+// would go to standard output goes to standard error (standard output holds fixed text).
 bool write_reports(const CheckSettings& settings, const RunSettings& run,
-                   const std::vector<FileReport>& reports, const std::string& pack) {
+                   const std::vector<FileReport>& reports, const std::string& pack,
+                   bool to_stderr) {
+    auto out = [to_stderr](const std::string& text) {
+        if (to_stderr) {
+            std::fputs(text.c_str(), stderr);
+        } else {
+            write_stdout(text);
+        }
+    };
     const Summary summary = summarize(reports);
     bool statistics_printed = !settings.statistics;
     bool ok = true;
@@ -102,10 +112,10 @@ bool write_reports(const CheckSettings& settings, const RunSettings& run,
             }
             continue;
         }
-        write_stdout(text);
-        if (target.format->for_people && !settings.quiet) write_stdout(pack);
+        out(text);
+        if (target.format->for_people && !settings.quiet) out(pack);
         if (!statistics_printed && target.format->for_people) {
-            write_stdout(render_statistics(reports));
+            out(render_statistics(reports));
             statistics_printed = true;
         }
     }
@@ -125,6 +135,21 @@ int run_check(const CheckSettings& settings) {
     std::string stdin_bytes;
     const bool from_stdin = std::find(run.paths.begin(), run.paths.end(), "-") != run.paths.end();
     if (from_stdin) stdin_bytes = read_stream(stdin, settings.stdin_filename)->bytes();
+    std::optional<FixResults> fixes;
+    if (settings.fix || settings.diff) {
+        RunOptions options = run_options(settings, run, from_stdin ? &stdin_bytes : nullptr);
+        options.fix = true;
+        options.unsafe_fixes = settings.unsafe_fixes;
+        fixes = settle_fixes(run_check(options).reports, !settings.diff);
+        if (settings.diff) {
+            write_stdout(fixes->diff);
+            std::fputs(("armlint: " + fixed_line(*fixes, true)).c_str(), stderr);
+            return fixes->fixed > 0 ? kExitErrors : kExitClean;
+        }
+        // What is left is checked and reported below, on the fixed text.
+        if (fixes->standard_input) stdin_bytes = *fixes->standard_input;
+        if (from_stdin) write_stdout(stdin_bytes);
+    }
     RunResult result;
     {
         RunOptions options = run_options(settings, run, from_stdin ? &stdin_bytes : nullptr);
@@ -140,8 +165,21 @@ int run_check(const CheckSettings& settings) {
         std::fprintf(stderr, "armlint: warning: %s\n", warning.c_str());
     warn_if_nothing_found(run, result);
     const std::vector<FileReport>& reports = result.reports;
-    if (!write_reports(settings, run, reports, pack_line(result.pack))) {
+    std::string after_summary = pack_line(result.pack);
+    if (fixes) after_summary += fixed_line(*fixes, false);
+    if (!write_reports(settings, run, reports, after_summary, fixes && from_stdin)) {
         std::fputs("armlint: exit 2: a report could not be written\n", stderr);
+        return kExitUsage;
+    }
+    const bool people_see_it =
+        std::any_of(run.outputs.begin(), run.outputs.end(),
+                    [](const auto& t) { return t.path.empty() && t.format->for_people; });
+    // A machine format on standard output stays parseable: the count goes to standard error.
+    if (fixes && !people_see_it && !settings.quiet) {
+        std::fputs(fixed_line(*fixes, false).c_str(), stderr);
+    }
+    if (fixes && fixes->write_failed) {
+        std::fputs("armlint: exit 2: a fixed file could not be written\n", stderr);
         return kExitUsage;
     }
     const Outcome outcome = judge(summarize(reports), run.gates);
@@ -166,6 +204,19 @@ void add_output_options(CLI::App* cmd, CheckSettings& s) {
     cmd->add_flag("-q,--quiet", s.quiet, "Print only the diagnostics, no summary line");
     cmd->add_flag("--statistics", s.statistics,
                   "Print the number of diagnostics per rule, at their configured severity");
+}
+
+void add_fix_options(CLI::App* cmd, CheckSettings& s) {
+    cmd->add_flag("--fix", s.fix,
+                  "Apply the safe fixes to the files in place (atomically; archive members are "
+                  "never changed; with - the fixed text goes to standard output), then report "
+                  "what is left");
+    cmd->add_flag("--diff", s.diff,
+                  "Print the fixes as a unified diff (for patch -p0 or git apply -p0) and change "
+                  "nothing; exit 1 when there is something to fix");
+    cmd->add_flag("--unsafe-fixes", s.unsafe_fixes,
+                  "With --fix or --diff, apply the unsafe fixes too (renaming a name to the one "
+                  "it is closest to, clamping a weight)");
 }
 
 void add_rule_options(CLI::App* cmd, CheckSettings& s) {
@@ -252,6 +303,7 @@ Runner add_check_command(CLI::App& app) {
                     "input; default: the current directory")
         ->option_text("...");
     add_output_options(cmd, *s);
+    add_fix_options(cmd, *s);
     add_rule_options(cmd, *s);
     add_input_options(cmd, *s);
     add_pack_options(cmd, *s);

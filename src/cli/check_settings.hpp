@@ -35,6 +35,9 @@ struct CheckSettings {
     std::vector<std::string> asset_folders;  // --assets
     std::string forge;                       // empty: the configuration's
     std::uint64_t max_file_size = 64ull << 20;
+    bool fix = false;           // --fix: rewrite files with their fixes
+    bool diff = false;          // --diff: print what --fix would change, change nothing
+    bool unsafe_fixes = false;  // --unsafe-fixes: unsafe fixes too
 };
 
 struct RunSettings {

@@ -48,6 +48,7 @@ std::string rules_json() {
         member("description", r.description);
         member("forge", r.forge);
         member("fix", r.fix);
+        member("automatic_fix", fix_kind_name(r.fix_kind));
         member("bad", r.bad);
         member("good", r.good);
         member("bad_document", example_document(r, r.bad));
@@ -58,32 +59,51 @@ std::string rules_json() {
     return std::string(buffer.GetString(), buffer.GetSize()) + "\n";
 }
 
+// The fix column: which fix `check --fix` has for the rule, or `-`.
+std::string_view fix_column(const Rule& r) {
+    return r.fix_kind == FixKind::none ? "-" : fix_kind_name(r.fix_kind);
+}
+
 std::string rules_table(const std::string& format, const std::vector<RuleId>& rules) {
     if (format == "json") return rules_json();
     std::string out;
     if (format == "markdown") {
-        out += "| code | name | severity | summary |\n|---|---|---|---|\n";
+        out += "| code | name | severity | fix | summary |\n|---|---|---|---|---|\n";
         for (RuleId id : rules) {
             const Rule& r = rule_info(id);
-            out += fmt::format("| {} | `{}` | {} | {} |\n", r.code, r.name,
-                               severity_name(r.severity), cell(r.summary));
+            out += fmt::format("| {} | `{}` | {} | {} | {} |\n", r.code, r.name,
+                               severity_name(r.severity), fix_column(r), cell(r.summary));
         }
         return out;
     }
     for (RuleId id : rules) {
         const Rule& r = rule_info(id);
-        out += fmt::format("{}  {:<26} {:<8} {}\n", r.code, r.name, severity_name(r.severity),
-                           r.summary);
+        out += fmt::format("{}  {:<26} {:<8} {:<6} {}\n", r.code, r.name, severity_name(r.severity),
+                           fix_column(r), r.summary);
     }
     return out;
+}
+
+// Whether `check --fix` repairs it, and how sure the fix is.
+std::string automatic_fix(const Rule& r) {
+    switch (r.fix_kind) {
+        case FixKind::none:
+            return "None: armlint has no fix for it.";
+        case FixKind::safe:
+            return fmt::format("Safe (applied by --fix): {}", r.automatic_fix);
+        case FixKind::unsafe:
+            return fmt::format("Unsafe (applied by --fix --unsafe-fixes only): {}",
+                               r.automatic_fix);
+    }
+    return {};
 }
 
 std::string explanation(const Rule& r) {
     return fmt::format(
         "{} {} ({})\n\n{}\n\n{}\n\nWhat Forge does:\n  {}\n\nHow to fix it:\n  {}\n\n"
-        "Bad:\n  {}\n\nGood:\n  {}\n",
+        "Automatic fix:\n  {}\n\nBad:\n  {}\n\nGood:\n  {}\n",
         r.code, r.name, severity_name(r.severity), r.summary, r.description, r.forge, r.fix,
-        r.bad.empty() ? "(an empty file)" : printable(r.bad), printable(r.good));
+        automatic_fix(r), r.bad.empty() ? "(an empty file)" : printable(r.bad), printable(r.good));
 }
 
 // A code or a name: its full text; a prefix (`V4`) or ALL: the family's list; else the

@@ -8,6 +8,7 @@
 #include "armlint/check.hpp"
 #include "armlint/source_manager.hpp"
 #include "core/parallel.hpp"
+#include "fix/fix_loop.hpp"
 #include "pack/model_rules.hpp"
 #include "pack/pack_index.hpp"
 
@@ -23,6 +24,46 @@ struct Checked {
     bool reported = true;  // models only when phase 2 reports something on them
 };
 
+CheckOptions check_options_for(const RunOptions& options, const Input& input) {
+    CheckOptions check_options;
+    if (options.rules_for) check_options.rules = options.rules_for(input);
+    check_options.forge = options.forge;
+    // Fixing needs every fixable diagnostic, not the first thousand, and those --severity only
+    // counts (it says what is shown, not what is fixed).
+    if (options.fix) {
+        check_options.max_diagnostics = SIZE_MAX;
+        check_options.rules.show_from(Severity::info);
+    }
+    return check_options;
+}
+
+// --fix and --diff: the file's bytes and their fixed text, found in memory by checking each
+// round's result again with the file's own kind and policy.
+void fix_report(const SourceManager& sources, const RunOptions& options, const Input& input,
+                FileReport& report) {
+    if (!fix::has_fixes(report.diagnostics, options.unsafe_fixes)) return;
+    std::string error;
+    std::unique_ptr<Source> source = sources.open(input.id, error);
+    if (!source) return;
+    std::string text;
+    char chunk[1 << 16];
+    for (std::size_t n; (n = source->read_at(text.size(), chunk, sizeof chunk)) > 0;)
+        text.append(chunk, n);
+    const CheckOptions check_options = check_options_for(options, input);
+    auto recheck = [&](const std::string& bytes) {
+        MemorySource fixed(input.display, bytes);
+        FileCheck check = check_file(fixed, input.kind, check_options);
+        std::vector<Diagnostic> found = std::move(check.sink.settled());
+        if (!found.empty()) locate(fixed, found);
+        return found;
+    };
+    fix::FixOutcome outcome =
+        fix::fix_until_stable(text, report.diagnostics, options.unsafe_fixes, recheck);
+    report.fixed = std::move(outcome.fixed);
+    report.original_text = std::move(text);
+    report.fixed_text = std::move(outcome.text);
+}
+
 // Reads and checks one file, and places its diagnostics while it is open.
 void check_one(const SourceManager& sources, const RunOptions& options, Checked& c) {
     std::string error;
@@ -31,9 +72,7 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
         c.read_error = error;
         return;
     }
-    CheckOptions check_options;
-    if (options.rules_for) check_options.rules = options.rules_for(c.input);
-    check_options.forge = options.forge;
+    const CheckOptions check_options = check_options_for(options, c.input);
     FileCheck check = check_file(*source, c.input.kind, check_options);
     if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
         c.read_error = file->error();
@@ -55,7 +94,8 @@ void check_all(const SourceManager& sources, const RunOptions& options,
 }
 
 // Phase 3 for one file: place what phase 2 added, and its report.
-FileReport finish(const SourceManager& sources, Checked& c, Severity lowest_shown) {
+FileReport finish(const SourceManager& sources, const RunOptions& options, Checked& c) {
+    const Severity lowest_shown = options.lowest_shown;
     FileReport report;
     report.path = c.input.display;
     report.tally.lowest_shown = lowest_shown;
@@ -83,6 +123,14 @@ FileReport finish(const SourceManager& sources, Checked& c, Severity lowest_show
                std::tie(b.location.start.line, b.location.start.column);
     });
     report.diagnostics = std::move(all);
+    if (sources.in_archive(c.input.id)) {
+        report.origin = FileReport::Origin::archive_member;
+    } else if (sources.is_standard_input(c.input.id)) {
+        report.origin = FileReport::Origin::standard_input;
+    } else {
+        report.file_path = sources.path(c.input.id);
+    }
+    if (options.fix) fix_report(sources, options, c.input, report);
     return report;
 }
 
@@ -112,7 +160,7 @@ class Run {
                            [&](FileId id) -> DiagnosticSink& { return checked_[id]->check->sink; });
         for (auto& [id, c] : checked_) {  // phase 3
             if (!c->reported && c->check && c->check->sink.kept_count() == 0) continue;
-            result.reports.push_back(finish(sources_, *c, options_.lowest_shown));
+            result.reports.push_back(finish(sources_, options_, *c));
         }
         for (const Unreadable& u : result.discovery.unreadable) {
             FileReport r;

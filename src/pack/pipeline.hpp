@@ -27,6 +27,10 @@ struct RunOptions {
     std::vector<std::string> asset_folders;            // --assets: parents from elsewhere
     ForgeTarget forge = kDefaultForgeTarget;           // --forge
     Severity lowest_shown = Severity::info;            // --severity, for unreadable files too
+    // --fix/--diff: work out each file's fixed text (safe fixes, and unsafe ones too when
+    // unsafe_fixes), into FileReport::fixed_text; nothing is written.
+    bool fix = false;
+    bool unsafe_fixes = false;
     // Called from the checking threads as files finish (done, total); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -22,6 +22,26 @@ void write_uint(Writer& w, std::string_view key, std::uint64_t value) {
     w.Uint64(value);
 }
 
+// Positions like the diagnostic's own: 1-based, columns in characters, the end one past.
+void write_fix(Writer& w, const Fix& fix) {
+    w.Key("fix");
+    w.StartObject();
+    write_string(w, "applicability", applicability_name(fix.applicability));
+    w.Key("edits");
+    w.StartArray();
+    for (const Edit& e : fix.edits) {
+        w.StartObject();
+        write_uint(w, "start_line", e.start.line);
+        write_uint(w, "start_column", e.start.column);
+        write_uint(w, "end_line", e.end.line);
+        write_uint(w, "end_column", e.end.column);
+        write_string(w, "content", e.content);
+        w.EndObject();
+    }
+    w.EndArray();
+    w.EndObject();
+}
+
 void write_diagnostic(Writer& w, const Diagnostic& d) {
     const Rule& rule = rule_info(d.rule);
     w.StartObject();
@@ -49,6 +69,7 @@ void write_diagnostic(Writer& w, const Diagnostic& d) {
         w.EndObject();
     }
     w.EndArray();
+    if (d.fix) write_fix(w, *d.fix);
     w.EndObject();
 }
 

@@ -124,6 +124,50 @@ void write_physical_location(Writer& w, const Artifact& file, const Location& at
     w.EndObject();
 }
 
+// SARIF 2.1.0, 3.55: one fix, its edits as replacements of regions of the result's file (an
+// empty region inserts).
+void write_fix(Writer& w, const Artifact& file, const Fix& fix) {
+    key(w, "fixes");
+    w.StartArray();
+    w.StartObject();
+    text_object(w, "description",
+                fix.applicability == Applicability::safe ? "safe fix" : "unsafe fix");
+    key(w, "artifactChanges");
+    w.StartArray();
+    w.StartObject();
+    key(w, "artifactLocation");
+    w.StartObject();
+    string(w, "uri", path_uri(file.path));
+    if (file.from_root) string(w, "uriBaseId", kSourceRoot);
+    w.EndObject();
+    key(w, "replacements");
+    w.StartArray();
+    for (const Edit& e : fix.edits) {
+        w.StartObject();
+        key(w, "deletedRegion");
+        w.StartObject();
+        key(w, "startLine");
+        w.Uint(e.start.line);
+        key(w, "startColumn");
+        w.Uint(e.start.column);
+        key(w, "endLine");
+        w.Uint(e.end.line);
+        key(w, "endColumn");
+        w.Uint(e.end.column);
+        w.EndObject();
+        key(w, "insertedContent");
+        w.StartObject();
+        string(w, "text", e.content);
+        w.EndObject();
+        w.EndObject();
+    }
+    w.EndArray();
+    w.EndObject();
+    w.EndArray();
+    w.EndObject();
+    w.EndArray();
+}
+
 void write_result(Writer& w, const Artifact& file, const Diagnostic& d,
                   const ReportOptions& options) {
     const Rule& r = rule_info(d.rule);
@@ -156,6 +200,7 @@ void write_result(Writer& w, const Artifact& file, const Diagnostic& d,
         }
         w.EndArray();
     }
+    if (d.fix) write_fix(w, file, *d.fix);
     key(w, "partialFingerprints");
     w.StartObject();
     string(w, "armlint/v1", fingerprint(file.path, d));

@@ -1,0 +1,70 @@
+#include "cli/fix_files.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "armlint/utf8.hpp"
+#include "cli/replace_file.hpp"
+#include "fix/unified_diff.hpp"
+
+namespace armlint::cli {
+
+namespace {
+
+void count(const FileReport& report, FixResults& results) {
+    results.fixed += report.fixed.size();
+    for (RuleId rule : report.fixed)
+        ++results.by_rule[rule];
+    ++results.files_changed;
+}
+
+}  // namespace
+
+FixResults settle_fixes(const std::vector<FileReport>& reports, bool write) {
+    FixResults results;
+    for (const FileReport& report : reports) {
+        if (report.origin == FileReport::Origin::standard_input && report.fixed_text) {
+            results.standard_input = *report.fixed_text;
+        }
+        if (!report.fixed_text || !report.original_text ||
+            *report.fixed_text == *report.original_text) {
+            continue;
+        }
+        if (report.origin == FileReport::Origin::archive_member) {
+            std::fprintf(stderr,
+                         "armlint: note: %s is in an archive: not modified (%zu fixes available; "
+                         "extract it to fix it)\n",
+                         printable(report.path).c_str(), report.fixed.size());
+            continue;
+        }
+        if (!write) {
+            results.diff +=
+                fix::unified_diff(*report.original_text, *report.fixed_text, report.path);
+            count(report, results);
+            continue;
+        }
+        if (report.origin == FileReport::Origin::file) {
+            std::string error;
+            if (!replace_file(report.file_path, *report.fixed_text, error)) {
+                std::fprintf(stderr, "armlint: cannot fix %s: %s (the file is unchanged)\n",
+                             printable(report.path).c_str(), error.c_str());
+                results.write_failed = true;
+                continue;
+            }
+        }
+        count(report, results);
+    }
+    return results;
+}
+
+std::string fixed_line(const FixResults& results, bool would) {
+    std::string line = fmt::format("{}: {}", would ? "would fix" : "fixed", results.fixed);
+    std::string parts;
+    for (const auto& [rule, n] : results.by_rule)
+        parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", n, rule_info(rule).name);
+    if (!parts.empty()) line += " (" + parts + ")";
+    return line + "\n";
+}
+
+}  // namespace armlint::cli
