@@ -219,6 +219,20 @@ TEST(Fix, StandardInputIsFixedToStandardOutput) {
     EXPECT_EQ(clean.out, kFixed);
 }
 
+// patch reads the carriage returns of a CRLF file back from the diff.
+TEST(Fix, TheDiffOfACrlfFileAppliesToIt) {
+    const std::string text =
+        "{\r\n  \"joints\": {\"lid\": {\"0\": [\"1.0\"]}},\r\n  \"clips\": {}\r\n}";
+    TempDir dir("fix-crlf-diff");
+    const std::string file = dir.write("armatures/a.json", text);
+    const auto diff =
+        run_armlint({"check", "--no-config", "--diff", "armatures/a.json"}, "", {}, dir.str());
+    dir.write("fix.patch", diff.out);
+    ASSERT_EQ(shell_in(dir.path(), "patch -s -p0 < fix.patch"), 0) << diff.out;
+    EXPECT_EQ(read_file(file),
+              "{\r\n  \"joints\": {\"lid\": {\"0\": [1.0]}},\r\n  \"clips\": {}\r\n}");
+}
+
 TEST(Fix, DiffOfACleanFileIsEmptyAndExitsZero) {
     TempDir dir("fix-clean");
     const std::string file = dir.write("armatures/a.json", kFixed);
