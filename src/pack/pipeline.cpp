@@ -28,10 +28,11 @@ CheckOptions check_options_for(const RunOptions& options, const Input& input) {
     CheckOptions check_options;
     if (options.rules_for) check_options.rules = options.rules_for(input);
     check_options.forge = options.forge;
-    // Fixing needs every fixable diagnostic, not the first thousand, and those --severity only
-    // counts (it says what is shown, not what is fixed).
+    // Fixing needs the fixable diagnostics past the first thousand, and those --severity only
+    // counts (it says what is shown, not what is fixed). The memory bound stays: a file with
+    // more findings than that gets the rest fixed in the next rounds.
     if (options.fix) {
-        check_options.max_diagnostics = SIZE_MAX;
+        check_options.max_diagnostics = kErrorMemoryLimit;
         check_options.rules.show_from(Severity::info);
     }
     return check_options;
