@@ -8,6 +8,7 @@
 #include "armlint/check.hpp"
 #include "armlint/source_manager.hpp"
 #include "core/parallel.hpp"
+#include "fix/fix_loop.hpp"
 #include "pack/model_rules.hpp"
 #include "pack/pack_index.hpp"
 #include "pack/state_machine_rules.hpp"
@@ -25,6 +26,49 @@ struct Checked {
     bool quiet = false;    // read for another file's rules: its own findings are not wanted
 };
 
+CheckOptions check_options_for(const RunOptions& options, const Input& input) {
+    CheckOptions check_options;
+    if (options.rules_for) check_options.rules = options.rules_for(input);
+    check_options.forge = options.forge;
+    check_options.asm_parameters_declared = options.asm_parameters_declared;
+    check_options.asm_parameters = options.asm_parameters;
+    // Fixing needs the fixable diagnostics past the first thousand, and those --severity only
+    // counts (it says what is shown, not what is fixed). The memory bound stays: a file with
+    // more findings than that gets the rest fixed in the next rounds.
+    if (options.fix) {
+        check_options.max_diagnostics = kErrorMemoryLimit;
+        check_options.rules.show_from(Severity::info);
+    }
+    return check_options;
+}
+
+// --fix and --diff: the file's bytes and their fixed text, found in memory by checking each
+// round's result again with the file's own kind and policy.
+void fix_report(const SourceManager& sources, const RunOptions& options, const Input& input,
+                FileReport& report) {
+    if (!fix::has_fixes(report.diagnostics, options.unsafe_fixes)) return;
+    std::string error;
+    std::unique_ptr<Source> source = sources.open(input.id, error);
+    if (!source) return;
+    std::string text;
+    char chunk[1 << 16];
+    for (std::size_t n; (n = source->read_at(text.size(), chunk, sizeof chunk)) > 0;)
+        text.append(chunk, n);
+    const CheckOptions check_options = check_options_for(options, input);
+    auto recheck = [&](const std::string& bytes) {
+        MemorySource fixed(input.display, bytes);
+        FileCheck check = check_file(fixed, input.kind, check_options);
+        std::vector<Diagnostic> found = std::move(check.sink.settled());
+        if (!found.empty()) locate(fixed, found);
+        return found;
+    };
+    fix::FixOutcome outcome =
+        fix::fix_until_stable(text, report.diagnostics, options.unsafe_fixes, recheck);
+    report.fixed = std::move(outcome.fixed);
+    report.original_text = std::move(text);
+    report.fixed_text = std::move(outcome.text);
+}
+
 // Reads and checks one file, and places its diagnostics while it is open.
 void check_one(const SourceManager& sources, const RunOptions& options, Checked& c) {
     std::string error;
@@ -33,15 +77,11 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
         c.read_error = error;
         return;
     }
-    CheckOptions check_options;
-    if (options.rules_for) check_options.rules = options.rules_for(c.input);
+    CheckOptions check_options = check_options_for(options, c.input);
     if (c.quiet) {
         for (const Rule& r : all_rules())
             check_options.rules.turn_off(r.id);
     }
-    check_options.forge = options.forge;
-    check_options.asm_parameters_declared = options.asm_parameters_declared;
-    check_options.asm_parameters = options.asm_parameters;
     FileCheck check = check_file(*source, c.input.kind, check_options);
     if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
         c.read_error = file->error();
@@ -63,7 +103,8 @@ void check_all(const SourceManager& sources, const RunOptions& options,
 }
 
 // Phase 3 for one file: place what phase 2 added, and its report.
-FileReport finish(const SourceManager& sources, Checked& c, Severity lowest_shown) {
+FileReport finish(const SourceManager& sources, const RunOptions& options, Checked& c) {
+    const Severity lowest_shown = options.lowest_shown;
     FileReport report;
     report.path = c.input.display;
     report.tally.lowest_shown = lowest_shown;
@@ -91,6 +132,14 @@ FileReport finish(const SourceManager& sources, Checked& c, Severity lowest_show
                std::tie(b.location.start.line, b.location.start.column);
     });
     report.diagnostics = std::move(all);
+    if (sources.in_archive(c.input.id)) {
+        report.origin = FileReport::Origin::archive_member;
+    } else if (sources.is_standard_input(c.input.id)) {
+        report.origin = FileReport::Origin::standard_input;
+    } else {
+        report.file_path = sources.path(c.input.id);
+    }
+    if (options.fix) fix_report(sources, options, c.input, report);
     return report;
 }
 
@@ -123,7 +172,7 @@ class Run {
         pack::check_state_machines(index_, read_file(), sink_of);
         for (auto& [id, c] : checked_) {  // phase 3
             if (!c->reported && c->check && c->check->sink.kept_count() == 0) continue;
-            result.reports.push_back(finish(sources_, *c, options_.lowest_shown));
+            result.reports.push_back(finish(sources_, options_, *c));
         }
         for (const Unreadable& u : result.discovery.unreadable) {
             FileReport r;

@@ -30,6 +30,10 @@ struct RunOptions {
     // The ASM parameters the mod's code supplies (configuration `asm-parameters`), if declared.
     bool asm_parameters_declared = false;
     std::vector<std::string> asm_parameters;
+    // --fix/--diff: work out each file's fixed text (safe fixes, and unsafe ones too when
+    // unsafe_fixes), into FileReport::fixed_text; nothing is written.
+    bool fix = false;
+    bool unsafe_fixes = false;
     // Called from the checking threads as files finish (done, total); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };
