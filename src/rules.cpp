@@ -507,7 +507,7 @@ constexpr Rule kRules[] = {
      "Write the number without quotes, or use one of the forms above.",
      R"({"parameters": {"speed": "0.5"}, "clips": {"idle": "#identity"}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
      R"({"parameters": {"speed": 0.5}, "clips": {"idle": "#identity"}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
-     ""},
+     "", FixKind::safe, "A number in quotes: writes it without quotes, as the same float."},
     {missing_operator_argument, "A708", "missing-operator-argument", E, VAL,
      "An arithmetic time value with fewer arguments than operators.",
      "Each operator character takes the argument at its position: `[\"-/\", offset, length]` "

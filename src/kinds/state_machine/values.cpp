@@ -7,6 +7,7 @@
 #include "armlint/java_numbers.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
+#include "fix/make_fix.hpp"
 #include "kinds/state_machine/handler.hpp"
 #include "pack/resource_location.hpp"
 
@@ -73,13 +74,17 @@ TimeValue Handler::time_from_scalar(const json::Scalar& value) {
         return tv;
     }
     Diagnostic* d = nullptr;
-    if (java_parse_double(text)) {
+    if (const std::optional<double> number = java_parse_double(text)) {
         d = walker_.report(RuleId::invalid_time_value, value.span, walker_.value_pointer(),
                            fmt::format("`\"{}\"` is a number in quotes: a time value string must "
                                        "start with `#`",
                                        shown(text)));
         if (d != nullptr)
             d->help = fmt::format("write the number without quotes: `{}`", shown(text));
+        // Forge fails on the file, and the number has one evident meaning.
+        if (const std::optional<std::string> literal = fix::json_number_literal(text, *number)) {
+            fix::attach(d, fix::one_edit(Applicability::safe, Edit::replace(value.span, *literal)));
+        }
     } else {
         d = walker_.report(RuleId::invalid_time_value, value.span, walker_.value_pointer(),
                            fmt::format("`\"{}\"` is not a time value", shown(text)));
