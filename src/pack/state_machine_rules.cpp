@@ -45,6 +45,7 @@ std::string written(const StateMachineFacts::ModelClip& ref) {
 // leading '/', a `.json` suffix, upper-case letters in the file name, a one-letter or wrong
 // namespace. Empty when none fits.
 std::string near_miss(PackIndex& index, const std::string& tree, const ResourceLocation& loc,
+                      const std::string& written_location, const std::string& own_domain,
                       const std::string& clip) {
     std::string path = loc.path;
     std::string mistakes;
@@ -72,6 +73,15 @@ std::string near_miss(PackIndex& index, const std::string& tree, const ResourceL
                                  : ", and write `" + printable(loc.domain) + ":" + printable(path) +
                                        "@" + printable(clip) + "`" + mistakes);
         }
+    }
+    // A namespace of one letter is none (1.12.2 keeps the text before ':' only from index 2):
+    // `x:block/y` is `minecraft:block/y`. The file may be in the state machine's own namespace.
+    if (written_location.find(':') == 1) {
+        mistakes += " (`" + written_location.substr(0, 2) +
+                    "` is one letter, which Forge reads as the `minecraft` namespace)";
+    }
+    if (own_domain != loc.domain && index.find(tree, "armatures", {own_domain, path}) != nullptr) {
+        return suggestion(own_domain, path);
     }
     for (const PackEntry* a : index.entries_of(FileKind::armature)) {
         if (a->tree == tree && a->asset.location.path == path &&
@@ -132,10 +142,15 @@ class StateMachineRules {
         }
         const std::string shown_armature =
             fmt::format("assets/{}/armatures/{}.json", printable(loc.domain), printable(loc.path));
-        PackEntry* armature = index_.find(machine.tree, "armatures", loc);
+        // A path with an empty folder name (a leading '/', "//") names no file in a jar or a
+        // resource pack, even where a file system would collapse the slashes.
+        const bool empty_folder =
+            loc.path.starts_with('/') || loc.path.find("//") != std::string::npos;
+        PackEntry* armature = empty_folder ? nullptr : index_.find(machine.tree, "armatures", loc);
         if (armature == nullptr) {
             not_found(machine, ref, fmt::format("there is no armature `{}`", shown_armature),
-                      near_miss(index_, machine.tree, loc, ref.clip));
+                      near_miss(index_, machine.tree, loc, ref.location,
+                                machine.asset.location.domain, ref.clip));
             return;
         }
         if (index_.find(machine.tree, "models", loc) == nullptr) {

@@ -1,6 +1,8 @@
 // The ASM handler's dispatch: which node a value is in says what it is.
 #include "kinds/state_machine/handler.hpp"
 
+#include <fmt/format.h>
+
 #include "armlint/utf8.hpp"
 
 namespace armlint::machine {
@@ -16,6 +18,7 @@ Handler::Handler(json::WalkerCore& walker, HandlerOptions options)
 
 void Handler::open(json::Frame& frame) {
     if (node_of(frame.node) == Node::states) states_seen_ = true;
+    if (node_of(frame.node) == Node::clips) clips_seen_ = true;
     if (!is_tagged(frame.node)) return;
     Pending p;
     p.is_clip = node_of(frame.node) == Node::clip;
@@ -90,6 +93,15 @@ void Handler::scalar(NodeId slot, const json::Scalar& value) {
             state_names_.push_back({machine_.states.back(), value.span, walker_.value_pointer()});
             break;
         case Node::target:
+            // Gson's transition reader takes a string or an array; a lone number or boolean
+            // fails the load (inside an array, it is read as its text).
+            if (value.kind != json::JsonKind::string &&
+                node_of(walker_.top().node) == Node::transitions) {
+                walker_.report(RuleId::wrong_kind, value.span, walker_.value_pointer(),
+                               fmt::format("expected a state name or an array of them, found {}",
+                                           json::kind_name(value.kind)));
+                break;
+            }
             machine_.transitions.emplace_back(from_key_, valid_utf8(value.text));
             targets_.push_back({machine_.transitions.back().second, value.span,
                                 walker_.value_pointer(), from_key_});

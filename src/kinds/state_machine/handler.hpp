@@ -88,6 +88,7 @@ class Handler : public json::KindHandler {
     std::vector<Reference> clip_refs_, parameter_refs_;
     std::optional<Named> start_;
     bool states_seen_ = false;    // a `states` array was read
+    bool clips_seen_ = false;     // a `clips` object was read
     bool in_parameters_ = false;  // the last map key read was one of `parameters`
 };
 

@@ -40,6 +40,7 @@ void Handler::check_states() {
     const std::vector<std::string_view> clips = names_of(clip_names_);
     const std::vector<std::string_view> states = names_of(state_names_);
     std::set<std::string> usable;
+    if (!clips_seen_) return;  // no `clips` (K103/K104 say so): nothing to check against
     for (const Named& state : state_names_) {
         if (contains(clips, state.name)) {
             if (usable.insert(state.name).second) facts_.states.push_back(state.name);
