@@ -16,6 +16,9 @@ option(ARMLINT_BUILD_BENCH "Build the benchmark in bench/ (not run by ctest)" ON
 # A shipped binary starts faster with fmt compiled in; a test build compiles faster against the
 # shared library (header-only fmt is compiled again in every file that formats).
 option(ARMLINT_FMT_HEADER_ONLY "Compile fmt into armlint instead of linking libfmt" ON)
+# The libFuzzer targets in fuzz/ (clang only): armlint_core and the targets, nothing else, so
+# that CI's fuzz smoke run builds quickly (fuzz/README.md).
+option(ARMLINT_FUZZ "Build only the libFuzzer targets (clang; implies ASan and UBSan)" OFF)
 
 find_package(RapidJSON REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -54,6 +57,9 @@ endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
 endif()
+if(ARMLINT_FUZZ)
+  include(cmake/fuzz.cmake)
+endif()
 if(ARMLINT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -76,6 +82,10 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
+if(ARMLINT_FUZZ)
+  # The fuzz targets draw no pictures: the renderers (read only by the CLI) are left out.
+  list(FILTER ARMLINT_LIBRARY_SOURCES EXCLUDE REGEX "/src/render/")
+endif()
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
 # The file that instantiates RapidJSON's reader with each kind's walker: GCC's default budget for
 # inlining into one translation unit stops short of RapidJSON's own whitespace skipper once the
@@ -102,6 +112,11 @@ if(ARMLINT_FMT_HEADER_ONLY)
   target_link_libraries(armlint_core PUBLIC fmt::fmt-header-only)
 else()
   target_link_libraries(armlint_core PUBLIC fmt::fmt)
+endif()
+
+if(ARMLINT_FUZZ)
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 file(GLOB ARMLINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

@@ -72,7 +72,7 @@ constexpr Rule kRules[] = {
      R"(Wrap the content in `{"joints": {...}, "clips": {...}}`.)",
      R"([{"joints": {}, "clips": {}}])", R"({"joints": {}, "clips": {}})", ""},
     {deep_nesting, "S008", "deep-nesting", E, SYN,
-     "Values nested more than 1000 levels deep under `joints` or `clips`.",
+     "Values nested more than 1000 levels (`--max-depth`) deep under `joints` or `clips`.",
      "Gson 2.8.0 builds the maps under `joints` and `clips` as trees, recursively; very deep "
      "nesting (even under an unknown key) overflows the Java stack. 300 levels are known to load; "
      "100000 are known to crash; the limit depends on the thread's stack size.",

@@ -3,6 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -21,7 +24,21 @@ std::unique_ptr<FileSource> FileSource::open(const std::string& path, std::strin
         error = std::strerror(errno);
         return nullptr;
     }
-    return std::unique_ptr<FileSource>(new FileSource(path, fd));
+    auto source = std::unique_ptr<FileSource>(new FileSource(path, fd));
+    source->opened_ = source->version();
+    return source;
+}
+
+FileSource::Version FileSource::version() const {
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0) return {};
+    return {static_cast<std::uint64_t>(st.st_size), st.st_mtim.tv_sec, st.st_mtim.tv_nsec};
+}
+
+bool FileSource::changed() const {
+    const Version now = version();
+    return now.size != opened_.size || now.seconds != opened_.seconds ||
+           now.nanoseconds != opened_.nanoseconds;
 }
 
 FileSource::~FileSource() {
@@ -44,11 +61,12 @@ std::size_t FileSource::read_at(std::size_t offset, char* buffer, std::size_t si
     return done;
 }
 
-std::unique_ptr<MemorySource> read_stream(std::FILE* stream, std::string name) {
+std::unique_ptr<MemorySource> read_stream(std::FILE* stream, std::string name, std::size_t limit) {
     std::string bytes;
     char chunk[65536];
     std::size_t n;
-    while ((n = std::fread(chunk, 1, sizeof chunk, stream)) > 0)
+    while (bytes.size() < limit &&
+           (n = std::fread(chunk, 1, std::min(sizeof chunk, limit - bytes.size()), stream)) > 0)
         bytes.append(chunk, n);
     return std::make_unique<MemorySource>(std::move(name), std::move(bytes));
 }

@@ -10,6 +10,7 @@
 #include "armlint/armature.hpp"
 #include "armlint/diagnostic.hpp"
 #include "armlint/facts.hpp"
+#include "armlint/grammar.hpp"
 #include "armlint/sink.hpp"
 #include "armlint/source.hpp"
 
@@ -21,6 +22,7 @@ struct CheckOptions {
     FileRules rules;  // the policy for this file (default: every rule, as shipped)
     std::size_t max_diagnostics = kDefaultDiagnosticCap;  // warnings and infos kept per file
     std::size_t chunk_size = 64 * 1024;                   // bytes read at a time
+    std::size_t max_depth = kDefaultMaxDepth;             // --max-depth: rule S008's limit
 };
 
 // One file checked on its own: its diagnostics so far (the pack rules may add to them), its

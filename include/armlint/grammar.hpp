@@ -15,6 +15,10 @@
 
 namespace armlint {
 
+// Rule S008's default limit (--max-depth): Gson builds the values under `joints` and `clips`
+// recursively, and 300 levels are known to load, 100000 to overflow Forge's stack.
+inline constexpr std::size_t kDefaultMaxDepth = 1000;
+
 // A place a value can appear in a file of some kind: an index into its Grammar's nodes. Each
 // kind names its nodes with an enum of this underlying type (armature::Node, ...).
 using NodeId = std::uint16_t;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -48,15 +49,27 @@ class FileSource final : public Source {
     std::size_t read_at(std::size_t offset, char* buffer, std::size_t size) override;
     bool failed() const { return failed_; }
     const std::string& error() const { return error_; }
+    // Whether the file's size or modification time is not what it was when it was opened:
+    // something wrote to it while it was read, and what was read may be half of each.
+    bool changed() const;
 
   private:
+    struct Version {
+        std::uint64_t size = 0;
+        std::int64_t seconds = 0;
+        std::int64_t nanoseconds = 0;
+    };
     FileSource(std::string name, int fd) : Source(std::move(name)), fd_(fd) {}
+    Version version() const;
     int fd_;
+    Version opened_;
     bool failed_ = false;
     std::string error_;
 };
 
-// Reads all of a stdio stream (standard input) into memory.
-std::unique_ptr<MemorySource> read_stream(std::FILE* stream, std::string name);
+// Reads a stdio stream (standard input) into memory, all of it or its first `limit` bytes: a
+// stream has no size to check first, and may never end.
+std::unique_ptr<MemorySource> read_stream(std::FILE* stream, std::string name,
+                                          std::size_t limit = SIZE_MAX);
 
 }  // namespace armlint

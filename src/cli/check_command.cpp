@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "armlint/report.hpp"
@@ -40,6 +41,7 @@ RunOptions run_options(const CheckSettings& settings, const RunSettings& run,
     options.forge =
         *forge_target_from_name(settings.forge.empty() ? run.config.forge : settings.forge);
     options.lowest_shown = run.policy.lowest_shown;
+    options.max_depth = settings.max_depth;
     return options;
 }
 
@@ -124,7 +126,11 @@ int run_check(const CheckSettings& settings) {
     }
     std::string stdin_bytes;
     const bool from_stdin = std::find(run.paths.begin(), run.paths.end(), "-") != run.paths.end();
-    if (from_stdin) stdin_bytes = read_stream(stdin, settings.stdin_filename)->bytes();
+    // One byte more than the limit is enough to know that standard input is over it.
+    if (from_stdin) {
+        const std::uint64_t limit = std::min<std::uint64_t>(settings.max_file_size, SIZE_MAX - 1);
+        stdin_bytes = read_stream(stdin, settings.stdin_filename, limit + 1)->bytes();
+    }
     RunResult result;
     {
         RunOptions options = run_options(settings, run, from_stdin ? &stdin_bytes : nullptr);
@@ -218,7 +224,8 @@ void add_pack_options(CLI::App* cmd, CheckSettings& s) {
                     "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
                     "outside the pack are looked up; repeatable")
         ->option_text("DIR")
-        ->allow_extra_args(false);
+        ->allow_extra_args(false)
+        ->check(CLI::ExistingDirectory);
     cmd->add_option("--forge", s.forge,
                     "The Minecraft version whose Forge the files are for (default 1.12.2; "
                     "configuration key `forge`)")
@@ -228,6 +235,11 @@ void add_pack_options(CLI::App* cmd, CheckSettings& s) {
                     "The largest archive member (or standard input) read, in bytes (default 64 "
                     "MiB); larger ones are reported, not read")
         ->option_text("BYTES");
+    cmd->add_option("--max-depth", s.max_depth,
+                    "The deepest nesting under `joints` and `clips` accepted (default 1000); "
+                    "deeper values are reported (S008)")
+        ->option_text("N")
+        ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max() / 2));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "armlint/grammar.hpp"
 #include "armlint/policy.hpp"
 #include "cli/config.hpp"
 #include "cli/gates.hpp"
@@ -35,6 +36,7 @@ struct CheckSettings {
     std::vector<std::string> asset_folders;  // --assets
     std::string forge;                       // empty: the configuration's
     std::uint64_t max_file_size = 64ull << 20;
+    std::size_t max_depth = kDefaultMaxDepth;
 };
 
 struct RunSettings {

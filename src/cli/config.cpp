@@ -4,9 +4,13 @@
 
 #include <toml++/toml.h>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "armlint/armature.hpp"
 #include "armlint/suggest.hpp"
+#include "armlint/utf8.hpp"
+#include "cli/toml_guard.hpp"
 
 namespace armlint::cli {
 
@@ -159,7 +163,8 @@ class Reader {
 }  // namespace
 
 std::string ConfigError::format() const {
-    return fmt::format("{}:{}:{}: error: {}", path, line, column, message);
+    // toml++'s descriptions quote the text they stopped at, which may be any character.
+    return fmt::format("{}:{}:{}: error: {}", printable(path), line, column, printable(message));
 }
 
 ConfigSearch find_config(const fs::path& start) {
@@ -231,13 +236,29 @@ std::string display_path(const std::string& path) {
 }
 
 bool load_config(const std::string& path, Config& config, std::vector<ConfigError>& errors) {
+    std::ifstream file(path, std::ios::binary);
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (!file) {
+        errors.push_back({display_path(path), 1, 1, "cannot read the file"});
+        return false;
+    }
+    return parse_config(text.str(), path, config, errors);
+}
+
+bool parse_config(std::string_view text, const std::string& path, Config& config,
+                  std::vector<ConfigError>& errors) {
     config.path = path;
     std::error_code ec;
     config.base_dir = fs::absolute(path, ec).lexically_normal().parent_path().string();
-    const std::size_t errors_before = errors.size();
     const std::string shown = display_path(path);
+    if (const auto hazard = find_toml_hazard(text)) {
+        errors.push_back({shown, hazard->line, hazard->column, hazard->message});
+        return false;
+    }
+    const std::size_t errors_before = errors.size();
     try {
-        const toml::table root = toml::parse_file(path);
+        const toml::table root = toml::parse(text, path);
         Reader(shown, config, errors).read(root);
     } catch (const toml::parse_error& e) {
         errors.push_back(

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "armlint/policy.hpp"
@@ -58,6 +59,9 @@ std::filesystem::path config_start(const std::vector<std::string>& paths,
 
 // Reads `path`; on mistakes fills `errors` (all of them, not just the first) and returns false.
 bool load_config(const std::string& path, Config& config, std::vector<ConfigError>& errors);
+// load_config on text already read; `path` is what the messages name.
+bool parse_config(std::string_view text, const std::string& path, Config& config,
+                  std::vector<ConfigError>& errors);
 
 // The root of the git repository holding `start` (the nearest folder upwards with a `.git`
 // folder or file), absolute; empty outside any repository.

@@ -30,7 +30,11 @@ bool read_config(const CheckSettings& settings, RunSettings& run) {
         }
         path = *search.path;
     } else if (!std::filesystem::is_regular_file(path)) {
-        return print_error("cannot read the configuration " + display_path(path)), false;
+        std::error_code ec;
+        const bool folder = std::filesystem::is_directory(path, ec);
+        return print_error("cannot read the configuration " + display_path(path) +
+                           (folder ? ": it is a folder, not a file" : "")),
+               false;
     }
     run.config_note = display_path(path);
     std::vector<ConfigError> errors;

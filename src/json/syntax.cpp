@@ -108,9 +108,10 @@ void WalkerCore::check_utf8(std::string_view text, std::size_t end) {
 void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
     using namespace rapidjson;
     const auto code = static_cast<ParseErrorCode>(error_code);
-    Span span = Span::exact_range(offset, offset + 1);
     char c = 0;
     const bool have_char = stream_.byte_at(offset, c) && offset < stream_.bytes_loaded();
+    // At the end of the input there is no byte to point at: the span is the empty one there.
+    Span span = Span::exact_range(offset, have_char ? offset + 1 : offset);
     if (code == kParseErrorDocumentEmpty) {
         report(RuleId::empty_document, span, "", "the file holds no JSON value");
         return;
@@ -129,9 +130,10 @@ void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
         related = Related::at(Span::exact_range(open.begin, open.begin + 1), "opened here");
     } else if (code == kParseErrorStringEscapeInvalid && (c == '\n' || c == '\r')) {
         // A raw line break inside a string: in practice a string whose closing quote is missing.
-        auto byte_at = [this](std::size_t at, char& ch) { return stream_.byte_at(at, ch); };
-        const std::size_t quote = string_token_start(offset, 0, byte_at).value_or(offset);
-        span = Span::exact_range(quote, quote + 1);
+        // The span is the string up to the line break, its start found by locate() in the source
+        // (the chunks held here may no longer reach the quote, and the answer must not depend on
+        // the chunk size).
+        span = Span::string_token(offset + 1);
         message = "the string has no closing quote on its line";
         help = "close the string with `\"`; a line break inside a string is written `\\n`";
     } else if (code == kParseErrorStringEscapeInvalid && static_cast<unsigned char>(c) < 0x20) {

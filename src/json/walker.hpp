@@ -129,7 +129,8 @@ class Walker : public WalkerCore {
                 [[likely]] {
                 ++frame.count;
                 handler_.list_number(frame, value);
-                return true;  // no end_token(): see last_token_end_
+                end_token();
+                return true;
             }
         }
         return number_slow(value, is_double);

@@ -133,10 +133,9 @@ void WalkerCore::push(NodeId node, FrameMode mode, std::size_t begin) {
 }
 
 void WalkerCore::check_depth() {
-    static constexpr std::size_t kMaxForgeDepth = 1000;  // see rule S008 deep-nesting
     if (nesting_reported_ || frames_.empty()) return;
     const std::size_t depth_below_root = frames_.size() - 1 + frames_.back().skip_depth;
-    if (depth_below_root <= kMaxForgeDepth) return;
+    if (depth_below_root <= max_depth_) return;
     // Gson 2.8.0 builds some values as trees, recursively; values it streams past are fine.
     const Frame& root = frames_.front();
     if (root.mode != FrameMode::object || !spec(root.child).parsed_as_tree) return;
@@ -144,7 +143,7 @@ void WalkerCore::check_depth() {
     // Point at the value that holds the deep nesting, the same value the pointer names.
     const std::size_t begin = frames_.back().begin;
     report(RuleId::deep_nesting, Span::exact_range(begin, begin + 1), container_pointer(),
-           fmt::format("values are nested more than {} levels deep under `{}`", kMaxForgeDepth,
+           fmt::format("values are nested more than {} levels deep under `{}`", max_depth_,
                        shown(std::string_view(keys_).substr(root.key_base, root.key_size))));
 }
 

@@ -79,6 +79,8 @@ class WalkerCore {
     }
     KeySet& key_set_of(const Frame& map_frame) { return key_sets_[map_frame.key_set]; }
     bool syntax_ok() const { return syntax_ok_; }
+    // The deepest nesting below the root that rule S008 accepts (--max-depth).
+    void set_max_depth(std::size_t depth) { max_depth_ = depth; }
     std::size_t root_begin() const { return root_begin_; }
     bool root_is_object() const { return root_is_object_; }
 
@@ -136,12 +138,13 @@ class WalkerCore {
     std::vector<KeyEntry> field_slots_;  // one per field of every open fixed object
     std::vector<KeySet> key_sets_;       // one per open map, reused
     std::uint32_t open_maps_ = 0;
-    // Where the last token ended: the lower bound of the gap a comment or a trailing comma is in.
-    // It may lag behind over a run of plain numbers (the fast path does not update it), which
-    // every use tolerates: the trailing-comma look-back stops at the first byte that is not
-    // space, and while any '/' is pending every token takes the slow path and updates it.
+    // Where the last token ended: the lower bound of the gap a comment or a trailing comma is in,
+    // and where a missing comma is reported. Every token updates it, the fast path for numbers
+    // too: whether a number takes the fast path depends on the '/' bytes loaded so far, so on the
+    // chunk size, and the diagnostics must not.
     std::size_t last_token_end_ = 0;
     std::size_t comment_gap_ = SIZE_MAX;  // token end before the last reported comment
+    std::size_t max_depth_ = kDefaultMaxDepth;
     bool nesting_reported_ = false;
     bool root_is_object_ = false;
     bool syntax_ok_ = false;

@@ -18,6 +18,7 @@ FileCheck check_armature(Source& source, const CheckOptions& options) {
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<armature::Handler> walker(stream, armature::grammar(), out.sink,
                                            options.build_armature, options.forge);
+    walker.set_max_depth(options.max_depth);
     walker.run(stream);
     out.facts.kind =
         walker.handler().is_state_machine() ? FileKind::state_machine : FileKind::armature;
@@ -47,6 +48,7 @@ FileCheck check_model(Source& source, const CheckOptions& options) {
     DiagnosticSink errors(model_errors(), 1);
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<model::Handler> walker(stream, model::grammar(), errors);
+    walker.set_max_depth(options.max_depth);
     walker.run(stream);
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}};
     out.facts.kind = FileKind::block_model;

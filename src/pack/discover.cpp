@@ -304,8 +304,8 @@ Discovery discover(const std::vector<std::string>& paths, const std::string& std
             if (stdin_bytes == nullptr) continue;
             if (stdin_bytes->size() > options.max_file_size) {
                 out.unreadable.push_back(
-                    {display, fmt::format("{} bytes, more than --max-file-size {}",
-                                          stdin_bytes->size(), options.max_file_size)});
+                    {display, fmt::format("more than --max-file-size {} bytes (read no further)",
+                                          options.max_file_size)});
                 continue;
             }
             const FileId id = sources.add_bytes(display, *stdin_bytes);

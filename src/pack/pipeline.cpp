@@ -34,10 +34,13 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
     CheckOptions check_options;
     if (options.rules_for) check_options.rules = options.rules_for(c.input);
     check_options.forge = options.forge;
+    check_options.max_depth = options.max_depth;
     FileCheck check = check_file(*source, c.input.kind, check_options);
-    if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
-        c.read_error = file->error();
-        return;
+    if (auto* file = dynamic_cast<FileSource*>(source.get())) {
+        if (file->failed() || file->changed()) {
+            c.read_error = file->failed() ? file->error() : "the file changed while it was read";
+            return;
+        }
     }
     std::vector<Diagnostic>& found = check.sink.settled();
     if (!found.empty()) locate(*source, found);

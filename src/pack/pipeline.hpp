@@ -12,6 +12,7 @@
 
 #include "armlint/armature.hpp"
 #include "armlint/diagnostic.hpp"
+#include "armlint/grammar.hpp"
 #include "armlint/sink.hpp"
 #include "pack/discover.hpp"
 
@@ -26,6 +27,7 @@ struct RunOptions {
     unsigned jobs = 0;                                 // 0: one per core
     std::vector<std::string> asset_folders;            // --assets: parents from elsewhere
     ForgeTarget forge = kDefaultForgeTarget;           // --forge
+    std::size_t max_depth = kDefaultMaxDepth;          // --max-depth (rule S008)
     Severity lowest_shown = Severity::info;            // --severity, for unreadable files too
     // Called from the checking threads as files finish (done, total); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;

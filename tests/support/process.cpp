@@ -13,9 +13,10 @@
 namespace armlint::testing {
 
 namespace {
-void drain(int in_fd, int out_fd, int err_fd, const std::string& input, ProcessResult& result) {
-    std::size_t written = 0;
-    if (input.empty()) close(in_fd), in_fd = -1;
+
+void drain(int in_fd, int out_fd, int err_fd, const InputPieces& input, ProcessResult& result) {
+    std::string_view pending = input ? input() : std::string_view();
+    if (pending.empty()) close(in_fd), in_fd = -1;
     char buffer[65536];
     while (out_fd >= 0 || err_fd >= 0) {
         pollfd fds[3] = {{out_fd, POLLIN, 0}, {err_fd, POLLIN, 0}, {in_fd, POLLOUT, 0}};
@@ -31,16 +32,18 @@ void drain(int in_fd, int out_fd, int err_fd, const std::string& input, ProcessR
             }
         }
         if (in_fd >= 0 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
-            ssize_t n = write(in_fd, input.data() + written, input.size() - written);
-            if (n > 0) written += static_cast<std::size_t>(n);
-            if (n <= 0 || written == input.size()) close(in_fd), in_fd = -1;
+            ssize_t n = write(in_fd, pending.data(), pending.size());
+            if (n > 0) pending.remove_prefix(static_cast<std::size_t>(n));
+            if (n > 0 && pending.empty()) pending = input();
+            if (n <= 0 || pending.empty()) close(in_fd), in_fd = -1;
         }
     }
     if (in_fd >= 0) close(in_fd);
 }
+
 }  // namespace
 
-ProcessResult run_armlint(const std::vector<std::string>& args, const std::string& input,
+ProcessResult run_process(const std::vector<std::string>& argv, const InputPieces& input,
                           const std::vector<std::string>& env, const std::string& cwd) {
     int in_pipe[2], out_pipe[2], err_pipe[2];
     if (pipe(in_pipe) || pipe(out_pipe) || pipe(err_pipe)) return {};
@@ -59,11 +62,11 @@ ProcessResult run_armlint(const std::vector<std::string>& args, const std::strin
                 putenv(const_cast<char*>(e.c_str()));
             }
         }
-        std::vector<char*> argv{const_cast<char*>(ARMLINT_BINARY)};
-        for (const std::string& a : args)
-            argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(ARMLINT_BINARY, argv.data());
+        std::vector<char*> args;
+        for (const std::string& a : argv)
+            args.push_back(const_cast<char*>(a.c_str()));
+        args.push_back(nullptr);
+        execv(args[0], args.data());
         _exit(127);
     }
     close(in_pipe[0]), close(out_pipe[1]), close(err_pipe[1]);
@@ -77,6 +80,19 @@ ProcessResult run_armlint(const std::vector<std::string>& args, const std::strin
     if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
     return result;
+}
+
+ProcessResult run_armlint(const std::vector<std::string>& args, const std::string& input,
+                          const std::vector<std::string>& env, const std::string& cwd) {
+    std::vector<std::string> argv{ARMLINT_BINARY};
+    argv.insert(argv.end(), args.begin(), args.end());
+    bool given = false;
+    auto once = [&]() -> std::string_view {
+        if (given) return {};
+        given = true;
+        return input;
+    };
+    return run_process(argv, once, env, cwd);
 }
 
 }  // namespace armlint::testing

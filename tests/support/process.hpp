@@ -1,7 +1,9 @@
 // Runs the real armlint binary for end-to-end tests.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace armlint::testing {
@@ -18,6 +20,15 @@ struct ProcessResult {
 // standard input. `env` entries NAME=VALUE are set in the child's environment; a bare NAME is
 // removed from it.
 ProcessResult run_armlint(const std::vector<std::string>& args, const std::string& input = "",
+                          const std::vector<std::string>& env = {}, const std::string& cwd = "");
+
+// The next piece of standard input to write; empty when there is no more.
+using InputPieces = std::function<std::string_view()>;
+
+// Runs `argv` (argv[0] is the program's path) like run_armlint runs armlint, writing standard
+// input piece by piece, so that a test can feed more than it holds; a child that stops
+// reading ends the input.
+ProcessResult run_process(const std::vector<std::string>& argv, const InputPieces& input,
                           const std::vector<std::string>& env = {}, const std::string& cwd = "");
 
 }  // namespace armlint::testing

@@ -1,0 +1,20 @@
+# libFuzzer targets (fuzz/README.md): each is armlint_core, the shared invariants and one
+# LLVMFuzzerTestOneInput, linked with libFuzzer's main.
+add_library(armlint_fuzz_support STATIC invariants.cpp check_harness.cpp)
+target_link_libraries(armlint_fuzz_support PUBLIC armlint_core)
+
+function(armlint_fuzz_target name)
+  add_executable(fuzz_${name} fuzz_${name}.cpp ${ARGN})
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(fuzz_${name} PRIVATE armlint_fuzz_support Threads::Threads)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+armlint_fuzz_target(check)
+armlint_fuzz_target(asm)
+armlint_fuzz_target(sample sample_request.cpp)
+armlint_fuzz_target(pack)
+# armlint.toml is read by the command line's code, the only part of src/cli that takes input.
+armlint_fuzz_target(config ${PROJECT_SOURCE_DIR}/src/cli/config.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/toml_guard.cpp)
+target_compile_definitions(fuzz_config PRIVATE TOML_HEADER_ONLY=1)
