@@ -110,6 +110,15 @@ TEST(FuzzRegression, TomlCharactersThatTomlxxCannotClassifyAreAConfigError) {
                      "samples/good/door.json"});
     EXPECT_EQ(broken.exit_code, 2);
     EXPECT_NE(broken.err.find("cannot take the character U+0496"), std::string::npos) << broken.err;
+    // After a backslash, where an escape is expected (the guard skipped one byte of it).
+    const auto escaped =
+        run_armlint({"check", "--config", fuzz_data("config-non-ascii-escaped.toml"),
+                     "samples/good/door.json"});
+    EXPECT_EQ(escaped.exit_code, 2);
+    EXPECT_NE(escaped.err.find("config-non-ascii-escaped.toml:1:6: error: armlint's TOML reader "
+                               "cannot take the character U+FCFF"),
+              std::string::npos)
+        << escaped.err;
     const testing::TempDir dir("fuzz-toml");
     const std::string fine = dir.write("armlint.toml",
                                        "# \xE2\x82\xAC \xE6\x97\xA5\n"

@@ -76,7 +76,7 @@ class Scanner {
                 if (c == '\n' || c == (context_ == Context::basic ? '"' : '\'')) {
                     context_ = Context::code;
                 } else if (c == '\\' && context_ == Context::basic) {
-                    advance();  // the escaped character cannot end the string
+                    skip_escaped();
                 }
                 break;
             case Context::multiline_basic:
@@ -121,7 +121,8 @@ class Scanner {
         while (next < text_.size() && is_blank(text_[next]))
             ++next;
         if (next >= text_.size() || text_[next] != '\n') {
-            advance(), advance();  // an ordinary escape
+            skip_escaped();  // an ordinary escape
+            advance();
             return std::nullopt;
         }
         while (next < text_.size() && (is_blank(text_[next]) || text_[next] == '\n'))
@@ -134,6 +135,12 @@ class Scanner {
                 "TOML reader cannot take it there: put a space or the text before it)");
         }
         return std::nullopt;
+    }
+
+    // After a backslash: the escaped character cannot end the string. Escapes are ASCII; a
+    // non-ASCII character there is left to the next step, which checks it.
+    void skip_escaped() {
+        if (at_ + 1 < text_.size() && is_ascii(text_[at_ + 1])) advance();
     }
 
     void advance() {
