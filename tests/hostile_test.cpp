@@ -30,6 +30,8 @@ constexpr bool kSanitized = false;
 #endif
 // Time bounds are for the Release build; the sanitizers make every byte about ten times dearer.
 constexpr double kSlowdown = kSanitized ? 10 : 1;
+// The million-key files, a tenth as big under the sanitizers (as in scale_test.cpp).
+constexpr std::size_t kKeys = kSanitized ? 100000 : 1000000;
 
 // A file with one V401, checked beside every hostile input: it must still be reported.
 const char* kBad = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": false,
@@ -97,7 +99,7 @@ TEST(Hostile, MillionKeysInOneObjectInBoundedMemory) {
     TempDir dir("hostile-keys");
     const std::string path = dir.str() + "/keys.json";
     write_generated(
-        path, R"({"joints": {)", 1000000,
+        path, R"({"joints": {)", kKeys,
         [](std::size_t i) { return fmt::format(R"({}"j{}": {{"0": [1]}})", i ? "," : "", i); },
         R"(}, "clips": {}})");
     const std::string bad = dir.write("bad.json", kBad);
@@ -107,7 +109,8 @@ TEST(Hostile, MillionKeysInOneObjectInBoundedMemory) {
     EXPECT_EQ(run.exit_code, 1) << run.out.substr(0, 2000);
     EXPECT_NE(run.out.find("bad.json:2:40: error[V401]"), std::string::npos);
     // A million joints that no clip uses: each is an info, counted and not shown.
-    EXPECT_NE(run.out.find("1 error, 0 warnings (1000000 infos hidden"), std::string::npos)
+    EXPECT_NE(run.out.find(fmt::format("1 error, 0 warnings ({} infos hidden", kKeys)),
+              std::string::npos)
         << run.out.substr(run.out.size() > 500 ? run.out.size() - 500 : 0);
     // Each joint's key and facts are kept (duplicates, the pack rules): about 350 bytes a joint
     // today (350 MB for this 22 MB file), which bounds it but is more than it needs.
@@ -120,7 +123,7 @@ TEST(Hostile, MillionDuplicateKeysInFlatMemory) {
     TempDir dir("hostile-duplicates");
     const std::string path = dir.str() + "/duplicates.json";
     write_generated(
-        path, R"({"joints": {)", 1000000,
+        path, R"({"joints": {)", kKeys,
         [](std::size_t i) { return fmt::format(R"({}"j": {{"0": [1]}})", i ? "," : ""); },
         R"(}, "clips": {}})");
     Timer timer;
@@ -128,7 +131,7 @@ TEST(Hostile, MillionDuplicateKeysInFlatMemory) {
     EXPECT_LT(timer.seconds(), 10 * kSlowdown);
     EXPECT_EQ(run.exit_code, 0) << run.out.substr(0, 2000);
     EXPECT_NE(run.out.find("warning[K101]"), std::string::npos);
-    EXPECT_NE(run.out.find("0 errors, 999999 warnings"), std::string::npos)
+    EXPECT_NE(run.out.find(fmt::format("0 errors, {} warnings", kKeys - 1)), std::string::npos)
         << run.out.substr(run.out.size() > 500 ? run.out.size() - 500 : 0);
     if (!kSanitized) {
         EXPECT_LT(run.max_rss_kib, 32 * 1024) << "peak RSS in KiB";
