@@ -1,5 +1,8 @@
 #include "armlint/glob.hpp"
 
+#include <cstdint>
+#include <vector>
+
 namespace armlint {
 
 namespace {
@@ -27,23 +30,45 @@ bool match_class(std::string_view pattern, std::size_t& p, char c, bool& matched
     return true;
 }
 
-bool match_here(std::string_view pattern, std::size_t p, std::string_view path, std::size_t s) {
+// Backtracking over `*` and `**`, with every (pattern, path) position that failed remembered:
+// each is tried once, so a pattern of many stars costs polynomial, not exponential, time (a
+// configuration file from a pull request must not hang CI).
+class Matcher {
+  public:
+    Matcher(std::string_view pattern, std::string_view path)
+        : pattern_(pattern), path_(path), failed_((pattern.size() + 1) * (path.size() + 1), 0) {}
+    bool at(std::size_t p, std::size_t s) {
+        std::uint8_t& failed = failed_[p * (path_.size() + 1) + s];
+        if (failed) return false;
+        const bool ok = match_here(p, s);
+        failed = !ok;
+        return ok;
+    }
+
+  private:
+    bool match_here(std::size_t p, std::size_t s);
+    std::string_view pattern_, path_;
+    std::vector<std::uint8_t> failed_;
+};
+
+bool Matcher::match_here(std::size_t p, std::size_t s) {
+    const std::string_view pattern = pattern_, path = path_;
     while (p < pattern.size()) {
         const char pc = pattern[p];
         if (pc == '*' && p + 1 < pattern.size() && pattern[p + 1] == '*') {
             // `**/` may match nothing; `**` otherwise matches anything, slashes included.
             std::size_t rest = p + 2;
             if (rest < pattern.size() && pattern[rest] == '/') {
-                if (match_here(pattern, rest + 1, path, s)) return true;
+                if (at(rest + 1, s)) return true;
             }
             for (std::size_t k = s; k <= path.size(); ++k) {
-                if (match_here(pattern, rest, path, k)) return true;
+                if (at(rest, k)) return true;
             }
             return false;
         }
         if (pc == '*') {
             for (std::size_t k = s; k <= path.size(); ++k) {
-                if (match_here(pattern, p + 1, path, k)) return true;
+                if (at(p + 1, k)) return true;
                 if (k < path.size() && path[k] == '/') break;
             }
             return false;
@@ -83,7 +108,7 @@ bool glob_match(std::string_view pattern, std::string_view path) {
     // every folder on the way down and then the path itself.
     auto matches = [&](std::string_view candidate) {
         if (!anchored) candidate.remove_prefix(candidate.rfind('/') + 1);
-        return match_here(pattern, 0, candidate, 0);
+        return Matcher(pattern, candidate).at(0, 0);
     };
     for (std::size_t slash = path.find('/'); slash != std::string_view::npos;
          slash = path.find('/', slash + 1)) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "armlint/grammar.hpp"
 #include "armlint/policy.hpp"
 #include "cli/config.hpp"
 #include "cli/gates.hpp"
@@ -38,6 +39,7 @@ struct CheckSettings {
     bool fix = false;           // --fix: rewrite files with their fixes
     bool diff = false;          // --diff: print what --fix would change, change nothing
     bool unsafe_fixes = false;  // --unsafe-fixes: unsafe fixes too
+    std::size_t max_depth = kDefaultMaxDepth;
 };
 
 struct RunSettings {

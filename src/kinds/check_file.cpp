@@ -34,6 +34,7 @@ FileCheck check_state_machine(Source& source, const CheckOptions& options,
     machine::HandlerOptions handler_options{options.asm_parameters_declared,
                                             &options.asm_parameters};
     json::Walker<machine::Handler> walker(stream, machine::grammar(), out.sink, handler_options);
+    walker.set_max_depth(options.max_depth);
     walker.run(stream);
     out.facts.kind = FileKind::state_machine;
     out.facts.syntax_ok = walker.syntax_ok();
@@ -49,6 +50,7 @@ FileCheck check_armature(Source& source, const CheckOptions& options) {
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<armature::Handler> walker(stream, armature::grammar(), out.sink,
                                            options.build_armature, options.forge);
+    walker.set_max_depth(options.max_depth);
     walker.run(stream);
     if (walker.handler().is_state_machine()) {
         // Read it again as what it is; its findings as an armature mean nothing.
@@ -82,6 +84,7 @@ FileCheck check_model(Source& source, const CheckOptions& options) {
     DiagnosticSink errors(model_errors(), 1);
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<model::Handler> walker(stream, model::grammar(), errors);
+    walker.set_max_depth(options.max_depth);
     walker.run(stream);
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     out.facts.kind = FileKind::block_model;

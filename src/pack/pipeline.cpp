@@ -32,6 +32,7 @@ CheckOptions check_options_for(const RunOptions& options, const Input& input) {
     check_options.forge = options.forge;
     check_options.asm_parameters_declared = options.asm_parameters_declared;
     check_options.asm_parameters = options.asm_parameters;
+    check_options.max_depth = options.max_depth;
     // Fixing needs the fixable diagnostics past the first thousand, and those --severity only
     // counts (it says what is shown, not what is fixed). The memory bound stays: a file with
     // more findings than that gets the rest fixed in the next rounds.
@@ -83,9 +84,11 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
             check_options.rules.turn_off(r.id);
     }
     FileCheck check = check_file(*source, c.input.kind, check_options);
-    if (auto* file = dynamic_cast<FileSource*>(source.get()); file && file->failed()) {
-        c.read_error = file->error();
-        return;
+    if (auto* file = dynamic_cast<FileSource*>(source.get())) {
+        if (file->failed() || file->changed()) {
+            c.read_error = file->failed() ? file->error() : "the file changed while it was read";
+            return;
+        }
     }
     std::vector<Diagnostic>& found = check.sink.settled();
     if (!found.empty()) locate(*source, found);

@@ -12,6 +12,7 @@
 
 #include "armlint/armature.hpp"
 #include "armlint/diagnostic.hpp"
+#include "armlint/grammar.hpp"
 #include "armlint/sink.hpp"
 #include "pack/discover.hpp"
 
@@ -26,6 +27,7 @@ struct RunOptions {
     unsigned jobs = 0;                                 // 0: one per core
     std::vector<std::string> asset_folders;            // --assets: parents from elsewhere
     ForgeTarget forge = kDefaultForgeTarget;           // --forge
+    std::size_t max_depth = kDefaultMaxDepth;          // --max-depth (rule S008)
     Severity lowest_shown = Severity::info;            // --severity, for unreadable files too
     // The ASM parameters the mod's code supplies (configuration `asm-parameters`), if declared.
     bool asm_parameters_declared = false;

@@ -73,6 +73,7 @@ constexpr NodeSpec kNodes[] = {
      .description = "Named time values the clips refer to as \"#name\".",
      .element = +time_value,
      .key_description = "a parameter name",
+     .parsed_as_tree = true,  // the time value reader recurses
      .null_note = "Forge stops loading the file (\"Animation State Machine should contain "
                   "\"parameters\" key\"): the block is not animated."},
     {.node = +time_value,
@@ -94,6 +95,7 @@ constexpr NodeSpec kNodes[] = {
      .description = "Named clips: the states' animations and their parts.",
      .element = +clip,
      .key_description = "a clip name",
+     .parsed_as_tree = true,  // the clip reader recurses
      .null_note = "Forge stops loading the file (\"Animation State Machine should contain "
                   "\"clips\" key\"): the block is not animated."},
     {.node = +clip,
