@@ -144,8 +144,9 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
 void Handler::end_events() {
     auto drop = [this](std::size_t i) { walker_.sink().kept(i).fix.reset(); };
     for (const auto& [i, time] : time_fixes_) {
+        const float written = time;  // (clang 14 cannot capture a structured binding)
         const auto same = std::count_if(raw_event_times_.begin(), raw_event_times_.end(),
-                                        [&](float t) { return same_instant(t, time); });
+                                        [written](float t) { return same_instant(t, written); });
         if (event_key_repeated_ || same > 1) drop(i);
     }
     if (event_key_repeated_) {
