@@ -12,14 +12,6 @@ namespace armlint::pack {
 
 namespace {
 
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& c : out) {
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    }
-    return out;
-}
-
 std::string file_name(std::string_view path) {
     return std::string(path.substr(path.rfind('/') + 1));
 }
@@ -57,7 +49,7 @@ std::string suggest_model(PackIndex& index, const PackEntry& armature) {
     for (const PackEntry* m : models)
         paths.push_back(m->asset.location.path);
     for (const std::string& p : paths) {
-        if (lower(p) == lower(wanted)) {
+        if (lower_ascii(p) == lower_ascii(wanted)) {
             return fmt::format(
                 "the model `models/{}.json` differs only in case; rename one of "
                 "the two",
@@ -178,7 +170,7 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
         if (!forge_can_find(armature->asset) && sink.admit(RuleId::uppercase_path)) {
             sink.keep(make(RuleId::uppercase_path, kFileStart,
                            fmt::format("`{}` has upper-case letters; Forge looks for `{}`", path,
-                                       lower(path))));
+                                       lower_ascii(path))));
         }
         PackEntry* model = index.find(armature->tree, "models", armature->asset.location);
         if (model == nullptr) {

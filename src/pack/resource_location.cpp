@@ -4,14 +4,32 @@
 
 namespace armlint::pack {
 
-namespace {
-
 std::string lower_ascii(std::string_view text) {
     std::string out(text);
     std::transform(out.begin(), out.end(), out.begin(), [](char c) {
         return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
     });
     return out;
+}
+
+namespace {
+
+constexpr std::string_view kAssets = "assets/";
+
+// Where the last "assets/<ns>/" part that begins before `end` starts (at the path's start or
+// after a '/', with a non-empty namespace), or npos.
+std::size_t assets_part_before(std::string_view path, std::size_t end) {
+    for (std::size_t from = end; from-- > 0;) {
+        const std::size_t at = path.rfind(kAssets, from);
+        if (at == std::string_view::npos) break;
+        const std::string_view rest = path.substr(at + kAssets.size());
+        const std::size_t slash = rest.find('/');
+        if ((at == 0 || path[at - 1] == '/') && slash != std::string_view::npos && slash != 0) {
+            return at;
+        }
+        from = at;
+    }
+    return std::string_view::npos;
 }
 
 bool ends_with(std::string_view text, std::string_view suffix) {
@@ -40,14 +58,11 @@ std::string to_string(const ResourceLocation& location) {
 std::optional<AssetFile> split_asset_path(std::string_view file_path, std::string_view folder,
                                           std::string_view extension) {
     if (!ends_with(file_path, extension)) return std::nullopt;
-    const std::string_view marker = "assets/";
-    // The last "assets/" that starts the path or follows a '/'.
-    for (std::size_t at = file_path.rfind(marker); at != std::string_view::npos;
-         at = at == 0 ? std::string_view::npos : file_path.rfind(marker, at - 1)) {
-        if (at != 0 && file_path[at - 1] != '/') continue;
-        const std::string_view rest = file_path.substr(at + marker.size());
+    // The last "assets/<ns>/" part whose folder is `folder`.
+    for (std::size_t at = assets_part_before(file_path, file_path.size());
+         at != std::string_view::npos; at = assets_part_before(file_path, at)) {
+        const std::string_view rest = file_path.substr(at + kAssets.size());
         const std::size_t slash = rest.find('/');
-        if (slash == std::string_view::npos || slash == 0) continue;
         const std::string_view after_domain = rest.substr(slash + 1);
         if (after_domain.substr(0, folder.size()) != folder ||
             after_domain.substr(folder.size(), 1) != "/") {
@@ -105,16 +120,9 @@ std::optional<ModelClipFiles> model_clip_files(std::string_view pack_root,
 }
 
 std::optional<std::string> pack_root_of(std::string_view file_path) {
-    const std::string_view marker = "assets/";
-    for (std::size_t at = file_path.rfind(marker); at != std::string_view::npos;
-         at = at == 0 ? std::string_view::npos : file_path.rfind(marker, at - 1)) {
-        if (at != 0 && file_path[at - 1] != '/') continue;
-        const std::string_view rest = file_path.substr(at + marker.size());
-        const std::size_t slash = rest.find('/');
-        if (slash == std::string_view::npos || slash == 0) continue;
-        return std::string(file_path.substr(0, at));
-    }
-    return std::nullopt;
+    const std::size_t at = assets_part_before(file_path, file_path.size());
+    if (at == std::string_view::npos) return std::nullopt;
+    return std::string(file_path.substr(0, at));
 }
 
 bool forge_can_find(const AssetFile& file) {

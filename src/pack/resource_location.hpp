@@ -23,6 +23,9 @@ ResourceLocation parse_resource_location(std::string_view text);
 
 std::string to_string(const ResourceLocation& location);
 
+// ASCII lower case, as Forge lower-cases locations (resource paths use no other letters).
+std::string lower_ascii(std::string_view text);
+
 // A file inside a pack: `<pack_root>assets/<domain>/<folder>/<path><extension>`. pack_root is
 // empty or ends with '/'.
 struct AssetFile {

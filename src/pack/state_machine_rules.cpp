@@ -11,14 +11,6 @@ namespace armlint::pack {
 
 namespace {
 
-std::string lower(std::string_view text) {
-    std::string out(text);
-    for (char& c : out) {
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    }
-    return out;
-}
-
 Diagnostic make(RuleId rule, const StateMachineFacts::ModelClip& ref, std::string message) {
     const Rule& r = rule_info(rule);
     Diagnostic d;
@@ -64,7 +56,7 @@ std::string near_miss(PackIndex& index, const std::string& tree, const ResourceL
         return suggestion(loc.domain, path);
     }
     for (const PackEntry* a : index.in_folder(tree, "armatures", loc.domain)) {
-        if (lower(a->asset.location.path) == path) {
+        if (lower_ascii(a->asset.location.path) == path) {
             return fmt::format(
                 "the armature is `armatures/{}.json`, but Forge looks up `{}:{}` in lower case "
                 "and never finds it: rename the files (armature and model) to lower case{}",
