@@ -10,6 +10,9 @@ include(GoogleTest)
 file(GLOB ARMLINT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(armlint_tests ${ARMLINT_TEST_SOURCES})
+# The tests' own code needs no speed (the library and the binary they drive keep -O3): -O1
+# compiles the 47 GoogleTest files in much less time, which CI's 25 minutes need.
+target_compile_options(armlint_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 target_link_libraries(armlint_tests PRIVATE armlint_core GTest::gtest GTest::gtest_main)
 # The picture commands' pure parts (src/render, src/pack) are tested directly.
 target_include_directories(armlint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -166,7 +166,7 @@ TEST(FuzzRegression, ConfigurationErrorsArePrintable) {
 // gets 1.8189894e-12 for it. Java reads zeros, of the sign written. Enable once fixed.
 TEST(FuzzRegression, DISABLED_ZeroWithALargeExponentIsZero) {
     const auto run = run_armlint({"sample", "--at", "0,0.25,0.5", "--format", "csv",
-                                  fuzz_data("sample-zero-with-exponent.json")});
+                                  fuzz_data("open/sample-zero-with-exponent.json")});
     EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
     EXPECT_NE(run.out.find("c,0,lid,angle,0\n"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("c,0.25,lid,angle,-0\n"), std::string::npos) << run.out;

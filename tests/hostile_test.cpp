@@ -300,11 +300,14 @@ TEST(Hostile, FileThatShrinksWhileItIsReadIsReported) {
         if (!ec && size > 65536) fs::resize_file(p, size - 65536, ec);
     });
     EXPECT_LT(timer.seconds(), 5 * kSlowdown);
-    EXPECT_EQ(run.exit_code, 2) << run.out;
-    EXPECT_NE(run.out.find("shrinking.json: error: cannot read the file: the file changed while "
-                           "it was read"),
-              std::string::npos)
-        << run.out;
+    // Either the cut lands while armlint reads the file (it says so, exit 2), or, on a slow
+    // (sanitized) run, before armlint opens it: then it is a file cut short (S001, exit 1).
+    const bool changed = run.out.find("shrinking.json: error: cannot read the file: the file "
+                                      "changed while it was read") != std::string::npos;
+    const bool cut = run.out.find("shrinking.json:") != std::string::npos &&
+                     run.out.find("error[S001]") != std::string::npos;
+    EXPECT_TRUE(changed || cut) << run.out;
+    EXPECT_EQ(run.exit_code, changed ? 2 : 1) << run.out;
     EXPECT_NE(run.out.find("bad.json:2:40: error[V401]"), std::string::npos) << run.out;
     if (!kSanitized) {
         EXPECT_LT(run.max_rss_kib, 32 * 1024) << "peak RSS in KiB";
