@@ -350,9 +350,10 @@ std::uint64_t write_large_file(const std::string& path, std::uint64_t target_byt
 // The block model an armature belongs to: `elements` cuboids (and a spare one now and then),
 // textured like the corpus's models.
 std::string model_file(Rng& rng, int elements) {
-    std::string out = "{\n  \"parent\": \"block/block\",\n  \"textures\": {\"side\": "
-                      "\"minecraft:blocks/iron_block\", \"particle\": \"#side\"},\n"
-                      "  \"elements\": [\n";
+    std::string out =
+        "{\n  \"parent\": \"block/block\",\n  \"textures\": {\"side\": "
+        "\"minecraft:blocks/iron_block\", \"particle\": \"#side\"},\n"
+        "  \"elements\": [\n";
     const int count = elements + (rng.chance(30) ? 1 : 0);
     for (int e = 0; e < count; ++e) {
         const int x = rng.range(0, 12), y = rng.range(0, 12), z = rng.range(0, 12);
@@ -396,7 +397,8 @@ std::vector<std::string> write_pack(const std::string& dir, std::size_t count) {
 }
 
 // The pack as a mod jar: its assets/ at the root, deflated (libzip, which armlint reads jars with).
-void write_jar(const std::string& jar, const std::string& root, const std::vector<std::string>& files) {
+void write_jar(const std::string& jar, const std::string& root,
+               const std::vector<std::string>& files) {
     std::error_code ec;
     fs::remove(jar, ec);
     int error = 0;

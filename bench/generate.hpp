@@ -18,7 +18,7 @@ struct Inputs {
     std::vector<std::string> pack_armatures;  // of those, the armatures
     std::uint64_t pack_bytes = 0;             // the size of all of them
     std::string pack_jar;                     // the same pack as a mod jar
-    bool reused = false;                  // found in `dir` from an earlier run
+    bool reused = false;                      // found in `dir` from an earlier run
 };
 
 // Writes one pretty-printed armature file of about `target_bytes` (it stops at the first clip

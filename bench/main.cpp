@@ -243,8 +243,8 @@ int run(Settings s) {
                                      : "pack: process time (no -j) / bare SAX pass",
                             fmt::format("{:.2f}", pack_ratio), "<= 2.50", pack_ratio <= 2.5);
     const double jar_ratio = pack_jar.seconds / pack_j2.seconds;
-    failed += !print_target("pack.jar: process time / the folder's", fmt::format("{:.2f}", jar_ratio),
-                            "<= 1.50", jar_ratio <= 1.5);
+    failed += !print_target("pack.jar: process time / the folder's",
+                            fmt::format("{:.2f}", jar_ratio), "<= 1.50", jar_ratio <= 1.5);
     const double speedup = pack_j1.seconds / pack_j2.seconds;
     failed += !print_target("pack: -j 2 speedup over -j 1",
                             has_jobs ? fmt::format("{:.2f}", speedup) : "n/a (no -j)", ">= 1.60",

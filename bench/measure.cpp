@@ -54,8 +54,8 @@ PassResult check_pass(const std::vector<std::string>& files) {
             continue;
         }
         // Each file as the kind `armlint check` would check it as (its folder says).
-        const FileKind kind = path.find("/models/") != std::string::npos ? FileKind::block_model
-                                                                          : FileKind::armature;
+        const FileKind kind =
+            path.find("/models/") != std::string::npos ? FileKind::block_model : FileKind::armature;
         FileCheck checked = check_file(*source, kind, CheckOptions{});
         if (!checked.facts.syntax_ok) ++result.failures;
         Tally tally;

@@ -463,8 +463,7 @@ constexpr Rule kRules[] = {
      "A transition from a name that is not a state.",
      "The keys of `transitions` are the states a transition starts from; a key that is not in "
      "`states` is usually a typo or a state that was removed.",
-     "It loads and is never used.",
-     "Use the state's name, or delete the entry.",
+     "It loads and is never used.", "Use the state's name, or delete the entry.",
      R"({"parameters": {}, "clips": {"idle": "#identity"}, "states": ["idle"], "transitions": {"stopped": "idle"}, "start_state": "idle"})",
      R"({"parameters": {}, "clips": {"idle": "#identity"}, "states": ["idle"], "transitions": {"idle": "idle"}, "start_state": "idle"})",
      ""},
@@ -522,12 +521,12 @@ constexpr Rule kRules[] = {
      "An arithmetic time value with more arguments than operators.",
      "Each operator character takes the argument at its position; arguments after the last "
      "character are never used.",
-     "Silently ignored.",
-     "Delete the extra arguments, or add the operators they were meant for.",
+     "Silently ignored.", "Delete the extra arguments, or add the operators they were meant for.",
      R"({"parameters": {"t": ["/", 2, 3]}, "clips": {"idle": "#identity"}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
      R"({"parameters": {"t": ["/", 2]}, "clips": {"idle": "#identity"}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
      ""},
-    {undefined_clip, "A710", "undefined-clip", E, VAL, "A `#clip` reference to no clip of this file.",
+    {undefined_clip, "A710", "undefined-clip", E, VAL,
+     "A `#clip` reference to no clip of this file.",
      "In a clip's place, `#name` names an entry of this file's `clips` (mod code cannot supply "
      "clips).",
      R"(It loads; the first time a state that uses it plays, IllegalArgumentException "Couldn't )"
@@ -594,9 +593,8 @@ constexpr Rule kRules[] = {
      "The armature a state machine plays from must have a `clips` object.",
      "NullPointerException in the model's getClip escapes AnimationStateMachine.load to the "
      "mod's code: the game crashes.",
-     "Add `\"clips\": {...}` with the clip to the armature.",
-     R"(armature: {"joints": {...}})", R"(armature: {"joints": {...}, "clips": {"open": {...}}})",
-     ""},
+     "Add `\"clips\": {...}` with the clip to the armature.", R"(armature: {"joints": {...}})",
+     R"(armature: {"joints": {...}, "clips": {"open": {...}}})", ""},
     {transition_event_target, "A717", "transition-event-target", E, PACK,
      "A `!transition:NAME` event the state machine cannot take.",
      "When a state plays an armature clip, each `!transition:NAME` event of that clip makes the "

@@ -302,8 +302,9 @@ TEST(Hostile, FileThatShrinksWhileItIsReadIsReported) {
     EXPECT_LT(timer.seconds(), 5 * kSlowdown);
     // Either the cut lands while armlint reads the file (it says so, exit 2), or, on a slow
     // (sanitized) run, before armlint opens it: then it is a file cut short (S001, exit 1).
-    const bool changed = run.out.find("shrinking.json: error: cannot read the file: the file "
-                                      "changed while it was read") != std::string::npos;
+    const bool changed = run.out.find(
+                             "shrinking.json: error: cannot read the file: the file "
+                             "changed while it was read") != std::string::npos;
     const bool cut = run.out.find("shrinking.json:") != std::string::npos &&
                      run.out.find("error[S001]") != std::string::npos;
     EXPECT_TRUE(changed || cut) << run.out;
