@@ -37,7 +37,7 @@ PassResult bare_pass(const std::vector<std::string>& files) {
         json::ChunkedStream stream(*source, chunk_size);
         rapidjson::BaseReaderHandler<> handler;
         rapidjson::Reader reader;
-        if (reader.Parse<json::kReaderFlags>(stream, handler).IsError()) ++result.failures;
+        if (reader.Parse<json::kBareReaderFlags>(stream, handler).IsError()) ++result.failures;
     }
     result.seconds = now_seconds() - start;
     return result;

@@ -18,7 +18,7 @@ struct PassResult {
     std::size_t failures = 0;     // files that could not be opened or were not read as JSON
 };
 
-// RapidJSON's reader with kReaderFlags over ChunkedStream on a FileSource, no-op handler.
+// RapidJSON's reader with kBareReaderFlags over ChunkedStream on a FileSource, no-op handler.
 PassResult bare_pass(const std::vector<std::string>& files);
 // armlint::check_file with the default CheckOptions on each file as its kind (a file under
 // models/ as a block model), as `armlint check` calls it, without the pack rules.

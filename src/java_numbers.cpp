@@ -1,5 +1,6 @@
 #include "armlint/java_numbers.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -107,6 +108,59 @@ std::optional<float> java_parse_float(std::string_view text) {
     if (!literal) return std::nullopt;
     if (*literal == "nan" || *literal == "-nan") return std::numeric_limits<float>::quiet_NaN();
     return std::strtof(literal->c_str(), nullptr);
+}
+
+namespace {
+
+// Clinger's fast path for the common literal, `-?digits(.digits)?` with a significand below 2^53
+// and at most 22 fraction digits: the significand and the power of ten are exact doubles, so one
+// IEEE division rounds correctly. Nullopt for anything else.
+std::optional<double> short_decimal(std::string_view body, bool negative) {
+    static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                              1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                              1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    constexpr std::uint64_t kExactLimit = std::uint64_t{1} << 53;
+    if (body.size() > 19) return std::nullopt;  // so the significand cannot overflow
+    std::uint64_t significand = 0;
+    std::size_t fraction_digits = 0;
+    bool in_fraction = false;
+    for (char c : body) {
+        if (is_digit(c)) {
+            significand = significand * 10 + static_cast<std::uint64_t>(c - '0');
+            fraction_digits += in_fraction ? 1 : 0;
+        } else if (c == '.' && !in_fraction) {
+            in_fraction = true;
+        } else {
+            return std::nullopt;
+        }
+    }
+    if (significand >= kExactLimit) return std::nullopt;
+    // An integer is read as a long, so `-0` is +0.0; `-0.0` keeps its sign.
+    if (!in_fraction && significand == 0) return 0.0;
+    const double magnitude = static_cast<double>(significand) / kPowersOfTen[fraction_digits];
+    return negative ? -magnitude : magnitude;
+}
+
+}  // namespace
+
+double gson_number_value(std::string_view literal) {
+    const bool negative = literal.starts_with('-');
+    const std::string_view body = literal.substr(negative ? 1 : 0);
+    if (const std::optional<double> fast = short_decimal(body, negative)) return *fast;
+    if (body.starts_with('N')) return std::numeric_limits<double>::quiet_NaN();
+    if (body.starts_with('I')) {
+        return negative ? -std::numeric_limits<double>::infinity()
+                        : std::numeric_limits<double>::infinity();
+    }
+    double value = 0;
+    const auto [end, error] =
+        std::from_chars(literal.data(), literal.data() + literal.size(), value);
+    if (error == std::errc::result_out_of_range) {
+        // from_chars leaves the value alone then; strtod gives the signed zero or infinity.
+        value = std::strtod(std::string(literal).c_str(), nullptr);
+    }
+    if (value == 0 && body.find_first_of(".eE") == std::string_view::npos) return 0.0;
+    return value;
 }
 
 }  // namespace armlint

@@ -161,12 +161,13 @@ TEST(FuzzRegression, ConfigurationErrorsArePrintable) {
         << run.err;
 }
 
-// Open finding: RapidJSON 1.1.0 reads a zero written with a large exponent (`0e-45`) through
-// __builtin_clzll(0), which is undefined (fuzz/ubsan-ignorelist.txt), and the Release build
-// gets 1.8189894e-12 for it. Java reads zeros, of the sign written. Enable once fixed.
-TEST(FuzzRegression, DISABLED_ZeroWithALargeExponentIsZero) {
+// Finding: RapidJSON 1.1.0's full-precision conversion reads a zero written with a large exponent
+// (`0e-45`) through __builtin_clzll(0), which is undefined, and the Release build got
+// 1.8189894e-12 for it. armlint now takes every number as its text and converts it itself
+// (std::from_chars), as Java does: a zero, of the sign written.
+TEST(FuzzRegression, ZeroWithALargeExponentIsZero) {
     const auto run = run_armlint({"sample", "--at", "0,0.25,0.5", "--format", "csv",
-                                  fuzz_data("open/sample-zero-with-exponent.json")});
+                                  fuzz_data("sample-zero-with-exponent.json")});
     EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
     EXPECT_NE(run.out.find("c,0,lid,angle,0\n"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("c,0.25,lid,angle,-0\n"), std::string::npos) << run.out;
@@ -210,13 +211,34 @@ TEST(FuzzRegression, StringCutByALineBreakIsTheStringUpToTheBreak) {
     }
 }
 
-// Open finding: a message that quotes a number as written (`the weight `555...` is outside
-// [0, 1]`) reads it back from the chunks the stream still holds, so a number longer than a chunk
-// is quoted cut short, at a length that depends on the chunk size (at the default 64 KiB, only
-// numbers longer than 64 KiB). Enable once the quote no longer depends on it.
-TEST(FuzzRegression, DISABLED_LongNumbersAreQuotedTheSameAtEveryChunkSize) {
-    const std::string bytes = testing::read_file(fuzz_data("open/check-long-number-quoted.json"));
+// Finding: a trailing comma followed by a comment line longer than the two chunks the stream
+// held (`"linear",` then `//   "samples": [0, 45, 90]` then `}`) was found only when the chunks
+// reached back to the comma. Bytes the chunks no longer hold are read again from the source now.
+TEST(FuzzRegression, TrailingCommaBeforeALongCommentIsFoundAtEveryChunkSize) {
+    const std::string bytes =
+        testing::read_file(fuzz_data("check-trailing-comma-before-a-long-comment.json"));
+    const std::size_t comma = bytes.find("\"linear\",") + std::string("\"linear\"").size();
+    for (std::size_t chunk : {1, 16, 17, 64 * 1024}) {
+        const Found found = check_bytes(bytes, FileKind::armature, chunk);
+        const auto it =
+            std::find_if(found.diagnostics.begin(), found.diagnostics.end(),
+                         [](const Diagnostic& d) { return d.rule == RuleId::trailing_comma; });
+        ASSERT_NE(it, found.diagnostics.end()) << "chunk size " << chunk << "\n" << describe(found);
+        EXPECT_EQ(it->span.begin, comma) << "chunk size " << chunk;
+    }
+}
+
+// Finding: a message that quotes a number as written (`the weight `555...` is outside [0, 1]`)
+// read it back from the chunks the stream still held, so a number longer than a chunk was quoted
+// cut short, at a length that depended on the chunk size. RapidJSON now hands over every number
+// as its text, and the message quotes all of it.
+TEST(FuzzRegression, LongNumbersAreQuotedTheSameAtEveryChunkSize) {
+    const std::string bytes = testing::read_file(fuzz_data("check-long-number-quoted.json"));
     const Found reference = check_bytes(bytes, FileKind::armature, 64 * 1024);
+    const std::size_t begin = bytes.find("1.0555");
+    const std::string literal = bytes.substr(begin, bytes.find(']', begin) - begin);
+    EXPECT_NE(describe(reference).find("the weight `" + literal + "`"), std::string::npos)
+        << describe(reference);
     for (std::size_t chunk : {1, 7, 16})
         EXPECT_EQ(describe(check_bytes(bytes, FileKind::armature, chunk)), describe(reference));
 }

@@ -20,6 +20,12 @@ std::optional<double> java_parse_double(std::string_view text);
 // Float.parseFloat: the same grammar, rounded straight to float (not via double).
 std::optional<float> java_parse_float(std::string_view text);
 
+// The double Gson 2.8.0's nextDouble gives for a bare number token that JSON's grammar (or the
+// lenient NaN, Infinity and -Infinity) accepts: an integer that fits in a long is read as that
+// long (so `-0` is +0.0), anything else with Double.parseDouble, correctly rounded, with
+// underflow to a signed zero and overflow to a signed infinity.
+double gson_number_value(std::string_view literal);
+
 // Doubles at or beyond this magnitude (FLT_MAX + half an ulp) become an infinite float: the tie
 // rounds to the even neighbour, infinity, because FLT_MAX has an odd significand.
 inline constexpr double kFloatOverflow = 0x1.ffffffp+127;

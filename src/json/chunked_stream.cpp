@@ -69,14 +69,26 @@ void ChunkedStream::refill() {
     fill(1 - active_, base_[active_] + data_size_[active_]);
 }
 
-bool ChunkedStream::byte_at_previous(std::size_t offset, char& out) const {
+bool ChunkedStream::byte_elsewhere(std::size_t offset, char& out) const {
     const int previous = 1 - active_;
     if (valid_[previous] && offset >= base_[previous] &&
         offset < base_[previous] + data_size_[previous]) {
         out = buffer(previous)[offset - base_[previous]];
         return true;
     }
-    return false;
+    if (offset < reread_base_ || offset - reread_base_ >= reread_size_) {
+        // Look-backs walk backwards and look-aheads forwards: a window that ends just past
+        // `offset` serves the first, one that starts at it the second.
+        constexpr std::size_t kWindow = 4096;
+        if (!reread_) reread_.reset(new char[kWindow]);
+        const bool behind = offset < base_[active_];
+        reread_base_ = behind && offset >= kWindow - 1 ? offset - (kWindow - 1) : offset;
+        if (behind && offset < kWindow - 1) reread_base_ = 0;
+        reread_size_ = source_.read_at(reread_base_, reread_.get(), kWindow);
+        if (offset - reread_base_ >= reread_size_) return false;
+    }
+    out = reread_[offset - reread_base_];
+    return true;
 }
 
 }  // namespace armlint::json

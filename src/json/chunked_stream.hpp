@@ -1,7 +1,8 @@
 // A RapidJSON input stream over a Source, read in fixed-size chunks. It keeps the previous
-// chunk too, so the checker can look a little way back (to find a trailing comma or the start
-// of a string) without keeping the file in memory, and it notes every '/' it loads so comments
-// can be found without a per-byte lexer.
+// chunk too, so the checker can look back (to find a trailing comma or the start of a string)
+// without keeping the file in memory; a byte further back, or ahead, is read again from the
+// Source, so what the checker finds never depends on the chunk size. It notes every '/' it loads
+// so comments can be found without a per-byte lexer.
 #pragma once
 
 #include <cstddef>
@@ -37,14 +38,15 @@ class ChunkedStream {
     void Flush() {}
     std::size_t PutEnd(Ch*) { return 0; }
 
-    // The byte at `offset` if it is still in one of the two chunks held.
+    // The byte at `offset` of the file; false past its end. From the chunks held when they have
+    // it, else read back from the Source.
     bool byte_at(std::size_t offset, char& out) const {
         const std::size_t in_active = offset - base_[active_];
         if (offset >= base_[active_] && in_active < data_size_[active_]) [[likely]] {
             out = buffer(active_)[in_active];
             return true;
         }
-        return byte_at_previous(offset, out);
+        return byte_elsewhere(offset, out);
     }
     // The bytes [begin, end) if the active chunk holds all of them, else nullptr.
     const char* bytes_in_active(std::size_t begin, std::size_t end) const {
@@ -74,7 +76,7 @@ class ChunkedStream {
         }
     }
     void refill();
-    bool byte_at_previous(std::size_t offset, char& out) const;
+    bool byte_elsewhere(std::size_t offset, char& out) const;
     void fill(int which, std::size_t base);
 
     Source& source_;
@@ -92,6 +94,10 @@ class ChunkedStream {
     char* last_ = nullptr;
     bool eof_ = false;
     bool bom_ = false;
+    // Bytes read again from the Source for byte_at, a small window at a time.
+    mutable std::unique_ptr<char[]> reread_;
+    mutable std::size_t reread_base_ = 0;
+    mutable std::size_t reread_size_ = 0;
     std::vector<std::size_t> slashes_;
     std::size_t slash_head_ = 0;
 };

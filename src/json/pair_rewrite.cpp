@@ -28,9 +28,7 @@ void WalkerCore::rewrite_pair_open(std::size_t open_bracket) {
 // Gson's String adapter reads a number or boolean key as its literal text.
 void WalkerCore::rewrite_pair_key(JsonKind kind, std::string_view text, Span span) {
     if (pair_rewrites_.empty() || kind == JsonKind::string) return;
-    const std::string literal =
-        kind == JsonKind::number ? scalar_text_before(span.end) : std::string(text);
-    pair_rewrites_.back().edits.push_back(Edit::replace(span, fix::json_string(literal)));
+    pair_rewrites_.back().edits.push_back(Edit::replace(span, fix::json_string(text)));
 }
 
 // The comma between a pair's key and its value becomes the colon (the walker is at the value,

@@ -89,11 +89,11 @@ std::optional<Span> WalkerCore::comment_run(std::size_t slash) const {
     return Span::exact_range(begin, comments_end);
 }
 
-// The opening quote of the string token ending at `string_end`. A string too long to look back
-// over counts as starting at the previous token: slashes in it are then never comments.
+// The opening quote of the string token ending at `string_end`: it is after the previous token,
+// so the scan back stops there.
 std::size_t WalkerCore::find_string_begin(std::size_t string_end) const {
     auto byte_at = [this](std::size_t at, char& c) { return stream_.byte_at(at, c); };
-    return string_token_start(string_end - 1, 0, byte_at).value_or(last_token_end_);
+    return string_token_start(string_end - 1, last_token_end_, byte_at).value_or(last_token_end_);
 }
 
 void WalkerCore::check_trailing_comma(std::size_t close_offset) {

@@ -82,12 +82,7 @@ bool WalkerCore::classify(NodeId slot, Scalar& s) {
                 wrong_kind(slot, s.kind, s.span);
                 return false;
             }
-            // Gson reads a number or boolean in a string's place as its literal text.
-            if (s.kind != JsonKind::string) {
-                s.storage = s.kind == JsonKind::boolean ? std::string(s.text)
-                                                        : scalar_text_before(s.span.end);
-                s.text = s.storage;
-            }
+            // Gson reads a number or boolean in a string's place as its literal text (s.text).
             if (node.shape == Shape::enumeration) {
                 const auto it = std::find(node.values.begin(), node.values.end(), s.text);
                 s.value_index =
@@ -98,12 +93,7 @@ bool WalkerCore::classify(NodeId slot, Scalar& s) {
             return true;
         case Shape::tagged:
             // A string (or a number, where the kind takes one) names or is the value.
-            if (s.kind == JsonKind::string) return true;
-            if (s.kind == JsonKind::number) {
-                s.storage = scalar_text_before(s.span.end);
-                s.text = s.storage;
-                return true;
-            }
+            if (s.kind == JsonKind::string || s.kind == JsonKind::number) return true;
             wrong_kind(slot, s.kind, s.span);
             return false;
         default:
@@ -136,9 +126,9 @@ void WalkerCore::null_value(NodeId slot, Span span) {
     if (d != nullptr) d->note = node.null_note.empty() ? grammar_.null_note : node.null_note;
 }
 
-void WalkerCore::report_non_standard_literal(Span span) {
+void WalkerCore::report_non_standard_literal(std::string_view literal, Span span) {
     report(RuleId::non_standard_literal, span, value_pointer(),
-           fmt::format("`{}` is not JSON", scalar_text_before(span.end)));
+           fmt::format("`{}` is not JSON", literal));
 }
 
 // A quoted number where Forge expects a float: Gson hands the string to Double.parseDouble.

@@ -10,8 +10,6 @@
 
 #include <rapidjson/reader.h>
 
-#include <cmath>
-
 #include "armlint/java_numbers.hpp"
 #include "json/reader_flags.hpp"
 #include "json/walker_core.hpp"
@@ -77,12 +75,18 @@ class Walker : public WalkerCore {
         end_token();
         return true;
     }
-    bool Int(int i) { return number(static_cast<double>(i), false); }
-    bool Uint(unsigned u) { return number(static_cast<double>(u), false); }
-    bool Int64(std::int64_t i) { return number(static_cast<double>(i), false); }
-    bool Uint64(std::uint64_t u) { return number(static_cast<double>(u), false); }
-    bool Double(double d) { return number(d, true); }
-    bool RawNumber(const char*, unsigned, bool) { return true; }
+    // kReaderFlags asks for every number as its text (NaN and Infinity too): armlint converts it
+    // the way Gson does, and the text is at hand for any message that quotes it, however long.
+    bool RawNumber(const char* str, unsigned length, bool) {
+        const std::string_view text(str, length);
+        return number(gson_number_value(text), text);
+    }
+    // RapidJSON's number parser names these too; with kReaderFlags it never calls them.
+    bool Int(int) { return false; }
+    bool Uint(unsigned) { return false; }
+    bool Int64(std::int64_t) { return false; }
+    bool Uint64(std::uint64_t) { return false; }
+    bool Double(double) { return false; }
     bool String(const char* str, unsigned length, bool) {
         begin_token(true);
         const std::string_view text(str, length);
@@ -122,7 +126,7 @@ class Walker : public WalkerCore {
   private:
     // The hot path of a big file: a number in `samples`. Not inlined into RapidJSON's number
     // parser, whose own inlining (of the whitespace skipper) is worth more.
-    [[gnu::noinline]] bool number(double value, bool is_double) {
+    [[gnu::noinline]] bool number(double value, std::string_view text) {
         if (!frames().empty() && !slashes_pending()) [[likely]] {
             Frame& frame = top();
             if (frame.fast_numbers && value >= frame.fast_lowest && value <= frame.fast_highest)
@@ -133,23 +137,30 @@ class Walker : public WalkerCore {
                 return true;
             }
         }
-        return number_slow(value, is_double);
+        return number_slow(value, text);
     }
 
-    [[gnu::noinline]] bool number_slow(double value, bool is_double) {
+    [[gnu::noinline]] bool number_slow(double value, std::string_view text) {
         begin_token();
         const Span span = Span::scalar_token(offset());
-        // RapidJSON only hands out non-finite doubles for the bare NaN/Infinity literals.
-        if (is_double && !std::isfinite(value)) {
+        if (is_non_finite_literal(text)) {
             const Slot slot = next_slot(JsonKind::number, span);
             check_too_many(span);
-            report_non_standard_literal(span);
-            if (slot.kind == SlotKind::value) deliver(slot.node, JsonKind::number, {}, value, span);
+            report_non_standard_literal(text, span);
+            if (slot.kind == SlotKind::value) {
+                deliver(slot.node, JsonKind::number, text, value, span);
+            }
         } else {
-            take_scalar(JsonKind::number, {}, value, span);
+            take_scalar(JsonKind::number, text, value, span);
         }
         end_token();
         return true;
+    }
+
+    // NaN, Infinity or -Infinity: JSON has no such numbers; Gson's lenient reader takes them.
+    static bool is_non_finite_literal(std::string_view text) {
+        const std::string_view body = text.substr(text.starts_with('-') ? 1 : 0);
+        return body.starts_with('N') || body.starts_with('I');
     }
 
     void take_scalar(JsonKind kind, std::string_view text, double value, Span span) {
@@ -157,9 +168,7 @@ class Walker : public WalkerCore {
         check_too_many(span);
         if (slot.kind == SlotKind::pair_key) {
             rewrite_pair_key(kind, text, span);
-            take_map_key(
-                top(), kind == JsonKind::number ? scalar_text_before(span.end) : std::string(text),
-                true);
+            take_map_key(top(), text, true);
         } else if (slot.kind == SlotKind::value) {
             deliver(slot.node, kind, text, value, span);
         }

@@ -63,8 +63,6 @@ class WalkerCore {
     std::string value_pointer() const;      // the value at the current slot
     std::string container_pointer() const;  // the innermost open container
     std::string pointer_upto(std::size_t frame_count, bool include_last_key) const;
-    // The text of the number or literal that ends at `end`, read back from the stream.
-    std::string scalar_text_before(std::size_t end) const;
 
     std::size_t offset() const { return stream_.Tell(); }
     // One past the bracket of the current StartObject/StartArray/EndObject/EndArray event.
@@ -110,7 +108,7 @@ class WalkerCore {
     bool classify(NodeId slot, Scalar& scalar);
     void null_value(NodeId slot, Span span);
     void wrong_kind(NodeId slot, JsonKind kind, Span span);
-    void report_non_standard_literal(Span span);
+    void report_non_standard_literal(std::string_view literal, Span span);
     // After the parse (syntax.cpp): BOM, RapidJSON's error, trailing bytes. True when the whole
     // document was read as JSON.
     bool finish(bool parse_ok, int error_code, std::size_t error_offset);

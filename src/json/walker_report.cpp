@@ -9,7 +9,6 @@
 #include "armlint/utf8.hpp"
 #include "fix/make_fix.hpp"
 #include "json/pointer.hpp"
-#include "json/token_start.hpp"
 #include "json/walker_core.hpp"
 
 namespace armlint::json {
@@ -66,16 +65,6 @@ std::string WalkerCore::value_pointer() const {
 
 std::string WalkerCore::container_pointer() const {
     return pointer_upto(frames_.size(), false);
-}
-
-std::string WalkerCore::scalar_text_before(std::size_t end) const {
-    auto byte_at = [this](std::size_t at, char& c) { return stream_.byte_at(at, c); };
-    const std::size_t begin = scalar_token_start(end, end > 64 ? end - 64 : 0, byte_at);
-    std::string text;
-    char c;
-    for (std::size_t i = begin; i < end && stream_.byte_at(i, c); ++i)
-        text.push_back(c);
-    return text;
 }
 
 void WalkerCore::report_unknown_key(const Frame& frame, std::string_view key, Span span) {

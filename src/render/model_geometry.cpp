@@ -12,9 +12,12 @@ namespace {
 
 using Value = rapidjson::Value;
 
-constexpr unsigned kLenientFlags =
-    rapidjson::kParseCommentsFlag | rapidjson::kParseTrailingCommasFlag |
-    rapidjson::kParseNanAndInfFlag | rapidjson::kParseFullPrecisionFlag;
+// Gson's extras. Not kParseFullPrecisionFlag: a picture does not need correctly rounded
+// doubles, and RapidJSON 1.1.0's full-precision conversion is undefined on `0e-45`
+// (__builtin_clzll(0)); its normal-precision one is not.
+constexpr unsigned kLenientFlags = rapidjson::kParseCommentsFlag |
+                                   rapidjson::kParseTrailingCommasFlag |
+                                   rapidjson::kParseNanAndInfFlag;
 
 std::optional<std::array<float, 3>> read_vector(const Value& object, const char* key) {
     auto it = object.FindMember(key);

@@ -96,7 +96,7 @@ void Handler::on_weight(const json::Scalar& value) {
     if (weight_count_ == 1) first_weight_end_ = value.span.end;
     if (weight_count_ != 1 || value.in_range) return;
     const std::string written =
-        value.quoted ? fmt::format("{}", value.number) : walker_.scalar_text_before(value.span.end);
+        value.quoted ? fmt::format("{}", value.number) : std::string(value.text);
     const Span span = value.span;
     if (std::isnan(weight)) {
         walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(),

@@ -118,10 +118,10 @@ void Handler::on_sample(const json::Scalar& value) {
             RuleId::non_finite_sample, value.span, walker_.value_pointer(),
             fmt::format("the sample is {}", std::isnan(value.number) ? "NaN" : "infinite"));
     } else {
-        walker_.report(RuleId::sample_out_of_range, value.span, walker_.value_pointer(),
-                       fmt::format("the sample `{}` is beyond float range",
-                                   value.quoted ? fmt::format("{}", value.number)
-                                                : walker_.scalar_text_before(value.span.end)));
+        walker_.report(
+            RuleId::sample_out_of_range, value.span, walker_.value_pointer(),
+            fmt::format("the sample `{}` is beyond float range",
+                        value.quoted ? fmt::format("{}", value.number) : std::string(value.text)));
     }
 }
 
