@@ -95,6 +95,29 @@ TEST(Hostile, WhitespaceUnderTheLimitIsAnEmptyDocument) {
     EXPECT_NE(run.out.find("error[S005]"), std::string::npos) << run.out;
 }
 
+// The same gigabyte as a file on disk: files are streamed whatever their size, so it is read to
+// its end, in chunks, and is an empty document. (A tenth of it under the sanitizers.)
+TEST(Hostile, GigabyteFileOfWhitespaceIsStreamedInBoundedMemory) {
+    TempDir dir("hostile-big-file");
+    const std::string bad = dir.write("bad.json", kBad);
+    const std::string big = (fs::path(dir.path()) / "blank.json").string();
+    const std::string spaces(1 << 20, ' ');
+    write_generated(
+        big, "", kSanitized ? 100 : 1000, [&](std::size_t) { return spaces; }, "\n");
+    Timer timer;
+    const auto run = run_armlint({"check", "--format", "concise", "-q", big, bad});
+    EXPECT_LT(timer.seconds(), 20 * kSlowdown);
+    EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+    const std::size_t line = run.out.find("blank.json:");
+    ASSERT_NE(line, std::string::npos) << run.out;
+    const std::string report = run.out.substr(line, run.out.find('\n', line) - line);
+    EXPECT_NE(report.find("error[S005]"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("bad.json:2:40: error[V401]"), std::string::npos) << run.out;
+    if (!kSanitized) {
+        EXPECT_LT(run.max_rss_kib, 32 * 1024) << "peak RSS in KiB";
+    }
+}
+
 TEST(Hostile, MillionKeysInOneObjectInBoundedMemory) {
     TempDir dir("hostile-keys");
     const std::string path = dir.str() + "/keys.json";

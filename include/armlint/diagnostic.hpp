@@ -106,6 +106,10 @@ struct Diagnostic {
     std::optional<Fix> fix;
 };
 
+// A diagnostic of `rule` with the rule table's severity, help and Forge note, which the maker
+// may then refine.
+Diagnostic rule_diagnostic(RuleId rule, Span span, std::string message, std::string pointer = {});
+
 // Warnings and infos kept per file; the rest are counted.
 inline constexpr std::size_t kDefaultDiagnosticCap = 1000;
 

@@ -1,15 +1,12 @@
 #include "cli/outputs.hpp"
 
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <set>
 
 #include "armlint/suggest.hpp"
+#include "cli/replace_file.hpp"
 
 namespace armlint::cli {
 
@@ -22,17 +19,6 @@ std::vector<std::string_view> names() {
     for (const OutputFormat& f : output_formats())
         out.push_back(f.name);
     return out;
-}
-
-bool write_all(int fd, const std::string& text) {
-    std::size_t written = 0;
-    while (written < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        written += static_cast<std::size_t>(n);
-    }
-    return true;
 }
 
 // The mode a new file gets from open(2): 0666 less the umask (mkstemp makes it 0600).
@@ -93,28 +79,7 @@ bool parse_outputs(const std::vector<std::string>& values, std::vector<OutputTar
 }
 
 bool write_atomically(const std::string& path, const std::string& text, std::string& error) {
-    const fs::path target(path);
-    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string temporary = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
-    const int fd = ::mkstemp(temporary.data());
-    if (fd < 0) {
-        error = std::strerror(errno);
-        return false;
-    }
-    bool ok = ::fchmod(fd, new_file_mode()) == 0 && write_all(fd, text) && ::fsync(fd) == 0;
-    const int saved = errno;
-    ok = ::close(fd) == 0 && ok;
-    if (ok && ::rename(temporary.c_str(), path.c_str()) == 0) {
-        // The rename itself reaches the disk with the folder's entry.
-        if (const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY); dir >= 0) {
-            ::fsync(dir);
-            ::close(dir);
-        }
-        return true;
-    }
-    error = std::strerror(ok ? errno : saved);
-    ::unlink(temporary.c_str());
-    return false;
+    return write_new_file(path, text, new_file_mode(), error);
 }
 
 }  // namespace armlint::cli

@@ -1,6 +1,6 @@
-// Rewriting a checked file in place for --fix, atomically: a temporary file in the same folder,
-// written and flushed to disk, then renamed over the original. A failure at any step leaves the
-// original as it was.
+// Writing a file atomically: a temporary file in the same folder, written and flushed to disk,
+// then renamed over the target. A failure at any step leaves the target as it was. --fix rewrites
+// checked files this way, and reports written to files are written this way too.
 #pragma once
 
 #include <string>
@@ -13,5 +13,10 @@ namespace armlint::cli {
 // Test-only: with ARMLINT_TEST_FAIL_RENAME set in the environment, the final rename fails (as
 // it would on a full or read-only file system), so tests can see that the original survives.
 bool replace_file(const std::string& path, const std::string& text, std::string& error);
+
+// The same steps for a file that may not exist yet (a report written with --format F=PATH): it
+// gets `mode` and the caller's owner. A symbolic link at `path` is replaced, not followed.
+bool write_new_file(const std::string& path, const std::string& text, unsigned mode,
+                    std::string& error);
 
 }  // namespace armlint::cli

@@ -15,15 +15,7 @@ namespace armlint::json {
 
 Diagnostic WalkerCore::make_diagnostic(RuleId rule, Span span, std::string pointer,
                                        std::string message) const {
-    Diagnostic d;
-    d.rule = rule;
-    d.severity = rule_info(rule).severity;
-    d.span = span;
-    d.pointer = std::move(pointer);
-    d.message = std::move(message);
-    d.help = std::string(rule_info(rule).fix);
-    d.note = std::string(rule_info(rule).forge);
-    return d;
+    return rule_diagnostic(rule, span, std::move(message), std::move(pointer));
 }
 
 // The sink decides before the message is formatted, so diagnostics the policy turns off or the

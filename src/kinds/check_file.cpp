@@ -21,14 +21,9 @@ FileCheck check_state_machine(Source& source, const CheckOptions& options,
                               std::optional<Span> found_in_armatures) {
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     if (found_in_armatures) {
-        Diagnostic d;
-        d.rule = RuleId::asm_file;
-        d.severity = rule_info(d.rule).severity;
-        d.span = *found_in_armatures;
-        d.message = "this is an animation state machine, not an armature; it is checked as one";
-        d.help = std::string(rule_info(d.rule).fix);
-        d.note = std::string(rule_info(d.rule).forge);
-        out.sink.add(std::move(d));
+        out.sink.add(rule_diagnostic(
+            RuleId::asm_file, *found_in_armatures,
+            "this is an animation state machine, not an armature; it is checked as one"));
     }
     json::ChunkedStream stream(source, options.chunk_size);
     machine::HandlerOptions handler_options{options.asm_parameters_declared,

@@ -19,23 +19,6 @@ std::string file_name(std::string_view path) {
 // A file-level diagnostic points at the first byte.
 const Span kFileStart = Span::exact_range(0, 1);
 
-Diagnostic make(RuleId rule, Span span, std::string message) {
-    const Rule& r = rule_info(rule);
-    Diagnostic d;
-    d.rule = rule;
-    d.severity = r.severity;
-    d.span = span;
-    d.message = std::move(message);
-    d.help = std::string(r.fix);
-    d.note = std::string(r.forge);
-    return d;
-}
-
-Related related(const PackEntry& file, Span span, std::string message) {
-    span.file = file.id;
-    return Related::at(span, std::move(message));
-}
-
 std::string model_name(const PackEntry& model) {
     return "models/" + printable(model.asset.location.path) + ".json";
 }
@@ -78,22 +61,22 @@ void report_counted(const PackEntry& armature, const FileFacts& facts, const Ele
         for (const ArmatureFacts::ElementIndex& e : joint.elements) {
             if (e.element < 0 || static_cast<std::size_t>(e.element) < count.count) continue;
             if (!sink.admit(RuleId::element_index_past_end)) continue;
-            Diagnostic d =
-                make(RuleId::element_index_past_end, e.span,
-                     fmt::format("joint `{}` names element {}, but the model has {} element{}",
-                                 shown(joint.name), e.element, count.count,
-                                 count.count == 1 ? "" : "s"));
+            Diagnostic d = rule_diagnostic(
+                RuleId::element_index_past_end, e.span,
+                fmt::format("joint `{}` names element {}, but the model has {} element{}",
+                            shown(joint.name), e.element, count.count,
+                            count.count == 1 ? "" : "s"));
             const PackEntry& owner = *count.defined_by;
             const FileFacts& owner_facts = *owner.facts;
             const bool own = &owner == &model;
             const std::string where = own ? "the model" : "its parent " + model_name(owner);
             if (owner_facts.model.has_elements) {
                 d.related.push_back(
-                    related(owner, owner_facts.model.elements_span,
-                            fmt::format("{} has {} elements here", where, count.count)));
+                    related_in(owner, owner_facts.model.elements_span,
+                               fmt::format("{} has {} elements here", where, count.count)));
             } else {
                 d.related.push_back(
-                    related(owner, kFileStart, where + " has no `elements` and no parent"));
+                    related_in(owner, kFileStart, where + " has no `elements` and no parent"));
             }
             d.help = count.count == 0
                          ? "add the model's elements, or delete the joint's index"
@@ -168,14 +151,16 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
         const std::string path = "assets/" + printable(armature->asset.location.domain) +
                                  "/armatures/" + printable(armature->asset.location.path) + ".json";
         if (!forge_can_find(armature->asset) && sink.admit(RuleId::uppercase_path)) {
-            sink.keep(make(RuleId::uppercase_path, kFileStart,
-                           fmt::format("`{}` has upper-case letters; Forge looks for `{}`", path,
-                                       lower_ascii(path))));
+            sink.keep(
+                rule_diagnostic(RuleId::uppercase_path, kFileStart,
+                                fmt::format("`{}` has upper-case letters; Forge looks for `{}`",
+                                            path, lower_ascii(path))));
         }
         PackEntry* model = index.find(armature->tree, "models", armature->asset.location);
         if (model == nullptr) {
             if (!sink.admit(RuleId::missing_model)) continue;
-            Diagnostic d = make(RuleId::missing_model, kFileStart,
+            Diagnostic d =
+                rule_diagnostic(RuleId::missing_model, kFileStart,
                                 fmt::format("no model `assets/{}/models/{}.json` for this "
                                             "armature: Forge never loads it",
                                             printable(armature->asset.location.domain),
@@ -193,14 +178,14 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
             case ElementCount::Outcome::outside:
                 if (const auto* first = first_index(*facts);
                     first && sink.admit(RuleId::element_count_unknown)) {
-                    Diagnostic d = make(
+                    Diagnostic d = rule_diagnostic(
                         RuleId::element_count_unknown, first->span,
                         fmt::format("the element indices are not checked: the model's elements "
                                     "come from `{}`, outside the pack",
                                     shown(count.outside)));
                     const PackEntry& last = *count.chain.back();
-                    d.related.push_back(related(last, last.facts->model.parent_span,
-                                                "the parent outside the pack"));
+                    d.related.push_back(related_in(last, last.facts->model.parent_span,
+                                                   "the parent outside the pack"));
                     sink.keep(std::move(d));
                 }
                 break;
@@ -214,12 +199,12 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                     DiagnosticSink& model_sink = sink_of(looped.id);
                     if (!model_sink.admit(RuleId::parent_cycle)) continue;
                     const PackEntry& next = **(it + 1);
-                    Diagnostic d = make(
+                    Diagnostic d = rule_diagnostic(
                         RuleId::parent_cycle, looped.facts->model.parent_span,
                         fmt::format("the parents of `{}` lead back to it", model_name(looped)));
                     d.related.push_back(
-                        related(next, next.facts->model.parent_span,
-                                fmt::format("{} names its parent here", model_name(next))));
+                        related_in(next, next.facts->model.parent_span,
+                                   fmt::format("{} names its parent here", model_name(next))));
                     model_sink.keep(std::move(d));
                 }
                 break;
@@ -228,13 +213,13 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                 const PackEntry& bad = *count.stuck;
                 const bool own = &bad == model;
                 const std::string problem = bad.facts ? bad.facts->model.problem : "cannot be read";
-                Diagnostic d =
-                    make(RuleId::unreadable_model, kFileStart,
-                         fmt::format("the model `{}`{} cannot be used: {}", model_name(bad),
-                                     own ? "" : " (a parent)", problem));
+                Diagnostic d = rule_diagnostic(
+                    RuleId::unreadable_model, kFileStart,
+                    fmt::format("the model `{}`{} cannot be used: {}", model_name(bad),
+                                own ? "" : " (a parent)", problem));
                 if (bad.facts) {
-                    d.related.push_back(related(bad, bad.facts->model.problem_span,
-                                                "the model cannot be read from here"));
+                    d.related.push_back(related_in(bad, bad.facts->model.problem_span,
+                                                   "the model cannot be read from here"));
                 }
                 sink.keep(std::move(d));
                 break;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "armlint/diagnostic.hpp"
 #include "armlint/facts.hpp"
 #include "armlint/source_manager.hpp"
 #include "pack/resource_location.hpp"
@@ -23,6 +24,12 @@ struct PackEntry {
     AssetFile asset;                   // as written on disk (case kept)
     const FileFacts* facts = nullptr;  // set once the file was read
 };
+
+// A related location in another file of the pack (a cross-file diagnostic's second place).
+inline Related related_in(const PackEntry& file, Span span, std::string message) {
+    span.file = file.id;
+    return Related::at(span, std::move(message));
+}
 
 class PackIndex {
   public:

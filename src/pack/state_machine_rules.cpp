@@ -12,21 +12,7 @@ namespace armlint::pack {
 namespace {
 
 Diagnostic make(RuleId rule, const StateMachineFacts::ModelClip& ref, std::string message) {
-    const Rule& r = rule_info(rule);
-    Diagnostic d;
-    d.rule = rule;
-    d.severity = r.severity;
-    d.span = ref.span;
-    d.pointer = ref.pointer;
-    d.message = std::move(message);
-    d.help = std::string(r.fix);
-    d.note = std::string(r.forge);
-    return d;
-}
-
-Related related(const PackEntry& file, Span span, std::string message) {
-    span.file = file.id;
-    return Related::at(span, std::move(message));
+    return rule_diagnostic(rule, ref.span, std::move(message), ref.pointer);
 }
 
 std::string written(const StateMachineFacts::ModelClip& ref) {
@@ -159,7 +145,7 @@ class StateMachineRules {
             Diagnostic d = make(RuleId::model_clip_not_found, ref,
                                 fmt::format("`{}` finds no clip: the armature `{}` cannot be read",
                                             written(ref), shown_armature));
-            d.related.push_back(related(*armature, Span::exact_range(0, 1), "the armature"));
+            d.related.push_back(related_in(*armature, Span::exact_range(0, 1), "the armature"));
             add(machine, std::move(d));
             return;
         }
@@ -167,7 +153,7 @@ class StateMachineRules {
         if (!a.has_clips) {
             Diagnostic d = make(RuleId::armature_without_clips, ref,
                                 fmt::format("the armature `{}` has no `clips`", shown_armature));
-            d.related.push_back(related(*armature, Span::exact_range(0, 1), "the armature"));
+            d.related.push_back(related_in(*armature, Span::exact_range(0, 1), "the armature"));
             add(machine, std::move(d));
             return;
         }
@@ -182,7 +168,7 @@ class StateMachineRules {
                                 fmt::format("the armature `{}` has no clip `{}`", shown_armature,
                                             printable(ref.clip)));
             d.help = did_you_mean(ref.clip, names, "its clips are");
-            d.related.push_back(related(*armature, Span::exact_range(0, 1), "the armature"));
+            d.related.push_back(related_in(*armature, Span::exact_range(0, 1), "the armature"));
             add(machine, std::move(d));
             return;
         }
@@ -215,7 +201,7 @@ class StateMachineRules {
                 d.help = usable ? fmt::format("add `\"{}\"` to the transitions of `{}`",
                                               printable(target), printable(state))
                                 : std::string(rule_info(RuleId::transition_event_target).fix);
-                d.related.push_back(related(armature, event.span, "the event"));
+                d.related.push_back(related_in(armature, event.span, "the event"));
                 add(machine, std::move(d));
             }
         }
