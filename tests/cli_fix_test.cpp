@@ -139,6 +139,9 @@ TEST(Fix, SafeFixesLeaveEverySampledClipAsItWas) {
     for (const std::string& f : files) {
         TempDir dir("fix-sample");
         const std::string copy = dir.write("armatures/clip.json", read_file(f));
+        // A file the fixes leave byte for byte as it was samples the same by definition: only
+        // the others are sampled (under the sanitizers each run of armlint takes a while).
+        if (run_armlint({"check", "--no-config", "--diff", copy}).out.empty()) continue;
         // The table as people see it, and every float and event poll in JSON.
         const std::vector<std::string> table = {"sample", copy, "--matrix", "--elements"};
         const std::vector<std::string> json = {"sample",   copy,         "--format", "json",
@@ -155,8 +158,8 @@ TEST(Fix, SafeFixesLeaveEverySampledClipAsItWas) {
         EXPECT_EQ(after.out, before.out) << f << " now reads\n" << read_file(copy);
         EXPECT_EQ(run_armlint(json).out, before_json.out) << f;
     }
-    EXPECT_GT(compared, 10u);
-    EXPECT_GT(changed, 5u);  // the comparison covers files the fixes really changed
+    EXPECT_GT(compared, 5u);
+    EXPECT_EQ(changed, compared);  // every file compared is one the fixes really changed
 }
 
 const char* kFixable = "{\"joints\": {\"lid\": {\"0\": [\"1.0\"]}}, \"clips\": {}}\n";

@@ -127,7 +127,9 @@ TEST(GsonNumberValue, AgreesWithStrtodOnManyLiterals) {
         ASSERT_EQ(got, expected) << literal;
         // A zero keeps the sign written, except an integer's, which Gson reads as a long.
         const bool integer = literal.find_first_of(".e") == std::string::npos;
-        if (expected == 0.0) ASSERT_EQ(std::signbit(got), std::signbit(expected) && !integer);
+        if (expected == 0.0) {
+            ASSERT_EQ(std::signbit(got), std::signbit(expected) && !integer) << literal;
+        }
     }
 }
 
