@@ -201,7 +201,15 @@ TEST(Check, NumbersBeyondFloatAndDouble) {
     EXPECT_EQ(codes(samples("[NaN, 0]")), "S009 V405");
     EXPECT_EQ(codes(samples("[-Infinity, 0]")), "S009 V405");
     EXPECT_EQ(codes(samples("[1e400, 0]")), "V406");  // too big even for a double
-    EXPECT_EQ(codes(samples("[1e-50, 0]")), "");      // underflows to 0 like in Forge
+    // Finite as written but beyond double range: Gson reads Infinity, and the file reads on.
+    EXPECT_EQ(codes(samples("[1.8e308, 0]")), "V405");
+    const auto beyond = check_text(samples("[0, -1.8e308]")).diagnostics;
+    ASSERT_EQ(beyond.size(), 1u);
+    EXPECT_EQ(beyond[0].message, "the sample `-1.8e308` is beyond double range, so infinite");
+    const auto infinite = check_text(samples("[\"Infinity\"]")).diagnostics;
+    ASSERT_FALSE(infinite.empty());
+    EXPECT_EQ(infinite.back().message, "the sample is infinite");
+    EXPECT_EQ(codes(samples("[1e-50, 0]")), "");  // underflows to 0 like in Forge
 }
 
 TEST(Check, NullsWhereForgeBindsValues) {

@@ -103,9 +103,12 @@ void Handler::on_weight(const json::Scalar& value) {
                        "the weight is NaN");
     } else if (std::isinf(weight)) {
         walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(),
-                       std::isinf(value.number)
-                           ? "the weight is infinite"
-                           : fmt::format("the weight `{}` is beyond float range", written));
+                       !std::isinf(value.number)
+                           ? fmt::format("the weight `{}` is beyond float range", written)
+                       : value.text.find('I') != std::string_view::npos
+                           ? std::string("the weight is infinite")
+                           : fmt::format("the weight `{}` is beyond double range, so infinite",
+                                         shown(value.text)));
     } else if (weight == 0) {
         walker_.report(RuleId::zero_weight, span, walker_.value_pointer(), "the weight is 0");
     } else {

@@ -113,10 +113,17 @@ void Handler::on_sample(const json::Scalar& value) {
     const float sample = java_double_to_float(value.number);
     if (build_) track_.samples.push_back(sample);
     if (value.in_range) return;
-    if (!std::isfinite(value.number)) {
-        walker_.report(
-            RuleId::non_finite_sample, value.span, walker_.value_pointer(),
-            fmt::format("the sample is {}", std::isnan(value.number) ? "NaN" : "infinite"));
+    if (std::isnan(value.number)) {
+        walker_.report(RuleId::non_finite_sample, value.span, walker_.value_pointer(),
+                       "the sample is NaN");
+    } else if (std::isinf(value.number)) {
+        // `Infinity` as written, or a number beyond double range (1.8e308), which Gson, like
+        // Double.parseDouble, reads as an infinity.
+        walker_.report(RuleId::non_finite_sample, value.span, walker_.value_pointer(),
+                       value.text.find('I') != std::string_view::npos
+                           ? std::string("the sample is infinite")
+                           : fmt::format("the sample `{}` is beyond double range, so infinite",
+                                         shown(value.text)));
     } else {
         walker_.report(
             RuleId::sample_out_of_range, value.span, walker_.value_pointer(),
