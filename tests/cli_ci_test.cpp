@@ -59,7 +59,8 @@ TEST(Formats, ConciseIsOneLinePerDiagnostic) {
               "a.json:1:51: warning[C301]: the clip `open` has no `loop`\n"
               "a.json:2:40: error[V401]: unknown variable `offset_q`\n"
               "a.json:3:68: warning[K102]: unknown key `speed` in the clip\n"
-              "1 error, 2 warnings in 1 of 1 file\n");
+              "1 error, 2 warnings in 1 of 1 file\n"
+              "fixable: 1 with --fix\n");
 }
 
 TEST(Formats, GithubEscapesPropertiesAndMessages) {

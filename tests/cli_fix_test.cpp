@@ -165,6 +165,35 @@ TEST(Fix, SafeFixesLeaveEverySampledClipAsItWas) {
 const char* kFixable = "{\"joints\": {\"lid\": {\"0\": [\"1.0\"]}}, \"clips\": {}}\n";
 const char* kFixed = "{\"joints\": {\"lid\": {\"0\": [1.0]}}, \"clips\": {}}\n";
 
+// The text and concise summaries say how many of the diagnostics shown --fix would fix, and how
+// many more need --unsafe-fixes; not in a run that fixes or shows the diff, nor under -q.
+TEST(Fix, TheSummarySaysWhatIsFixable) {
+    TempDir dir("fix-hint");
+    // K108 (quoted number, safe), C301 (no loop, safe), K102 `Loop` (rename, unsafe).
+    const std::string file = dir.write(
+        "armatures/a.json",
+        "{\"joints\": {\"lid\": {\"0\": [\"1.0\"]}}, \"clips\": {\"open\": {\"Loop\": true, "
+        "\"joint_clips\": {}, \"events\": {}}}}\n");
+    for (const char* format : {"text", "concise"}) {
+        const auto run = run_armlint({"check", "--no-config", "--format", format, file});
+        EXPECT_NE(run.out.find("in 1 of 1 file\nfixable: 2 with --fix, 1 more with --fix "
+                               "--unsafe-fixes\n"),
+                  std::string::npos)
+            << run.out;
+    }
+    const auto unsafe_only =
+        run_armlint({"check", "--no-config", "--format", "concise", "--select", "K102", file});
+    EXPECT_NE(unsafe_only.out.find("\nfixable: 1 with --fix --unsafe-fixes\n"), std::string::npos)
+        << unsafe_only.out;
+    const auto diff = run_armlint({"check", "--no-config", "--diff", file});
+    EXPECT_EQ(diff.out.find("fixable:"), std::string::npos) << diff.out;
+    EXPECT_EQ(diff.err.find("fixable:"), std::string::npos) << diff.err;
+    const auto quiet = run_armlint({"check", "--no-config", "-q", file});
+    EXPECT_EQ(quiet.out.find("fixable:"), std::string::npos) << quiet.out;
+    const auto clean = run_armlint({"check", "--no-config", "samples/good/door.json"});
+    EXPECT_EQ(clean.out.find("fixable:"), std::string::npos) << clean.out;
+}
+
 TEST(Fix, AFailedRenameLeavesTheOriginalIntact) {
     TempDir dir("fix-rename");
     const std::string file = dir.write("armatures/a.json", kFixable);

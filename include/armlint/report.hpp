@@ -16,8 +16,11 @@ namespace armlint {
 // What a format needs besides the reports. Paths are data here: the CLI finds them.
 struct ReportOptions {
     bool color = false;
-    bool quiet = false;                  // text, concise: diagnostics only, no summary line
-    bool explain_hints = true;           // text: `= see: armlint explain CODE`, once per code
+    bool quiet = false;         // text, concise: diagnostics only, no summary line
+    bool explain_hints = true;  // text: `= see: armlint explain CODE`, once per code
+    // text, concise: after the summary, how many of the shown diagnostics --fix would fix (off
+    // in a run that fixes or prints the diff already).
+    bool fix_hint = true;
     Severity fail_on = Severity::error;  // junit: diagnostics at or above it are failures
     // sarif, github: paths are made relative to the repository root (absolute, empty outside a
     // repository), the reports' relative paths being relative to the working directory.
@@ -79,5 +82,8 @@ std::string not_shown_line(const FileReport& report);
 
 // The summary line of the text format: `3 errors, 1 warning in 2 of 7 files`.
 std::string summary_line(const Summary& summary);
+// `fixable: 3 with --fix, 1 more with --fix --unsafe-fixes`, counting the shown diagnostics of
+// files --fix may rewrite (not archive members); empty when none has a fix.
+std::string fixable_line(const std::vector<FileReport>& reports);
 
 }  // namespace armlint

@@ -81,6 +81,7 @@ ReportOptions report_options(const CheckSettings& settings, const RunSettings& r
     ReportOptions options;
     options.color = target.path.empty() && use_color(settings.color, STDOUT_FILENO);
     options.quiet = settings.quiet;
+    options.fix_hint = !settings.fix && !settings.diff;
     // junit's failures agree with the exit status: warnings fail when a gate says so.
     options.fail_on = run.gates.warnings_fail(summary) ? Severity::warning : run.gates.fail_on;
     std::error_code ec;

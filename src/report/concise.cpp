@@ -27,7 +27,12 @@ std::string render_concise(const std::vector<FileReport>& reports, const ReportO
             out += fmt::format("{}{}:{} {}\n", p.bold, report.path, p.reset, line);
         }
     }
-    if (!options.quiet) out += summary_line(summarize(reports)) + "\n";
+    if (!options.quiet) {
+        out += summary_line(summarize(reports)) + "\n";
+        if (const std::string line = fixable_line(reports); options.fix_hint && !line.empty()) {
+            out += line + "\n";
+        }
+    }
     return out;
 }
 

@@ -75,4 +75,20 @@ std::string summary_line(const Summary& s) {
     return line;
 }
 
+std::string fixable_line(const std::vector<FileReport>& reports) {
+    std::size_t safe = 0, unsafe = 0;
+    for (const FileReport& report : reports) {
+        if (report.unreadable || report.origin == FileReport::Origin::archive_member) continue;
+        for (const Diagnostic& d : report.diagnostics) {
+            if (!d.fix) continue;
+            ++(d.fix->applicability == Applicability::safe ? safe : unsafe);
+        }
+    }
+    if (safe == 0 && unsafe == 0) return {};
+    if (safe == 0) return fmt::format("fixable: {} with --fix --unsafe-fixes", unsafe);
+    std::string line = fmt::format("fixable: {} with --fix", safe);
+    if (unsafe > 0) line += fmt::format(", {} more with --fix --unsafe-fixes", unsafe);
+    return line;
+}
+
 }  // namespace armlint

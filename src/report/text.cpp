@@ -112,7 +112,12 @@ std::string render_text(const std::vector<FileReport>& reports, const ReportOpti
             out += fmt::format("{}{}:{} {}\n\n", p.bold, report.path, p.reset, line);
         }
     }
-    if (!options.quiet) out += summary_line(summarize(reports)) + "\n";
+    if (!options.quiet) {
+        out += summary_line(summarize(reports)) + "\n";
+        if (const std::string line = fixable_line(reports); options.fix_hint && !line.empty()) {
+            out += line + "\n";
+        }
+    }
     return out;
 }
 
