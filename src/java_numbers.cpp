@@ -17,14 +17,6 @@ bool is_hex_digit(char c) {
     return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
 }
 
-std::string_view java_trim(std::string_view s) {
-    while (!s.empty() && static_cast<unsigned char>(s.front()) <= ' ')
-        s.remove_prefix(1);
-    while (!s.empty() && static_cast<unsigned char>(s.back()) <= ' ')
-        s.remove_suffix(1);
-    return s;
-}
-
 // Counts digits accepted by `pred` starting at `i`.
 template <typename Pred>
 std::size_t digits(std::string_view s, std::size_t i, Pred pred) {
@@ -79,6 +71,14 @@ std::optional<std::string> java_literal(std::string_view text) {
 }
 
 }  // namespace
+
+std::string_view java_trim(std::string_view s) {
+    while (!s.empty() && static_cast<unsigned char>(s.front()) <= ' ')
+        s.remove_prefix(1);
+    while (!s.empty() && static_cast<unsigned char>(s.back()) <= ' ')
+        s.remove_suffix(1);
+    return s;
+}
 
 std::optional<std::int32_t> java_parse_int(std::string_view text) {
     std::size_t i = 0;

@@ -10,6 +10,9 @@
 
 namespace armlint {
 
+// String.trim, as Double.parseDouble applies it: every character up to ' ' off both ends.
+std::string_view java_trim(std::string_view text);
+
 // Integer.parseInt(s, 10) for ASCII input: optional sign, one or more digits, int range.
 std::optional<std::int32_t> java_parse_int(std::string_view text);
 

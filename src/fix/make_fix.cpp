@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "armlint/java_numbers.hpp"
+
 namespace armlint {
 
 std::string_view applicability_name(Applicability a) {
@@ -49,15 +51,6 @@ bool is_json_number(std::string_view s, bool& integer) {
             ++i;
     }
     return i == s.size();
-}
-
-// Double.parseDouble trims every character up to ' ' from both ends.
-std::string_view java_trim(std::string_view s) {
-    while (!s.empty() && static_cast<unsigned char>(s.front()) <= ' ')
-        s.remove_prefix(1);
-    while (!s.empty() && static_cast<unsigned char>(s.back()) <= ' ')
-        s.remove_suffix(1);
-    return s;
 }
 
 }  // namespace

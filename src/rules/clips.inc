@@ -1,0 +1,28 @@
+// Rows of THE rule table (src/rules.cpp, which includes this file inside kRules): C: clips.
+// In RuleId order; a test checks it.
+{missing_loop, "C301", "missing-loop", W, VAL, "A clip without `loop` (or with `loop: null`).",
+ "The documentation lists `loop` for every clip; leaving it out hides a decision.",
+ "Missing or null means false: the clip does not loop (and its time still wraps at 1).",
+ R"(Write `"loop": true` or `"loop": false`.)", R"({"joint_clips")",
+ R"({"loop": true, "joint_clips")", R"({"loop": true, "joint_clips")", FixKind::safe,
+ "Adds `\"loop\": false` (or replaces `null` with `false`), what Forge reads."},
+{loop_as_string, "C302", "loop-as-string", W, VAL, "`loop` written as a string.",
+ "`loop` is a boolean.",
+ R"(Boolean.parseBoolean: only "true" in any case is true; "yes" or "1" mean false.)",
+ "Write `true` or `false` without quotes.", R"("loop": "true")", R"("loop": true)",
+ R"("loop": true)", FixKind::safe,
+ "Writes the boolean Boolean.parseBoolean reads from the string."},
+{empty_clip, "C303", "empty-clip", I, VAL, "A clip that animates nothing and fires no events.",
+ "Such clips are sometimes used as a rest pose on purpose; otherwise they are unfinished.",
+ "The clip is the identity: nothing moves.", "Add joint clips or events, or remove it.",
+ R"("joint_clips": {}, "events": {})", R"("joint_clips": {...}, "events": {"0.5": "opened"})",
+ R"("joint_clips": {...}, "events": {"0.5": "opened"})"},
+{non_looping_events_hang, "C304", "non-looping-events-hang", E, VAL,
+ "A non-looping clip with two or more events.",
+ "Forge never updates the stored time of a non-looping clip, so every event offset is "
+ "+Infinity.",
+ "The first poll that fires an event with an earlier event hangs the client thread forever "
+ "(`while (key + inf >= stop + 1) stop++` stops counting at 2^24): the game freezes.",
+ "Make the clip loop, or keep at most one event in it.",
+ R"("loop": false, ...{"0.25": "a", "0.75": "b"})",
+ R"("loop": true, ...{"0.25": "a", "0.75": "b"})", R"("loop": true, ...{"0.5": "opened"})"},

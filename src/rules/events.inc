@@ -1,0 +1,47 @@
+// Rows of THE rule table (src/rules.cpp, which includes this file inside kRules): E: events.
+// In RuleId order; a test checks it.
+{invalid_event_time, "E501", "invalid-event-time", E, VAL,
+ "An event time that is not a number.", "Event keys are times, read with Float.parseFloat.",
+ "NumberFormatException on the clip's first use; the clip works afterwards but without any "
+ "events.",
+ R"(Write the time as a number between 0 and 1, e.g. "0.5".)", R"("half": "opened")",
+ R"("0.5": "opened")", R"("0.5": "opened")"},
+{non_finite_event_time, "E502", "non-finite-event-time", E, VAL,
+ "An event time that is NaN or infinite.", "An event time is a point between 0 and 1.",
+ "In looping clips NaN and Infinity times fire on almost every poll.",
+ "Write a finite time between 0 and 1.", R"("NaN": "opened")", R"("0.5": "opened")",
+ R"("0.5": "opened")"},
+{event_time_out_of_range, "E503", "event-time-out-of-range", W, VAL,
+ "An event time outside [0, 1].",
+ "The clip's time runs from 0 to 1; events are usually placed inside that range.",
+ "Only the fractional part of the time is polled; negative times and times above 1 are "
+ "reached only through Forge's wrap-around rules.",
+ "Use a time between 0 and 1.", R"("1.5": "opened")", R"("0.5": "opened")",
+ R"("0.5": "opened")"},
+{unusual_event_time, "E504", "unusual-event-time", W, VAL,
+ "An event time written in an unusual form.",
+ R"(Write times as plain decimals (`0.5`). Forms like `" 0.5"`, `+0.5`, `5e-1`, `0x1p-1` or )"
+ "`0.5f` work in Java only.",
+ "Float.parseFloat accepts the form.", "Write the plain decimal.", R"("+0.5": "opened")",
+ R"("0.5": "opened")", R"("0.5": "opened")", FixKind::safe,
+ "Writes the time in its plain form, the same float."},
+{duplicate_event_time, "E505", "duplicate-event-time", W, VAL,
+ "Two event times that are the same float.",
+ R"(`"0.5"` and `"0.50"` are different keys but the same time.)",
+ "The events collapse: the key later in the file wins and the other event never fires.",
+ "Keep one event per time.", R"("0.5": "opened", "0.50": "closed")", R"("0.5": "opened")",
+ R"("0.5": "opened")", FixKind::safe,
+ "Deletes the earlier event, which Forge replaces with the later one (only for times that are "
+ "the same float)."},
+{event_not_string, "E506", "event-not-string", W, VAL, "An event text that is not a string.",
+ "Event texts are strings.",
+ R"(Gson converts numbers and booleans to text (`5` becomes "5", but `-0` becomes "0").)",
+ "Quote the event text.", R"("0.5": 5)", R"("0.5": "5")", R"("0.5": "opened")"},
+{unknown_special_event, "E507", "unknown-special-event", W, VAL,
+ "An event text starting with `!` that Forge does not know.",
+ "The animation state machine consumes every event whose text starts with `!`. The only "
+ "special event is `!transition:NAME`.",
+ R"(Forge logs "Unknown special event" and drops the event; the mod's handleEvents never )"
+ "sees it.",
+ "Use `!transition:STATE`, or drop the `!` so the mod receives the event.",
+ R"("0.5": "!action:open")", R"("0.5": "action:open")", R"("0.5": "opened")"},
