@@ -179,13 +179,17 @@ TEST(CheckCli, DirectoryWalkChecksArmaturesFoldersInSortedOrder) {
     EXPECT_LT(first, second);
     EXPECT_EQ(run.out.find("\nassets/mod/models/"), std::string::npos) << run.out;
     // No PATH means the current directory; an explicit file is checked wherever it is, as what
-    // its path says it is: a model is read as a model, not linted as an armature.
+    // its path says it is: a model is read as a model, not linted as an armature, and it brings
+    // the armature of its name, whose verdict depends on it (its elements).
     EXPECT_EQ(run_armlint({"check", "-q"}, "", {}, dir.string()).out, run.out);
-    const auto model =
-        run_armlint({"check", "assets/mod/models/block/b.json"}, "", {}, dir.string());
-    EXPECT_EQ(model.exit_code, 0) << model.out;
-    EXPECT_NE(model.out.find("0 errors, 0 warnings in 0 of 1 file"), std::string::npos)
+    const auto model = run_armlint({"check", "--format", "concise", "assets/mod/models/block/b.json"},
+                                   "", {}, dir.string());
+    EXPECT_EQ(model.exit_code, 1) << model.out;
+    EXPECT_EQ(model.out.find("models/block/b.json:"), std::string::npos) << model.out;
+    EXPECT_NE(model.out.find("assets/mod/armatures/block/b.json:1:21: error[M602]"),
+              std::string::npos)
         << model.out;
+    EXPECT_EQ(model.out.find("armatures/a.json"), std::string::npos) << model.out;
     fs::remove_all(dir);
 }
 

@@ -41,7 +41,7 @@ TEST(Severity, InfoShowsEverything) {
 TEST(Severity, ErrorHidesWarningsAndInfosAndNamesTheLowestHidden) {
     const auto run =
         run_armlint({"check", "--format", "concise", "--severity", "error", "-"}, kWarningAndInfo);
-    EXPECT_EQ(run.out, "0 errors (1 warning, 1 info hidden: --severity info) in 1 of 1 file\n");
+    EXPECT_EQ(run.out, "0 errors (1 warning, 1 info hidden: --severity info) in 0 of 1 file\n");
 }
 
 TEST(Severity, EveryMachineFormatLeavesHiddenOnesOutButJsonCountsThem) {

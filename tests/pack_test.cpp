@@ -91,12 +91,14 @@ TEST(PackSamples, EveryPackRuleFiresWhereExpected) {
         {kDemo + "armatures/block/chest.json", "M603", 3, 13, "models/block/chest.json", 2},
         {kDemo + "models/block/spring.json", "M604", 2, 13, "models/block/spring_core.json", 2},
         {kDemo + "models/block/spring_core.json", "M604", 2, 13, "models/block/spring.json", 2},
-        {kDemo + "armatures/block/broken.json", "M605", 1, 1, "models/block/broken.json", 4},
+        // A model that is not JSON: its own error, at its place (the armature is not blamed).
+        {kDemo + "models/block/broken.json", "S001", 4, 4, "", 0},
         {kDemo + "armatures/block/BigGear.json", "M606", 1, 1, "", 0},
         // A state machine's references into the pack.
         {kAsm + "asms/block/chest.json", "A715", 8, 23, "", 0},
         {kAsm + "asms/block/chest.json", "A716", 10, 13, "armatures/block/lidless.json", 1},
         {kAsm + "asms/block/chest.json", "A717", 7, 23, "armatures/block/chest.json", 20},
+        {kAsm + "asms/block/kept_here.json", "S012", 1, 1, "", 0},
     };
     for (const Case& c : cases) {
         const Found* f = find(all, c.file, c.code);
@@ -120,10 +122,24 @@ TEST(PackSamples, EveryPackRuleFiresWhereExpected) {
     EXPECT_EQ(all.at(kDemo + "armatures/block/lever.json").size(), 1u);  // index 1 is fine
 }
 
+// M605 is for a model that armlint cannot use and that says nothing itself: its own error is
+// turned off (or it cannot be read at all). With S001 ignored, the broken model's armature
+// gets it.
+TEST(PackSamples, AModelWhoseErrorIsNotShownMakesItsArmatureUnreadable) {
+    const Findings all = check_json({"samples/pack"}, "samples/pack/", nullptr, {"--ignore", "S001"});
+    const Found* f = find(all, kDemo + "armatures/block/broken.json", "M605");
+    ASSERT_NE(f, nullptr);
+    EXPECT_EQ(f->line, 1);
+    EXPECT_TRUE(f->related_path.ends_with("models/block/broken.json")) << f->related_path;
+    EXPECT_EQ(f->related_line, 4);
+    EXPECT_EQ(find(all, kDemo + "models/block/broken.json", "S001"), nullptr);
+}
+
 TEST(PackSamples, EveryPackRuleHasASample) {
     const Findings all = check_json({"samples/pack"}, "samples/pack/");
     for (const Rule& r : all_rules()) {
         if (r.kind != RuleKind::pack) continue;
+        if (r.id == RuleId::unreadable_model) continue;  // the test above
         bool seen = false;
         for (const auto& [file, list] : all) {
             for (const Found& f : list)
@@ -195,20 +211,26 @@ TEST(PackJar, HostileMembersAreRefusedOneByOne) {
     const fs::path jar = temp_path("hostile.jar");
     write_archive(jar,
                   "[('assets/m/armatures/ok.json', doc), "
-                  "('assets/m/armatures/big.json', os.urandom(100000).hex()), "
-                  "('assets/m/armatures/bomb.json', doc + ' ' * 90000), "
+                  "('assets/m/armatures/big.json', os.urandom(10000000).hex()), "
+                  "('assets/m/armatures/bomb.json', doc + ' ' * (17 << 20)), "
+                  "('assets/m/armatures/repeats.json', doc[:-1] + ', \"x\": [' + '1.0, ' * 30000 + '1]}'), "
                   "('assets/m/armatures/../../../escape.json', doc)]");
-    const auto run =
-        run_armlint({"check", "--format", "concise", "--max-file-size", "100000", jar.string()});
+    const auto run = run_armlint(
+        {"check", "--format", "concise", "--max-file-size", "19000000", jar.string()});
     fs::remove(jar);
     EXPECT_EQ(run.signal, 0);
     EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
-    EXPECT_NE(run.out.find("big.json: error: cannot read the file: 200000 bytes uncompressed, "
-                           "more than --max-file-size 100000"),
+    EXPECT_NE(run.out.find("big.json: error: cannot read the file: 20000000 bytes uncompressed, "
+                           "more than --max-file-size 19000000"),
               std::string::npos)
         << run.out;
-    EXPECT_NE(run.out.find("bomb.json: error: cannot read the file: compressed"), std::string::npos)
+    // A bomb inflates past 100:1 and past 16 MiB; an ordinary file of repeated samples
+    // (150 KB, over 100:1) is read.
+    EXPECT_NE(run.out.find("bomb.json: error: cannot read the file: 17825819 bytes compressed"),
+              std::string::npos)
         << run.out;
+    EXPECT_EQ(run.out.find("repeats.json: error: cannot read"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("repeats.json:1:1: warning[M601]"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("escape.json: error: cannot read the file: its name leaves the archive"),
               std::string::npos)
         << run.out;
@@ -315,7 +337,7 @@ TEST(PackForge, OriginVariablesAreUnknownBeforeTheyExisted) {
 
 TEST(PackSummaryLine, SaysWhatThePackRunRead) {
     const auto run = run_armlint({"check", "samples/pack"});
-    EXPECT_NE(run.out.find("\npack: 12 armatures, 2 state machines, 13 models read; 11 checked "
+    EXPECT_NE(run.out.find("\npack: 13 armatures, 2 state machines, 13 models read; 11 checked "
                            "against their model\n"),
               std::string::npos)
         << run.out.substr(run.out.size() > 400 ? run.out.size() - 400 : 0);

@@ -104,6 +104,7 @@ PACK = {
     "parent-cycle": "a property of model files",
     "unreadable-model": "a property of model files",
     "uppercase-path": "the file's own path",
+    "armature-outside-armatures": "the file's own folder",
     "model-clip-not-found": "whether other files exist and have the clip",
     "armature-without-clips": "a property of another file",
     "transition-event-target": "the events of another file",

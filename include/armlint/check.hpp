@@ -30,6 +30,9 @@ struct CheckOptions {
     std::size_t max_diagnostics = kDefaultDiagnosticCap;  // warnings and infos kept per file
     std::size_t chunk_size = 64 * 1024;                   // bytes read at a time
     std::size_t max_depth = kDefaultMaxDepth;             // --max-depth: rule S008's limit
+    // The file's content is of another kind than its folder says (an ASM under armatures/,
+    // S011; an armature elsewhere, S012): said once, as an info, at the first byte.
+    bool kept_in_other_folder = false;
 };
 
 // One file checked on its own: its diagnostics so far (the pack rules may add to them), its

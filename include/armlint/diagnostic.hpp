@@ -140,6 +140,7 @@ struct FileReport {
     std::vector<Diagnostic> diagnostics;  // the kept ones, located
     Tally tally;                          // every diagnostic the policy kept, shown or not
     bool unreadable = false;              // the path could not be read (exit status 2)
+    bool unreadable_folder = false;       // ... and it is a folder met in a walk
     std::string read_error;
     // Where the checked bytes came from, for --fix: a file on disk (its path), standard input,
     // or an archive member (never rewritten).
@@ -155,7 +156,9 @@ struct FileReport {
 
 struct Summary {
     std::size_t files = 0;
-    std::size_t files_with_diagnostics = 0;
+    std::size_t files_with_diagnostics = 0;  // any kept diagnostic, shown or hidden (JSON)
+    std::size_t files_with_shown = 0;        // a diagnostic at a shown severity (text)
+    std::size_t skipped = 0;                 // named files that are no animation file
     std::size_t errors = 0;
     std::size_t warnings = 0;
     std::size_t infos = 0;
@@ -165,6 +168,6 @@ struct Summary {
     std::size_t hidden() const;
 };
 
-Summary summarize(const std::vector<FileReport>& reports);
+Summary summarize(const std::vector<FileReport>& reports, std::size_t skipped = 0);
 
 }  // namespace armlint

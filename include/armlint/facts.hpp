@@ -19,6 +19,15 @@ enum class FileKind : std::uint8_t {
 };
 std::string_view file_kind_name(FileKind kind);
 
+// Where a file sits, which says how far its folder decides its kind (sniff_kind.hpp).
+enum class Placement : std::uint8_t {
+    kind_folder,   // below armatures/, asms/ or models/: that kind, unless the content differs
+    other_folder,  // below another folder of a pack (blockstates/, lang/, ...): skipped unless
+                   // its content is an armature or an ASM
+    loose,         // outside any pack: its content says (an armature when it cannot tell)
+};
+
+
 struct ArmatureFacts {
     struct ElementIndex {
         std::int32_t element;  // Integer.parseInt of the key
@@ -54,6 +63,7 @@ struct ModelFacts {
     // empty when they can. `problem_span` points at the cause.
     std::string problem;
     Span problem_span;
+    bool problem_reported = false;  // the problem is a diagnostic of the model itself
 };
 
 struct StateMachineFacts {

@@ -26,6 +26,7 @@ struct ReportOptions {
     // repository), the reports' relative paths being relative to the working directory.
     std::string repository_root;
     std::string working_directory;
+    std::size_t skipped = 0;  // named files that are no animation file (summary line, JSON)
 };
 
 using Renderer = std::string (*)(const std::vector<FileReport>&, const ReportOptions&);
@@ -79,6 +80,9 @@ std::string render_statistics(const std::vector<FileReport>& reports);
 // "102 more not shown: 102 warnings (at most 1000 ...)" for a file whose cap was reached;
 // empty when every diagnostic of the file is shown. Every format prints it in its own way.
 std::string not_shown_line(const FileReport& report);
+
+// "cannot read the file: <why>" (or "the folder") for an unreadable report.
+std::string unreadable_message(const FileReport& report);
 
 // The summary line of the text format: `3 errors, 1 warning in 2 of 7 files`.
 std::string summary_line(const Summary& summary);

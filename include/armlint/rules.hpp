@@ -38,6 +38,7 @@ enum class RuleId : std::uint16_t {
     non_standard_literal,
     byte_order_mark,
     asm_file,
+    armature_outside_armatures,
     // K: keys and value kinds, at every level
     duplicate_key,
     unknown_key,

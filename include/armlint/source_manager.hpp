@@ -18,7 +18,8 @@ class SourceManager {
     // Ids start at 1: kThisFile (0) means "the file the diagnostic belongs to".
     FileId add_file(std::string path, std::string display);
     FileId add_member(std::string archive_path, std::string member, std::string display);
-    FileId add_bytes(std::string display, std::string bytes);  // standard input
+    // Bytes read once (standard input, a pipe), checked as the file at `path` would be.
+    FileId add_bytes(std::string display, std::string bytes, std::string path = {});
 
     const std::string& display(FileId id) const { return entry(id).display; }
     // The path on disk (for an archive member: the archive's), for configuration globs.

@@ -51,7 +51,7 @@ RunOptions run_options(const CheckSettings& settings, const RunSettings& run,
 // A run that found nothing to check passes (a workflow shared by mods with and without
 // animations must not fail), but says so: a wrong path would otherwise look like a clean one.
 void warn_if_nothing_found(const RunSettings& run, const RunResult& result) {
-    if (!result.reports.empty()) return;
+    if (!result.reports.empty() || result.pack.skipped > 0) return;
     std::string paths;
     for (const std::string& p : run.paths)
         paths += (paths.empty() ? "" : ", ") + p;
@@ -87,6 +87,7 @@ ReportOptions report_options(const CheckSettings& settings, const RunSettings& r
     std::error_code ec;
     options.working_directory = std::filesystem::current_path(ec).string();
     options.repository_root = repository_root(options.working_directory);
+    options.skipped = summary.skipped;
     return options;
 }
 
@@ -94,7 +95,7 @@ ReportOptions report_options(const CheckSettings& settings, const RunSettings& r
 // would go to standard output goes to standard error (standard output holds fixed text).
 bool write_reports(const CheckSettings& settings, const RunSettings& run,
                    const std::vector<FileReport>& reports, const std::string& pack,
-                   bool to_stderr) {
+                   bool to_stderr, std::size_t skipped) {
     auto out = [to_stderr](const std::string& text) {
         if (to_stderr) {
             std::fputs(text.c_str(), stderr);
@@ -102,7 +103,7 @@ bool write_reports(const CheckSettings& settings, const RunSettings& run,
             write_stdout(text);
         }
     };
-    const Summary summary = summarize(reports);
+    const Summary summary = summarize(reports, skipped);
     bool statistics_printed = !settings.statistics;
     bool ok = true;
     for (const OutputTarget& target : run.outputs) {
@@ -176,7 +177,8 @@ int run_check(const CheckSettings& settings) {
     const std::vector<FileReport>& reports = result.reports;
     std::string after_summary = pack_line(result.pack);
     if (fixes) after_summary += fixed_line(*fixes, false);
-    if (!write_reports(settings, run, reports, after_summary, fixes && from_stdin)) {
+    if (!write_reports(settings, run, reports, after_summary, fixes && from_stdin,
+                       result.pack.skipped)) {
         std::fputs("armlint: exit 2: a report could not be written\n", stderr);
         return kExitUsage;
     }

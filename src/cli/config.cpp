@@ -252,7 +252,10 @@ bool parse_config(std::string_view text, const std::string& path, Config& config
                   std::vector<ConfigError>& errors) {
     config.path = path;
     std::error_code ec;
-    config.base_dir = fs::absolute(path, ec).lexically_normal().parent_path().string();
+    // Real (symbolic links resolved), as the paths of the checked files are (input_path.hpp).
+    fs::path base = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    if (ec) base = fs::absolute(path, ec).lexically_normal();
+    config.base_dir = base.parent_path().string();
     const std::string shown = display_path(path);
     if (const auto hazard = find_toml_hazard(text)) {
         errors.push_back({shown, hazard->line, hazard->column, hazard->message});

@@ -47,9 +47,10 @@ FileId SourceManager::add_member(std::string archive_path, std::string member,
     return static_cast<FileId>(entries_.size());
 }
 
-FileId SourceManager::add_bytes(std::string display, std::string bytes) {
-    entries_.push_back(
-        {display, display, {}, std::make_shared<const std::string>(std::move(bytes))});
+FileId SourceManager::add_bytes(std::string display, std::string bytes, std::string path) {
+    if (path.empty()) path = display;
+    entries_.push_back({std::move(display), std::move(path), {},
+                        std::make_shared<const std::string>(std::move(bytes))});
     return static_cast<FileId>(entries_.size());
 }
 

@@ -31,6 +31,12 @@ FileCheck check_state_machine(Source& source, const CheckOptions& options,
     json::Walker<machine::Handler> walker(stream, machine::grammar(), out.sink, handler_options);
     walker.set_max_depth(options.max_depth);
     walker.run(stream);
+    if (options.kept_in_other_folder && !found_in_armatures && walker.syntax_ok()) {
+        const std::size_t begin = walker.root_begin();
+        out.sink.add(rule_diagnostic(
+            RuleId::asm_file, Span::exact_range(begin, begin + 1),
+            "this is an animation state machine, not an armature; it is checked as one"));
+    }
     out.facts.kind = FileKind::state_machine;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.state_machine = walker.handler().take_facts();
@@ -55,22 +61,35 @@ FileCheck check_armature(Source& source, const CheckOptions& options) {
     out.facts.kind = FileKind::armature;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.armature = walker.handler().take_facts();
+    if (options.kept_in_other_folder && walker.syntax_ok()) {
+        const std::size_t begin = walker.root_begin();
+        out.sink.add(rule_diagnostic(RuleId::armature_outside_armatures,
+                                     Span::exact_range(begin, begin + 1),
+                                     "this is an armature, kept outside `armatures/`; it is "
+                                     "checked as one, but Forge never loads it from here"));
+    }
     if (options.build_armature && walker.syntax_ok() && !walker.handler().is_state_machine()) {
         out.armature = walker.handler().take_model();
     }
     return out;
 }
 
-// The errors that make Minecraft refuse a model: the model's own diagnostics are not reported
-// (armlint lints armatures), but the first of these says why its elements cannot be counted.
-FileRules model_errors() {
-    FileRules rules;
-    for (const Rule& r : all_rules())
-        rules.turn_off(r.id);
-    for (RuleId id : {RuleId::not_json, RuleId::empty_document, RuleId::top_level_not_object,
-                      RuleId::comment_after_value, RuleId::trailing_comma, RuleId::null_value,
-                      RuleId::wrong_kind, RuleId::deep_nesting, RuleId::non_standard_literal}) {
-        rules.set(id, Severity::error);
+// The errors that make Minecraft refuse a model, the only findings of a model's own: the first
+// of them also says why its elements cannot be counted. `policy` is the file's: a rule it turns
+// off stays off.
+constexpr RuleId kModelErrors[] = {
+    RuleId::not_json,           RuleId::empty_document, RuleId::top_level_not_object,
+    RuleId::comment_after_value, RuleId::trailing_comma, RuleId::null_value,
+    RuleId::wrong_kind,         RuleId::deep_nesting,   RuleId::non_standard_literal};
+
+FileRules model_errors(const FileRules* policy = nullptr) {
+    FileRules rules = policy ? *policy : FileRules();
+    for (const Rule& r : all_rules()) {
+        // The pack rules that judge a model (M604) stay as the policy has them.
+        if (policy == nullptr || r.kind != RuleKind::pack) rules.turn_off(r.id);
+    }
+    for (RuleId id : kModelErrors) {
+        if (policy == nullptr || policy->severity(id)) rules.set(id, Severity::error);
     }
     return rules;
 }
@@ -81,15 +100,24 @@ FileCheck check_model(Source& source, const CheckOptions& options) {
     json::Walker<model::Handler> walker(stream, model::grammar(), errors);
     walker.set_max_depth(options.max_depth);
     walker.run(stream);
-    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
+    FileCheck out{DiagnosticSink(model_errors(&options.rules), options.max_diagnostics), {}, {},
+                  {}};
     out.facts.kind = FileKind::block_model;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.model = walker.handler().take_facts();
     Tally tally;
-    const std::vector<Diagnostic> found = take_in_file_order(errors, tally);
+    std::vector<Diagnostic> found = take_in_file_order(errors, tally);
     if (out.facts.model.problem.empty() && !found.empty()) {
         out.facts.model.problem = found.front().message;
         out.facts.model.problem_span = found.front().span;
+    }
+    // What makes Minecraft refuse the model is the model's own finding, at its place; the
+    // armature that needs the model is not blamed for it (M605 is for a model armlint cannot
+    // read at all).
+    for (Diagnostic& d : found) {
+        if (!out.sink.admit(d.rule)) continue;
+        out.facts.model.problem_reported = true;
+        out.sink.keep(std::move(d));
     }
     return out;
 }

@@ -120,10 +120,11 @@ void Archive::list() {
         } else if (m.size > limits_.max_member_size) {
             m.refused = fmt::format("{} bytes uncompressed, more than --max-file-size {}", m.size,
                                     limits_.max_member_size);
-        } else if (m.size > 1024 && m.size / std::max<std::uint64_t>(m.compressed_size, 1) >
-                                        limits_.max_compression_ratio) {
-            m.refused = fmt::format("compressed {}:1, more than {}:1 (an archive bomb?)",
-                                    m.size / std::max<std::uint64_t>(m.compressed_size, 1),
+        } else if (m.size > limits_.min_bomb_size &&
+                   m.size / std::max<std::uint64_t>(m.compressed_size, 1) >
+                       limits_.max_compression_ratio) {
+            m.refused = fmt::format("{} bytes compressed {}:1, more than {}:1 (an archive bomb?)",
+                                    m.size, m.size / std::max<std::uint64_t>(m.compressed_size, 1),
                                     limits_.max_compression_ratio);
         }
         by_name_.emplace(m.name, members_.size());  // the first of two same-named members wins

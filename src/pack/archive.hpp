@@ -15,7 +15,10 @@ namespace armlint {
 // What armlint accepts of one archive member before reading it.
 struct ArchiveLimits {
     std::uint64_t max_member_size = 64ull << 20;  // --max-file-size (uncompressed)
-    std::uint64_t max_compression_ratio = 100;    // uncompressed / compressed (zip bombs)
+    // A member is a zip bomb when it inflates past both (an ordinary armature of repeated
+    // samples compresses over 100:1, but is small).
+    std::uint64_t max_compression_ratio = 100;    // uncompressed / compressed
+    std::uint64_t min_bomb_size = 16ull << 20;    // bytes uncompressed
 };
 
 struct ArchiveMember {

@@ -13,6 +13,7 @@
 #include "armlint/utf8.hpp"
 #include "pack/archive.hpp"
 #include "pack/git_ignore.hpp"
+#include "pack/input_path.hpp"
 
 namespace armlint {
 
@@ -32,20 +33,6 @@ bool is_build_output(std::string_view name) {
 
 bool is_hidden(std::string_view name) {
     return name.size() > 1 && name.front() == '.' && name != "..";
-}
-
-// The current directory, asked for once: a pack has thousands of files.
-const fs::path& working_directory() {
-    static const fs::path cwd = [] {
-        std::error_code ec;
-        fs::path p = fs::current_path(ec);
-        return ec ? fs::path("/") : p;
-    }();
-    return cwd;
-}
-
-fs::path absolute_path(const fs::path& path) {
-    return (path.is_absolute() ? path : working_directory() / path).lexically_normal();
 }
 
 bool has_folder(const fs::path& folder, std::string_view name) {
@@ -89,6 +76,22 @@ bool kind_by_folder(std::string_view folders, FileKind& kind) {
     return false;
 }
 
+// Where a named file sits (its real folders, '/'-separated, starting and ending with '/').
+Placement placement_of(std::string_view folders, FileKind& kind) {
+    if (kind_by_folder(folders, kind)) return Placement::kind_folder;
+    kind = FileKind::armature;
+    const std::size_t assets = folders.rfind("/assets/");
+    if (assets != std::string_view::npos &&
+        folders.find('/', assets + 8) != std::string_view::npos) {
+        return Placement::other_folder;
+    }
+    return Placement::loose;
+}
+
+std::string folders_of(const std::string& real) {
+    return real.substr(0, real.rfind('/') + 1);
+}
+
 // Git's rules per repository, opened once per run for every root inside it.
 class IgnoreRules {
   public:
@@ -120,85 +123,188 @@ class Collector {
     Collector(const DiscoveryOptions& options, SourceManager& sources, Discovery& out)
         : options_(options), sources_(sources), out_(out) {}
 
-    // A walked file: models are only noted; `checked` files (named explicitly) are inputs.
-    void file(const fs::path& path, std::string display, FileKind kind, bool named = false) {
-        const FileId id = sources_.add_file(path.string(), display);
-        Input input{id, kind, std::move(display), path.string()};
-        const bool noted = kind == FileKind::block_model && !named;
-        (noted ? out_.models : out_.inputs).push_back(std::move(input));
+    // A walked file: models are only noted, the rest are inputs.
+    void walked(const std::string& real, std::string display, FileKind kind) {
+        const FileId id = sources_.add_file(real, display);
+        Input input{id, kind, std::move(display), real, Placement::kind_folder, false};
+        (kind == FileKind::block_model ? out_.models : out_.inputs).push_back(std::move(input));
+    }
+
+    // A file named on the command line: checked as what it is (its folder, then its content).
+    void named(const std::string& real, std::string display) {
+        if (!real.ends_with(".json")) {
+            ++out_.skipped;  // a texture, a .lang file, ...: no animation file
+            return;
+        }
+        FileKind kind = FileKind::armature;
+        const std::string folders = folders_of(real);
+        const Placement placement = placement_of(folders, kind);
+        if (placement == Placement::other_folder && is_blockstate_folder(folders)) {
+            ++out_.skipped;
+            return;
+        }
+        FileId id = 0;
+        if (is_stream_path(real)) {
+            // A pipe or /dev/stdin: it can be read once only, so it is read now.
+            std::string error;
+            std::unique_ptr<Source> bytes = open_input_path(real, options_.max_file_size, error);
+            if (!bytes) return out_.unreadable.push_back({display, error, false});
+            id = sources_.add_bytes(display, static_cast<MemorySource&>(*bytes).bytes(), real);
+        } else {
+            id = sources_.add_file(real, display);
+        }
+        out_.inputs.push_back({id, kind, std::move(display), real, placement, true});
+    }
+
+    // Standard input, checked as the file --stdin-filename names (in that file's pack).
+    void standard_input(const std::string& name, const std::string& bytes) {
+        const std::string display = printable(name);
+        if (bytes.size() > options_.max_file_size) {
+            out_.unreadable.push_back(
+                {display,
+                 fmt::format("more than --max-file-size {} bytes (read no further)",
+                             options_.max_file_size),
+                 false});
+            return;
+        }
+        const bool has_name = name != "-" && name != "<stdin>" && !name.empty();
+        const std::string real = has_name ? real_path(name) : name;
+        FileKind kind = FileKind::armature;
+        const Placement placement =
+            has_name ? placement_of(folders_of(real), kind) : Placement::loose;
+        const FileId id = sources_.add_bytes(display, bytes, real);
+        out_.inputs.push_back({id, kind, display, real, placement, true});
     }
 
     // A .jar or .zip: its members below assets/ are read in place, as a walk reads folders.
-    void archive(const fs::path& path, const std::string& display) {
+    // With `named_member`, only that member is an input; the others are its pack.
+    void archive(const std::string& real, const std::string& display,
+                 const std::string* named_member = nullptr) {
         std::string error;
-        std::unique_ptr<Archive> archive =
-            Archive::open(path.string(), {options_.max_file_size, 100}, error);
+        std::unique_ptr<Archive> archive = Archive::open(real, {options_.max_file_size}, error);
         if (!archive) {
-            out_.unreadable.push_back({display, error});
+            out_.unreadable.push_back({display, error, false});
             return;
         }
         ++out_.archives;
+        bool found = named_member == nullptr;
         for (const ArchiveMember& m : archive->members()) {
+            const bool is_named = named_member != nullptr && m.name == *named_member;
+            found |= is_named;
             if (!m.name.ends_with(".json")) continue;
             const std::string folders = "/" + m.name.substr(0, m.name.rfind('/') + 1);
             FileKind kind = FileKind::armature;
-            if (!kind_by_folder(folders, kind)) continue;
+            const bool by_folder = kind_by_folder(folders, kind);
+            if (!by_folder && !is_named) continue;
             const std::string shown = member_display_name(display, printable(m.name));
             if (!m.refused.empty()) {
-                out_.unreadable.push_back({shown, m.refused});
+                if (named_member == nullptr || is_named) {
+                    out_.unreadable.push_back({shown, m.refused, false});
+                }
                 continue;
             }
-            const FileId id = sources_.add_member(path.string(), m.name, shown);
-            Input input{id, kind, shown, path.string()};
-            (kind == FileKind::block_model ? out_.models : out_.inputs).push_back(input);
+            const FileId id = sources_.add_member(real, m.name, shown);
+            Input input{id, kind, shown, real, Placement::kind_folder, is_named};
+            if (!by_folder) input.placement = placement_of(folders, input.kind);
+            if (named_member != nullptr && !is_named) {
+                out_.context.push_back(std::move(input));
+            } else {
+                (kind == FileKind::block_model && !is_named ? out_.models : out_.inputs)
+                    .push_back(std::move(input));
+            }
+        }
+        if (!found) {
+            out_.unreadable.push_back(
+                {member_display_name(display, printable(*named_member)),
+                 "No such file or directory (the archive has no member of that name)", false});
         }
     }
 
   private:
+    static bool is_blockstate_folder(std::string_view folders) {
+        const std::size_t assets = folders.rfind("/assets/");
+        const std::size_t slash = folders.find('/', assets + 8);
+        return folders.substr(slash + 1).starts_with("blockstates/");
+    }
+
     const DiscoveryOptions& options_;
     SourceManager& sources_;
     Discovery& out_;
 };
 
+// Why a path cannot be read, in the words the user knows.
+std::string status_problem(const fs::path& path, std::error_code ec) {
+    if (ec == std::errc::too_many_symbolic_link_levels) return "symbolic link loop";
+    std::error_code link_ec;
+    if (fs::is_symlink(fs::symlink_status(path, link_ec))) {
+        std::error_code target_ec;
+        (void)fs::status(path, target_ec);
+        if (target_ec == std::errc::too_many_symbolic_link_levels) return "symbolic link loop";
+        return "dangling symbolic link";
+    }
+    return ec ? ec.message() : "No such file or directory";
+}
+
 // One directory given on the command line, walked for *.json files and archives. The per-file
 // work is string work only (a pack has thousands of files), plus libgit2's answer inside a
-// repository.
+// repository. A folder that cannot be listed is reported, never skipped in silence.
 class DirectoryWalk {
   public:
     DirectoryWalk(const fs::path& root, const DiscoveryOptions& options, IgnoreRules& ignores,
                   Collector& collect, Discovery& out)
-        : root_(root), options_(options), collect_(collect), out_(out) {
-        const fs::path absolute = absolute_path(root);
-        root_folders_ = "/" + absolute.generic_string() + "/";
-        root_in_assets_ = has_folder(absolute, "assets");
-        if (options.use_ignores) git_ = ignores.for_directory(absolute);
-        root_text_ = display_name(root);
+        : root_(without_trailing_slash(root)), options_(options), collect_(collect), out_(out) {
+        real_root_ = real_path(root.string());
+        root_in_assets_ = has_folder(fs::path(real_root_), "assets");
+        if (options.use_ignores) git_ = ignores.for_directory(real_root_);
+        root_text_ = display_name(root_);
     }
 
     void run() {
-        std::error_code ec;
-        const auto options = fs::directory_options::skip_permission_denied;
-        fs::recursive_directory_iterator it(root_, options, ec), end;
-        for (; !ec && it != end; it.increment(ec)) {
-            std::error_code type_ec;
-            const fs::directory_entry& entry = *it;
-            if (entry.is_directory(type_ec)) {
-                if (skip_folder(entry.path())) {
-                    it.disable_recursion_pending();
-                    ++out_.skipped_folders;
+        std::vector<fs::path> folders{root_};
+        while (!folders.empty()) {
+            const fs::path folder = std::move(folders.back());
+            folders.pop_back();
+            std::error_code ec;
+            fs::directory_iterator it(folder, ec), end;
+            for (; !ec && it != end; it.increment(ec)) {
+                const fs::directory_entry& entry = *it;
+                std::error_code type_ec;
+                const bool link = entry.is_symlink(type_ec);
+                if (!link && entry.is_directory(type_ec)) {
+                    if (skip_folder(entry.path())) {
+                        ++out_.skipped_folders;
+                    } else {
+                        folders.push_back(entry.path());
+                    }
+                } else {
+                    visit_file(entry, link);
                 }
-            } else {
-                visit_file(entry);
+            }
+            if (ec) {
+                const std::string rest = below(folder);
+                const std::string shown =
+                    rest.empty() ? root_text_ : display_of(rest) + "/";
+                out_.unreadable.push_back({shown, ec.message(), !rest.empty()});
             }
         }
-        if (ec) out_.unreadable.push_back({root_text_, ec.message()});
     }
 
   private:
-    // The part of `path` below the root, starting with '/'.
+    static fs::path without_trailing_slash(const fs::path& path) {
+        std::string text = path.native();
+        while (text.size() > 1 && text.ends_with('/'))
+            text.pop_back();
+        return text;
+    }
+
+    // The part of `path` below the root, starting with '/' (empty for the root).
     std::string below(const fs::path& path) const {
         const std::string& native = path.native();
         return native.substr(std::min(native.size(), root_.native().size()));
+    }
+    std::string real_of(const std::string& rest) const { return real_root_ + rest; }
+    std::string display_of(const std::string& rest) const {
+        return root_text_ == "." ? printable(rest.substr(1)) : root_text_ + printable(rest);
     }
 
     bool skip_folder(const fs::path& path) {
@@ -208,58 +314,58 @@ class DirectoryWalk {
             if (is_hidden(name)) return true;
             const bool in_assets = root_in_assets_ || rest.find("/assets/") != std::string::npos;
             if (is_build_output(name) && !in_assets) return true;
-            if (git_ && git_->ignores(absolute_path(path))) return true;
+            if (git_ && git_->ignores(real_of(rest))) return true;
         }
         return !options_.exclude.empty() &&
-               matches_any(options_.exclude, relative_to(path.string(), options_.base_dir) + "/");
+               matches_any(options_.exclude, relative_to(real_of(rest), options_.base_dir) + "/");
     }
 
-    void visit_file(const fs::directory_entry& entry) {
-        const fs::path& path = entry.path();
-        const std::string& native = path.native();
+    void visit_file(const fs::directory_entry& entry, bool link) {
+        const std::string& native = entry.path().native();
         const bool archive = is_archive_path(native);
         if (!archive && !native.ends_with(".json")) return;
-        const std::string rest = below(path);
+        const std::string rest = below(entry.path());
+        const std::string real = real_of(rest);
         // The root's own folders count: `armlint check assets/mod/armatures` reads armatures.
-        const std::string folders = root_folders_ + rest.substr(1, rest.rfind('/'));
         FileKind kind = FileKind::armature;
-        const bool by_folder = !archive && kind_by_folder(folders, kind);
+        const bool by_folder = !archive && kind_by_folder(folders_of(real), kind);
         const bool any_globs = !options_.include.empty() || !options_.exclude.empty();
         std::string relative;
-        if (any_globs) relative = relative_to(path.string(), options_.base_dir);
+        if (any_globs) relative = relative_to(real, options_.base_dir);
         const bool included = any_globs && matches_any(options_.include, relative);
         if (!archive && !by_folder && !included) return;
         if (any_globs && matches_any(options_.exclude, relative)) return;
-        if (git_ && git_->ignores(absolute_path(path))) return;
-        const std::string display =
-            root_text_ == "." ? printable(rest.substr(1)) : root_text_ + printable(rest);
+        if (git_ && git_->ignores(real)) return;
+        const std::string display = display_of(rest);
         std::error_code ec;
-        if (entry.is_regular_file(ec)) {
+        const fs::file_status status = entry.status(ec);
+        if (link && (ec || !fs::exists(status))) {
+            out_.unreadable.push_back({display, status_problem(entry.path(), ec), false});
+        } else if (fs::is_regular_file(status)) {
             if (archive) {
-                collect_.archive(path, display);
+                collect_.archive(link ? real_path(real) : real, display);
             } else {
-                collect_.file(path, display, kind);
+                collect_.walked(link ? real_path(real) : real, display, kind);
             }
-        } else if (entry.is_symlink(ec) && !fs::exists(entry.status(ec))) {
-            out_.unreadable.push_back({display, "dangling symbolic link"});
         }
     }
 
     fs::path root_;
+    std::string real_root_;
     const DiscoveryOptions& options_;
     Collector& collect_;
     Discovery& out_;
     const GitIgnore* git_ = nullptr;
-    std::string root_folders_;
     bool root_in_assets_ = false;
     std::string root_text_;
 };
 
 // --force-exclude: whether a file named on the command line is left out like a walked one.
-bool force_excluded(const fs::path& path, const DiscoveryOptions& options, IgnoreRules& ignores) {
-    if (matches_any(options.exclude, relative_to(path.string(), options.base_dir))) return true;
+bool force_excluded(const std::string& real, const DiscoveryOptions& options,
+                    IgnoreRules& ignores) {
+    if (matches_any(options.exclude, relative_to(real, options.base_dir))) return true;
     if (!options.use_ignores) return false;
-    const fs::path absolute = absolute_path(path);
+    const fs::path absolute(real);
     bool in_assets = false;
     for (const fs::path& part : absolute.parent_path().relative_path()) {
         const std::string name = part.string();
@@ -270,15 +376,6 @@ bool force_excluded(const fs::path& path, const DiscoveryOptions& options, Ignor
     return git && git->ignores(absolute);
 }
 
-// A file named on the command line: a model under models/ is read only for the armatures that
-// need it; anything else is checked (as an armature, unless its content says otherwise).
-FileKind explicit_kind(const fs::path& path) {
-    const std::string folders = "/" + absolute_path(path).parent_path().generic_string() + "/";
-    FileKind kind = FileKind::armature;
-    kind_by_folder(folders, kind);
-    return kind;
-}
-
 void sort_unique(std::vector<Input>& inputs) {
     std::stable_sort(inputs.begin(), inputs.end(),
                      [](const Input& a, const Input& b) { return a.display < b.display; });
@@ -287,11 +384,39 @@ void sort_unique(std::vector<Input>& inputs) {
                  inputs.end());
 }
 
+// One path of the command line.
+void discover_path(const std::string& path, const DiscoveryOptions& options, IgnoreRules& ignores,
+                   Collector& collect, Discovery& out) {
+    if (std::optional<MemberPath> member = split_member_path(path)) {
+        collect.archive(real_path(member->archive), display_name(member->archive),
+                        &member->member);
+        return;
+    }
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec || !fs::exists(status)) {
+        out.unreadable.push_back({printable(path), status_problem(path, ec), false});
+        return;
+    }
+    if (fs::is_directory(status)) {
+        DirectoryWalk(path, options, ignores, collect, out).run();
+        return;
+    }
+    const std::string real = real_path(path);
+    if (options.force_exclude && force_excluded(real, options, ignores)) return;
+    if (is_archive_path(path)) {
+        collect.archive(real, display_name(path));
+    } else {
+        collect.named(real, display_name(path));
+    }
+}
+
 }  // namespace
 
 std::string relative_to(const std::string& path, const std::string& base_dir) {
-    const fs::path base = base_dir.empty() ? working_directory() : absolute_path(base_dir);
-    const fs::path absolute = absolute_path(path);
+    const fs::path base = real_path(base_dir.empty() ? "." : base_dir);
+    const fs::path absolute = fs::path(path).is_absolute() ? fs::path(path).lexically_normal()
+                                                           : fs::path(real_path(path));
     const fs::path relative = absolute.lexically_relative(base);
     return relative.empty() ? absolute.generic_string() : relative.generic_string();
 }
@@ -304,34 +429,9 @@ Discovery discover(const std::vector<std::string>& paths, const std::string& std
     Collector collect(options, sources, out);
     for (const std::string& path : paths) {
         if (path == "-") {
-            const std::string display = printable(stdin_name);
-            if (stdin_bytes == nullptr) continue;
-            if (stdin_bytes->size() > options.max_file_size) {
-                out.unreadable.push_back(
-                    {display, fmt::format("more than --max-file-size {} bytes (read no further)",
-                                          options.max_file_size)});
-                continue;
-            }
-            const FileId id = sources.add_bytes(display, *stdin_bytes);
-            out.inputs.push_back({id, FileKind::armature, display, stdin_name});
-            continue;
-        }
-        std::error_code ec;
-        const fs::file_status status = fs::status(path, ec);
-        if (ec || !fs::exists(status)) {
-            std::error_code link_ec;
-            const bool dangling = fs::is_symlink(fs::symlink_status(path, link_ec));
-            out.unreadable.push_back({printable(path), dangling ? "dangling symbolic link"
-                                                       : ec     ? ec.message()
-                                                                : "No such file or directory"});
-        } else if (fs::is_directory(status)) {
-            DirectoryWalk(path, options, ignores, collect, out).run();
-        } else if (options.force_exclude && force_excluded(path, options, ignores)) {
-            continue;
-        } else if (is_archive_path(path)) {
-            collect.archive(path, display_name(path));
+            if (stdin_bytes != nullptr) collect.standard_input(stdin_name, *stdin_bytes);
         } else {
-            collect.file(path, display_name(path), explicit_kind(path), true);
+            discover_path(path, options, ignores, collect, out);
         }
     }
     sort_unique(out.inputs);

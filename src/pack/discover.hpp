@@ -17,23 +17,30 @@ namespace armlint {
 
 struct Input {
     FileId id = 0;
-    FileKind kind = FileKind::armature;
+    FileKind kind = FileKind::armature;  // what its folder says
     std::string display;  // the path as printed in messages (printable)
-    std::string path;     // what configuration globs see: the file, or the archive's path
+    std::string path;     // the real path (input_path.hpp): the file, or the archive's path
+    Placement placement = Placement::kind_folder;
+    bool named = false;  // named on the command line (or standard input), not met in a walk
 };
 
 struct Unreadable {
     std::string display;
     std::string reason;
+    bool folder = false;  // a folder of a walk that cannot be listed
 };
 
 struct Discovery {
     std::vector<Input> inputs;  // the files to check, sorted by display path, without duplicates
     std::vector<Input> models;  // model files met in walks and archives, not read yet
+    // The other members of an archive whose member was named (`x.jar!/m`): its pack, not read
+    // unless a named file needs them.
+    std::vector<Input> context;
     std::vector<Unreadable> unreadable;
     std::vector<std::string> warnings;  // e.g. why .gitignore files could not be read
     std::size_t skipped_folders = 0;    // folders left out as ignored or build output
     std::size_t archives = 0;           // .jar and .zip files read in place
+    std::size_t skipped = 0;            // named files that are no animation file (by path)
 };
 
 struct DiscoveryOptions {

@@ -146,7 +146,10 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
     std::set<const PackEntry*> cycles_reported;
     for (PackEntry* armature : index.entries_of(FileKind::armature)) {
         const FileFacts* facts = armature->facts;
-        if (facts == nullptr || facts->kind != FileKind::armature) continue;
+        if (facts == nullptr || facts->kind != FileKind::armature || armature->quiet ||
+            armature->asset.folder != "armatures") {
+            continue;
+        }
         DiagnosticSink& sink = sink_of(armature->id);
         const std::string path = "assets/" + printable(armature->asset.location.domain) +
                                  "/armatures/" + printable(armature->asset.location.path) + ".json";
@@ -209,8 +212,11 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                 }
                 break;
             case ElementCount::Outcome::unreadable: {
-                if (!sink.admit(RuleId::unreadable_model)) break;
                 const PackEntry& bad = *count.stuck;
+                // The model's own finding says it, at its place (a syntax error belongs to
+                // the model, not to the armature that needs it).
+                if (bad.facts && bad.facts->model.problem_reported && !bad.quiet) break;
+                if (!sink.admit(RuleId::unreadable_model)) break;
                 const bool own = &bad == model;
                 const std::string problem = bad.facts ? bad.facts->model.problem : "cannot be read";
                 Diagnostic d = rule_diagnostic(

@@ -11,16 +11,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string_view folder_of(FileKind kind) {
-    switch (kind) {
-        case FileKind::armature:
-            return "armatures";
-        case FileKind::block_model:
-            return "models";
-        case FileKind::state_machine:
-            return "asms";
-    }
-    return "";
+// The kind a pack folder holds, for files listed from disk (a file's content may still say
+// otherwise: it is judged when it is read).
+FileKind kind_of_folder(std::string_view folder) {
+    if (folder == "models") return FileKind::block_model;
+    if (folder == "asms") return FileKind::state_machine;
+    return FileKind::armature;
 }
 
 std::string key(std::string_view tree, std::string_view folder, std::string_view domain,
@@ -57,9 +53,10 @@ std::string tree_of(const std::string& path, const AssetFile& asset, bool in_arc
 PackEntry* PackIndex::add(FileId id, FileKind kind, const std::string& path) {
     if (PackEntry* known = entry(id)) return known;
     const bool archive = sources_.in_archive(id);
-    // An armature that is really a state machine is still indexed where it is, as an armature.
+    // A file is indexed in the folder it is in, whatever it holds: Forge finds armatures by
+    // folder (an ASM under armatures/ is found as a broken armature).
     const std::string name = archive ? sources_.member(id) : path;
-    std::optional<AssetFile> asset = split_asset_path(name, folder_of(kind), ".json");
+    std::optional<AssetFile> asset = split_asset_path(name, "", ".json");
     if (!asset) return nullptr;
     auto e = std::make_unique<PackEntry>();
     e->id = id;
@@ -92,8 +89,7 @@ PackEntry* PackIndex::find(const std::string& tree, std::string_view folder,
         std::error_code ec;
         if (listed_.count(tree + std::string(folder) + "/" + location.domain) == 0 &&
             fs::is_regular_file(path, ec)) {
-            const FileKind kind = folder == "models" ? FileKind::block_model : FileKind::armature;
-            return add(sources_.add_file(path, display_of(path)), kind, path);
+            return add(sources_.add_file(path, display_of(path)), kind_of_folder(folder), path);
         }
     }
     return nullptr;
@@ -119,7 +115,7 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
     const fs::path root = tree + "assets/" + std::string(domain) + "/" + std::string(folder);
     std::error_code ec;
     const auto options = fs::directory_options::skip_permission_denied;
-    const FileKind kind = folder == "models" ? FileKind::block_model : FileKind::armature;
+    const FileKind kind = kind_of_folder(folder);
     for (fs::recursive_directory_iterator it(root, options, ec), end; !ec && it != end;
          it.increment(ec)) {
         std::error_code type_ec;
@@ -132,6 +128,26 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
         }
         add(sources_.add_file(path, display_of(path)), kind, path);
     }
+}
+
+void PackIndex::list_tree(const std::string& tree) {
+    if (tree.find("!/") != std::string::npos || !listed_trees_.insert(tree).second) return;
+    std::error_code ec;
+    for (fs::directory_iterator it(tree + "assets", ec), end; !ec && it != end; it.increment(ec)) {
+        std::error_code type_ec;
+        if (!it->is_directory(type_ec)) continue;
+        const std::string domain = it->path().filename().string();
+        for (std::string_view folder : {"armatures", "asms", "models"})
+            list_disk_folder(tree, folder, domain);
+    }
+}
+
+std::vector<PackEntry*> PackIndex::entries_in(const std::string& tree) {
+    std::vector<PackEntry*> out;
+    for (const auto& e : entries_) {
+        if (e->tree == tree) out.push_back(e.get());
+    }
+    return out;
 }
 
 void PackIndex::add_asset_folder(const std::string& dir) {

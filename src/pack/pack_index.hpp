@@ -6,6 +6,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,11 @@ struct PackEntry {
     FileKind kind = FileKind::armature;
     // The folder holding assets/ (absolute, ends with '/'), or "<archive>!/<folder in it>/".
     std::string tree;
-    AssetFile asset;                   // as written on disk (case kept)
+    AssetFile asset;                   // as written on disk (case kept); its folder as found
     const FileFacts* facts = nullptr;  // set once the file was read
+    // Read only for another file's verdict (the pack of a named file): its own findings are
+    // not wanted, and the pack rules do not judge it.
+    bool quiet = false;
 };
 
 // A related location in another file of the pack (a cross-file diagnostic's second place).
@@ -52,6 +56,10 @@ class PackIndex {
     const std::vector<std::string>& extra_trees() const { return extra_trees_; }
 
     std::vector<PackEntry*> entries_of(FileKind kind);
+    // Every file of a tree indexed so far.
+    std::vector<PackEntry*> entries_in(const std::string& tree);
+    // Indexes every armature, ASM and model of a disk tree, in every namespace (once).
+    void list_tree(const std::string& tree);
     PackEntry* entry(FileId id);
 
   private:
@@ -64,6 +72,7 @@ class PackIndex {
     std::map<Key, PackEntry*> by_location_;
     std::map<FileId, PackEntry*> by_id_;
     std::map<std::string, bool> listed_;  // disk folders already listed
+    std::set<std::string> listed_trees_;
     std::vector<std::string> extra_trees_;
 };
 

@@ -4,11 +4,14 @@
 #include <atomic>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "armlint/check.hpp"
 #include "armlint/source_manager.hpp"
 #include "core/parallel.hpp"
 #include "fix/fix_loop.hpp"
+#include "kinds/sniff_kind.hpp"
+#include "pack/dependents.hpp"
 #include "pack/model_rules.hpp"
 #include "pack/pack_index.hpp"
 #include "pack/state_machine_rules.hpp"
@@ -24,6 +27,7 @@ struct Checked {
     std::string read_error;
     bool reported = true;  // models only when phase 2 reports something on them
     bool quiet = false;    // read for another file's rules: its own findings are not wanted
+    bool skipped = false;  // a named file that is no armature, ASM or model
 };
 
 CheckOptions check_options_for(const RunOptions& options, const Input& input) {
@@ -83,7 +87,15 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
         for (const Rule& r : all_rules())
             check_options.rules.turn_off(r.id);
     }
-    FileCheck check = check_file(*source, c.input.kind, check_options);
+    // What the file is: what its folder says, unless its content says otherwise.
+    const KindVerdict verdict = judge_kind(*source, c.input.kind, c.input.placement);
+    if (!verdict.kind) {
+        c.skipped = true;
+        return;
+    }
+    if (c.input.placement != Placement::kind_folder) c.input.kind = *verdict.kind;
+    check_options.kept_in_other_folder = verdict.kept_in_other_folder;
+    FileCheck check = check_file(*source, *verdict.kind, check_options);
     if (auto* file = dynamic_cast<FileSource*>(source.get())) {
         if (file->failed() || file->changed()) {
             c.read_error = file->failed() ? file->error() : "the file changed while it was read";
@@ -164,23 +176,35 @@ class Run {
         for (Input& model : result.discovery.models)
             index_.add(model.id, model.kind, model.path);
         result.discovery.models.clear();
+        for (Input& file : result.discovery.context)
+            index_.add(file.id, file.kind, file.path);
+        result.discovery.context.clear();
         check_all(sources_, options_, batch);  // phase 1
         for (Checked* c : batch)
             index_facts(*c);
+        bring_dependents(batch);
         read_needed_models();  // phase 2
         const pack::SinkOf sink_of = [&](FileId id) -> DiagnosticSink& {
             return checked_[id]->check->sink;
         };
         pack::check_models(index_, read_model(), sink_of);
         pack::check_state_machines(index_, read_file(), sink_of);
+        summary_.skipped = result.discovery.skipped;
         for (auto& [id, c] : checked_) {  // phase 3
-            if (!c->reported && c->check && c->check->sink.kept_count() == 0) continue;
+            if (c->skipped) {
+                summary_.skipped += c->input.named;
+                continue;
+            }
+            if (c->quiet || (!c->reported && c->check && c->check->sink.kept_count() == 0)) {
+                continue;
+            }
             result.reports.push_back(finish(sources_, options_, *c));
         }
         for (const Unreadable& u : result.discovery.unreadable) {
             FileReport r;
             r.path = u.display;
             r.unreadable = true;
+            r.unreadable_folder = u.folder;
             r.read_error = u.reason;
             r.tally.lowest_shown = options_.lowest_shown;
             result.reports.push_back(std::move(r));
@@ -205,18 +229,68 @@ class Run {
     void index_facts(Checked& c) {
         if (!c.check) return;
         const FileFacts& facts = c.check->facts;
-        if (c.input.kind == FileKind::armature && !c.quiet) {
-            ++summary_.armatures;
-            if (facts.kind == FileKind::state_machine) ++summary_.state_machines;
-        } else if (c.input.kind == FileKind::state_machine) {
-            ++summary_.armatures;  // counted as files of the armature folders' kind, then
-            ++summary_.state_machines;
-        } else if (c.input.kind == FileKind::block_model) {
-            ++summary_.models_read;
-        }
+        if (!c.quiet) count(facts.kind);
         if (pack::PackEntry* e = index_.add(c.input.id, c.input.kind, c.input.path)) {
             e->facts = &facts;
+            e->quiet = c.quiet;
         }
+    }
+
+    void count(FileKind kind) {
+        if (kind == FileKind::block_model) {
+            ++summary_.models_read;
+            return;
+        }
+        ++summary_.armatures;  // ASMs are counted with the armatures' files, then on their own
+        if (kind == FileKind::state_machine) ++summary_.state_machines;
+    }
+
+    // A named file brings its pack: the files whose verdict depends on it are checked and
+    // reported with it (pack/dependents.hpp), the rest of the pack is read quietly, as needed.
+    void bring_dependents(const std::vector<Checked*>& batch) {
+        std::vector<pack::PackEntry*> named;
+        std::set<std::string> trees;
+        for (Checked* c : batch) {
+            if (!c->input.named || !c->check) continue;
+            if (pack::PackEntry* e = index_.entry(c->input.id)) {
+                named.push_back(e);
+                trees.insert(e->tree);
+            }
+        }
+        if (named.empty()) return;
+        for (const std::string& tree : trees)
+            index_.list_tree(tree);
+        std::vector<Checked*> dependents;
+        for (pack::PackEntry* e : pack::dependents_of(index_, named, read_quietly())) {
+            dependents.push_back(&promote(*e));
+        }
+        check_all(sources_, options_, dependents);
+        for (Checked* c : dependents)
+            index_facts(*c);
+    }
+
+    // A file read quietly (or not yet) that is now reported: it is checked again, in full.
+    Checked& promote(pack::PackEntry& e, bool reported = true) {
+        e.facts = nullptr;
+        e.quiet = false;
+        return add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
+                    Placement::kind_folder, false},
+                   reported);
+    }
+
+    // A file's facts for another file's question, reading it now, quietly, if it was not read.
+    pack::ReadFile read_quietly() {
+        return [this](pack::PackEntry& e) -> const FileFacts* {
+            if (e.facts != nullptr) return e.facts;
+            if (checked_.count(e.id)) return nullptr;  // read before, and unreadable
+            Checked& c = add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
+                              Placement::kind_folder, false},
+                             false);
+            c.quiet = true;
+            check_one(sources_, options_, c);
+            index_facts(c);
+            return e.facts;
+        };
     }
 
     // The models the armatures need, read before the rules run: each armature's model, then
@@ -224,7 +298,7 @@ class Run {
     void read_needed_models() {
         std::vector<pack::PackEntry*> wanted;
         for (pack::PackEntry* a : index_.entries_of(FileKind::armature)) {
-            if (a->facts == nullptr || a->facts->kind != FileKind::armature) continue;
+            if (a->facts == nullptr || a->facts->kind != FileKind::armature || a->quiet) continue;
             if (pack::PackEntry* m = index_.find(a->tree, "models", a->asset.location)) {
                 ++summary_.matched;
                 wanted.push_back(m);
@@ -233,6 +307,10 @@ class Run {
         for (int generation = 0; !wanted.empty() && generation < 64; ++generation) {
             std::vector<Checked*> batch;
             for (pack::PackEntry* m : wanted) {
+                if (m->quiet) {  // read for the dependents: now its findings count
+                    batch.push_back(&promote(*m, false));
+                    continue;
+                }
                 if (m->facts != nullptr || checked_.count(m->id)) continue;
                 batch.push_back(&add(
                     {m->id, FileKind::block_model, sources_.display(m->id), sources_.path(m->id)},

@@ -46,6 +46,7 @@ struct PackSummary {
     std::size_t models_read = 0;     // models read for the cross-file rules
     std::size_t matched = 0;         // armatures checked against their model
     std::size_t archives = 0;
+    std::size_t skipped = 0;  // named files that are no armature, ASM or model
 };
 
 struct RunResult {

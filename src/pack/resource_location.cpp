@@ -64,14 +64,17 @@ std::optional<AssetFile> split_asset_path(std::string_view file_path, std::strin
         const std::string_view rest = file_path.substr(at + kAssets.size());
         const std::size_t slash = rest.find('/');
         const std::string_view after_domain = rest.substr(slash + 1);
-        if (after_domain.substr(0, folder.size()) != folder ||
-            after_domain.substr(folder.size(), 1) != "/") {
+        // No folder asked for: whichever folder the file is in.
+        const std::string_view wanted =
+            folder.empty() ? after_domain.substr(0, after_domain.find('/')) : folder;
+        if (wanted.empty() || after_domain.substr(0, wanted.size()) != wanted ||
+            after_domain.substr(wanted.size(), 1) != "/") {
             continue;
         }
-        const std::string_view sub_path = after_domain.substr(folder.size() + 1);
+        const std::string_view sub_path = after_domain.substr(wanted.size() + 1);
         if (sub_path.size() <= extension.size()) continue;
         return AssetFile{std::string(file_path.substr(0, at)),
-                         std::string(folder),
+                         std::string(wanted),
                          {std::string(rest.substr(0, slash)),
                           std::string(sub_path.substr(0, sub_path.size() - extension.size()))}};
     }

@@ -35,7 +35,8 @@ struct AssetFile {
 };
 
 // Splits a file path at its last "assets/<domain>/<folder>/" part; `extension` (".json") must end
-// it. The domain and path are kept as written on disk (not lower-cased).
+// it. The domain and path are kept as written on disk (not lower-cased). An empty `folder`
+// accepts any folder (an ASM can be kept anywhere in a pack).
 std::optional<AssetFile> split_asset_path(std::string_view file_path, std::string_view folder,
                                           std::string_view extension);
 

@@ -218,7 +218,9 @@ void check_state_machines(PackIndex& index, const ReadFile& read, const SinkOf& 
     StateMachineRules rules(index, read, sink_of);
     for (FileKind kind : {FileKind::armature, FileKind::state_machine}) {
         for (PackEntry* e : index.entries_of(kind)) {
-            if (e->facts != nullptr && e->facts->kind == FileKind::state_machine) rules.check(*e);
+            if (e->facts != nullptr && !e->quiet && e->facts->kind == FileKind::state_machine) {
+                rules.check(*e);
+            }
         }
     }
 }

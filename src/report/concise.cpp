@@ -14,8 +14,8 @@ std::string render_concise(const std::vector<FileReport>& reports, const ReportO
     std::string out;
     for (const FileReport& report : reports) {
         if (report.unreadable) {
-            out += fmt::format("{}{}:{} {}error{}: cannot read the file: {}\n", p.bold, report.path,
-                               p.reset, p.red, p.reset, report.read_error);
+            out += fmt::format("{}{}:{} {}error{}: {}\n", p.bold, report.path, p.reset,
+                               p.red, p.reset, unreadable_message(report));
         }
         for (const Diagnostic& d : report.diagnostics) {
             out += fmt::format("{}{}:{}:{}:{} {}{}[{}]{}: {}\n", p.bold, report.path,
@@ -28,7 +28,7 @@ std::string render_concise(const std::vector<FileReport>& reports, const ReportO
         }
     }
     if (!options.quiet) {
-        out += summary_line(summarize(reports)) + "\n";
+        out += summary_line(summarize(reports, options.skipped)) + "\n";
         if (const std::string line = fixable_line(reports); options.fix_hint && !line.empty()) {
             out += line + "\n";
         }

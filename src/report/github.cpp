@@ -52,7 +52,7 @@ std::string render_github(const std::vector<FileReport>& reports, const ReportOp
         const std::string file = escape_property(repository_path(report.path, options));
         if (report.unreadable) {
             out += fmt::format("::error file={},title=armlint::{}\n", file,
-                               escape_data("cannot read the file: " + report.read_error));
+                               escape_data(unreadable_message(report)));
         }
         for (const Diagnostic& d : report.diagnostics) {
             const Location& at = d.location;

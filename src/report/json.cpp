@@ -75,7 +75,7 @@ void write_diagnostic(Writer& w, const Diagnostic& d) {
 
 }  // namespace
 
-std::string render_json(const std::vector<FileReport>& reports, const ReportOptions&) {
+std::string render_json(const std::vector<FileReport>& reports, const ReportOptions& options) {
     rapidjson::StringBuffer buffer;
     Writer w(buffer);
     w.SetIndent(' ', 2);
@@ -97,7 +97,7 @@ std::string render_json(const std::vector<FileReport>& reports, const ReportOpti
         w.EndObject();
     }
     w.EndArray();
-    const Summary s = summarize(reports);
+    const Summary s = summarize(reports, options.skipped);
     w.Key("summary");
     w.StartObject();
     write_uint(w, "files", s.files);
@@ -106,6 +106,7 @@ std::string render_json(const std::vector<FileReport>& reports, const ReportOpti
     write_uint(w, "infos", s.infos);
     write_uint(w, "files_with_diagnostics", s.files_with_diagnostics);
     write_uint(w, "unreadable", s.unreadable);
+    write_uint(w, "skipped", s.skipped);
     write_uint(w, "hidden", s.hidden());
     w.EndObject();
     w.EndObject();

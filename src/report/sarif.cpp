@@ -227,7 +227,7 @@ void write_invocation(Writer& w, const std::vector<FileReport>& reports) {
         w.StartObject();
         string(w, "level", "error");
         text_object(w, "message",
-                    fmt::format("cannot read {}: {}", report.path, report.read_error));
+                    report.path + ": " + unreadable_message(report));
         w.EndObject();
     }
     w.EndArray();

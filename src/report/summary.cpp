@@ -6,12 +6,17 @@
 
 namespace armlint {
 
-Summary summarize(const std::vector<FileReport>& reports) {
+Summary summarize(const std::vector<FileReport>& reports, std::size_t skipped) {
     Summary s;
+    s.skipped = skipped;
     for (const FileReport& r : reports) {
         ++s.files;
         if (r.unreadable) ++s.unreadable;
         if (r.tally.total() > 0) ++s.files_with_diagnostics;
+        const Tally& t = r.tally;
+        const std::size_t shown = t.errors + (t.lowest_shown <= Severity::warning ? t.warnings : 0) +
+                                  (t.lowest_shown <= Severity::info ? t.infos : 0);
+        if (shown > 0 || r.unreadable) ++s.files_with_shown;
         s.errors += r.tally.errors;
         s.warnings += r.tally.warnings;
         s.infos += r.tally.infos;
@@ -70,9 +75,17 @@ std::string summary_line(const Summary& s) {
     if (!hidden.empty()) {
         line += fmt::format(" ({} hidden: --severity {})", hidden, severity_name(lowest_hidden));
     }
-    line += fmt::format(" in {} of {}", s.files_with_diagnostics, count(s.files, "file"));
+    line += fmt::format(" in {} of {}", s.files_with_shown, count(s.files, "file"));
     if (s.unreadable > 0) line += fmt::format(" ({} could not be read)", s.unreadable);
+    if (s.skipped > 0) {
+        line += fmt::format("; {} skipped (no armature, ASM or model)", count(s.skipped, "file"));
+    }
     return line;
+}
+
+std::string unreadable_message(const FileReport& report) {
+    return fmt::format("cannot read the {}: {}", report.unreadable_folder ? "folder" : "file",
+                       report.read_error);
 }
 
 std::string fixable_line(const std::vector<FileReport>& reports) {

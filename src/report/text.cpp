@@ -102,8 +102,8 @@ std::string render_text(const std::vector<FileReport>& reports, const ReportOpti
     std::string out;
     for (const FileReport& report : reports) {
         if (report.unreadable) {
-            out += fmt::format("{}{}:{} {}error{}: cannot read the file: {}\n\n", p.bold,
-                               report.path, p.reset, p.red, p.reset, report.read_error);
+            out += fmt::format("{}{}:{} {}error{}: {}\n\n", p.bold, report.path,
+                               p.reset, p.red, p.reset, unreadable_message(report));
             continue;
         }
         for (const Diagnostic& d : report.diagnostics)
@@ -113,7 +113,7 @@ std::string render_text(const std::vector<FileReport>& reports, const ReportOpti
         }
     }
     if (!options.quiet) {
-        out += summary_line(summarize(reports)) + "\n";
+        out += summary_line(summarize(reports, options.skipped)) + "\n";
         if (const std::string line = fixable_line(reports); options.fix_hint && !line.empty()) {
             out += line + "\n";
         }

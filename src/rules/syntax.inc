@@ -86,3 +86,14 @@
  "Nothing to fix if it is meant to be an ASM; consider moving it to `asms/`.",
  R"({"parameters": {}, "clips": {}, "states": ["a"], "start_state": "a"})",
  R"({"joints": {}, "clips": {}})", ""},
+{armature_outside_armatures, "S012", "armature-outside-armatures", I, PACK,
+ "The file is an armature, kept outside `armatures/`.",
+ "armlint judges a file by its content as well as its folder: a file with `joints`, or with "
+ "`clips` whose entries are objects, is an armature wherever it is kept (here under `asms/` or "
+ "another folder of the pack), and is checked as one. The examples are the same file, kept at "
+ "`assets/m/asms/block/door.json` (bad) and at `assets/m/armatures/block/door.json` (good).",
+ "Forge's model loader reads the armature of the model `models/<P>.json` only from "
+ "`armatures/<P>.json`; from any other folder it never loads this file as an armature, and an "
+ "ASM that loads it fails on its first token.",
+ "Move the file to `armatures/`, under the path of its model.",
+ R"({"joints": {}, "clips": {}})", R"({"joints": {}, "clips": {}})", ""},

@@ -1,0 +1,89 @@
+#include "pack/dependents.hpp"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "pack/model_rules.hpp"
+
+namespace armlint::pack {
+
+namespace {
+
+using Target = std::pair<std::string, ResourceLocation>;  // tree, location
+
+struct TargetLess {
+    bool operator()(const Target& a, const Target& b) const {
+        return std::tie(a.first, a.second.domain, a.second.path) <
+               std::tie(b.first, b.second.domain, b.second.path);
+    }
+};
+
+bool is_model(const PackEntry& e) { return e.asset.folder == "models"; }
+bool is_armature_file(const PackEntry& e) {
+    return e.asset.folder == "armatures" && e.facts && e.facts->kind == FileKind::armature;
+}
+
+// Whether the model chain that starts at `model` reaches one of `wanted`.
+bool chain_reaches(PackIndex& index, PackEntry* model, const std::set<const PackEntry*>& wanted,
+                   const ReadFile& read) {
+    std::set<const PackEntry*> seen;
+    for (PackEntry* current = model; current != nullptr && seen.insert(current).second;) {
+        if (wanted.count(current)) return true;
+        const FileFacts* facts = read(*current);
+        if (facts == nullptr || !facts->model.problem.empty()) return false;
+        current = parent_of(index, *current, *facts);
+    }
+    return false;
+}
+
+}  // namespace
+
+std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEntry*>& named,
+                                      const ReadFile& read_quietly) {
+    std::set<const PackEntry*> taken(named.begin(), named.end());
+    std::set<std::string> trees;
+    std::set<const PackEntry*> named_models;
+    std::set<Target, TargetLess> targets;
+    for (PackEntry* e : named) {
+        trees.insert(e->tree);
+        if (is_model(*e)) named_models.insert(e);
+        if (is_model(*e) || e->asset.folder == "armatures") {
+            targets.insert({e->tree, e->asset.location});
+        }
+    }
+    std::vector<PackEntry*> out;
+    auto take = [&](PackEntry* e) {
+        if (taken.insert(e).second) out.push_back(e);
+    };
+    for (const std::string& tree : trees) {
+        const std::vector<PackEntry*> files = index.entries_in(tree);
+        if (!named_models.empty()) {
+            for (PackEntry* a : files) {
+                if (a->asset.folder != "armatures" || taken.count(a)) continue;
+                if (read_quietly(*a) == nullptr || !is_armature_file(*a)) continue;
+                PackEntry* model = index.find(tree, "models", a->asset.location);
+                if (model && chain_reaches(index, model, named_models, read_quietly)) {
+                    take(a);
+                    targets.insert({tree, a->asset.location});
+                }
+            }
+        }
+        if (targets.empty()) continue;
+        for (PackEntry* s : files) {
+            if (is_model(*s) || taken.count(s)) continue;
+            const FileFacts* facts = read_quietly(*s);
+            if (facts == nullptr || facts->kind != FileKind::state_machine) continue;
+            for (const StateMachineFacts::ModelClip& clip : facts->state_machine.model_clips) {
+                if (targets.count({tree, parse_resource_location(clip.location)})) {
+                    take(s);
+                    break;
+                }
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace armlint::pack

@@ -1,0 +1,22 @@
+// The files of a pack whose verdict depends on the files named on the command line, so that a
+// pre-commit run on one changed model reports the M602 it causes in its armature:
+//   - a model: the armatures whose model chain (the model of the same name, then its parents)
+//     reaches it;
+//   - a model or an armature (named, or brought by a model): the ASMs whose `<model>@<clip>`
+//     references name its location.
+// An ASM's own references (armatures and models it needs) are read by the ASM rules anyway.
+#pragma once
+
+#include <vector>
+
+#include "pack/pack_index.hpp"
+#include "pack/state_machine_rules.hpp"
+
+namespace armlint::pack {
+
+// `named`: the index entries of the named files. `read_quietly` reads a file's facts for this
+// question only. The result holds no named file and no file twice.
+std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEntry*>& named,
+                                      const ReadFile& read_quietly);
+
+}  // namespace armlint::pack
