@@ -182,8 +182,8 @@ TEST(CheckCli, DirectoryWalkChecksArmaturesFoldersInSortedOrder) {
     // its path says it is: a model is read as a model, not linted as an armature, and it brings
     // the armature of its name, whose verdict depends on it (its elements).
     EXPECT_EQ(run_armlint({"check", "-q"}, "", {}, dir.string()).out, run.out);
-    const auto model = run_armlint({"check", "--format", "concise", "assets/mod/models/block/b.json"},
-                                   "", {}, dir.string());
+    const auto model = run_armlint(
+        {"check", "--format", "concise", "assets/mod/models/block/b.json"}, "", {}, dir.string());
     EXPECT_EQ(model.exit_code, 1) << model.out;
     EXPECT_EQ(model.out.find("models/block/b.json:"), std::string::npos) << model.out;
     EXPECT_NE(model.out.find("assets/mod/armatures/block/b.json:1:21: error[M602]"),

@@ -126,7 +126,8 @@ TEST(PackSamples, EveryPackRuleFiresWhereExpected) {
 // turned off (or it cannot be read at all). With S001 ignored, the broken model's armature
 // gets it.
 TEST(PackSamples, AModelWhoseErrorIsNotShownMakesItsArmatureUnreadable) {
-    const Findings all = check_json({"samples/pack"}, "samples/pack/", nullptr, {"--ignore", "S001"});
+    const Findings all =
+        check_json({"samples/pack"}, "samples/pack/", nullptr, {"--ignore", "S001"});
     const Found* f = find(all, kDemo + "armatures/block/broken.json", "M605");
     ASSERT_NE(f, nullptr);
     EXPECT_EQ(f->line, 1);
@@ -209,14 +210,15 @@ void write_archive(const fs::path& archive, const std::string& members) {
 
 TEST(PackJar, HostileMembersAreRefusedOneByOne) {
     const fs::path jar = temp_path("hostile.jar");
-    write_archive(jar,
-                  "[('assets/m/armatures/ok.json', doc), "
-                  "('assets/m/armatures/big.json', os.urandom(10000000).hex()), "
-                  "('assets/m/armatures/bomb.json', doc + ' ' * (17 << 20)), "
-                  "('assets/m/armatures/repeats.json', doc[:-1] + ', \"x\": [' + '1.0, ' * 30000 + '1]}'), "
-                  "('assets/m/armatures/../../../escape.json', doc)]");
-    const auto run = run_armlint(
-        {"check", "--format", "concise", "--max-file-size", "19000000", jar.string()});
+    write_archive(
+        jar,
+        "[('assets/m/armatures/ok.json', doc), "
+        "('assets/m/armatures/big.json', os.urandom(10000000).hex()), "
+        "('assets/m/armatures/bomb.json', doc + ' ' * (17 << 20)), "
+        "('assets/m/armatures/repeats.json', doc[:-1] + ', \"x\": [' + '1.0, ' * 30000 + '1]}'), "
+        "('assets/m/armatures/../../../escape.json', doc)]");
+    const auto run =
+        run_armlint({"check", "--format", "concise", "--max-file-size", "19000000", jar.string()});
     fs::remove(jar);
     EXPECT_EQ(run.signal, 0);
     EXPECT_EQ(run.exit_code, 2) << run.out << run.err;

@@ -42,4 +42,32 @@ git add . && git commit -qm "fix"
 if ! pre-commit try-repo "$project" armlint --all-files >"$work/out2" 2>&1; then
   echo "FAIL: the hook failed after the fix"; cat "$work/out2"; exit 1
 fi
-echo "pre-commit hook: fails on the bad file, passes after the fix"
+
+# What a commit most often breaks: a model's elements cut (its armature's M602), an ASM's
+# start_state, each caught on a commit of that file alone; a harmless edit passes.
+mkdir -p "$repo/assets/mod/asms/block"
+cat > "$repo/assets/mod/asms/block/good.json" <<'JSON'
+{"parameters": {}, "clips": {"idle": "mod:block/good@open"}, "states": ["idle"],
+ "transitions": {}, "start_state": "idle"}
+JSON
+git add . && git commit -qm "asm" --no-verify
+pre-commit install -q >/dev/null 2>&1 || true
+hook() {  # runs the hook on the staged files, as a commit would
+  pre-commit try-repo "$project" armlint >"$work/out" 2>&1
+}
+echo "{\"elements\": [$cube]}" > "$repo/assets/mod/models/block/good.json"
+git add assets/mod/models/block/good.json
+if hook; then echo "FAIL: cutting a model's elements passed"; cat "$work/out"; exit 1; fi
+grep -q "armatures/block/good.json:[0-9]*:[0-9]*: error\[M602\]" "$work/out" ||
+  { echo "FAIL: no M602 in the armature for the cut model"; cat "$work/out"; exit 1; }
+git checkout -q -- . && git reset -q
+sed -i 's/"start_state": "idle"/"start_state": "gone"/' "$repo/assets/mod/asms/block/good.json"
+git add assets/mod/asms/block/good.json
+if hook; then echo "FAIL: an unknown start_state passed"; cat "$work/out"; exit 1; fi
+grep -q "asms/block/good.json:[0-9]*:[0-9]*: error\[A701\]" "$work/out" ||
+  { echo "FAIL: no A701 for the ASM"; cat "$work/out"; exit 1; }
+git checkout -q -- . && git reset -q
+echo "{\"elements\": [$cube, $cube, $cube, $cube], \"textures\": {}}" > "$repo/assets/mod/models/block/good.json"
+git add assets/mod/models/block/good.json
+if ! hook; then echo "FAIL: a harmless model edit failed"; cat "$work/out"; exit 1; fi
+echo "pre-commit hook: fails on the bad file, on a cut model and on a broken ASM; passes after the fix and on a harmless edit"

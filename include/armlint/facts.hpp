@@ -32,6 +32,7 @@ struct ArmatureFacts {
     struct ElementIndex {
         std::int32_t element;  // Integer.parseInt of the key
         Span span;             // the key
+        std::string pointer;   // the entry, `/joints/<joint>/<key>`
     };
     struct Joint {
         std::string name;

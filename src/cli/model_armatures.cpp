@@ -4,6 +4,8 @@
 
 #include "armlint/check.hpp"
 #include "armlint/utf8.hpp"
+#include "cli/render_io.hpp"
+#include "pack/input_path.hpp"
 #include "pack/resource_location.hpp"
 
 namespace armlint::cli {
@@ -27,13 +29,12 @@ ModelArmatures::Entry ModelArmatures::load(const std::string& location) const {
     }
     entry.forge_location = pack::to_string(files->location);
     entry.armature_file = files->armature;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(files->model, ec)) {
+    if (!input_path_exists(files->model)) {
         entry.missing = "there is no model " + files->model;
         return entry;
     }
     std::string open_error;
-    auto source = FileSource::open(files->armature, open_error);
+    auto source = open_input_path(files->armature, kMaxPictureInput, open_error);
     if (!source) {
         entry.missing = "there is no armature " + files->armature;
         return entry;

@@ -8,20 +8,17 @@
 
 #include "cli/commands.hpp"
 #include "cli/render_io.hpp"
+#include "pack/input_path.hpp"
 #include "pack/resource_location.hpp"
 
 namespace armlint::cli {
 
 namespace {
 
+// A model or a texture of the pack: a file, or a member of the jar the armature is in.
 std::optional<std::string> read_whole_file(const std::string& path) {
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error)) return std::nullopt;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
+    std::string error;
+    return read_input_path(path, kMaxPictureInput, error);
 }
 
 // The PNG's size from its IHDR chunk, or nothing when the bytes are not a PNG.
@@ -103,7 +100,9 @@ struct TextureLoader {
 std::optional<std::string> find_model(const std::string& armature_path,
                                       const std::string& model_option, int& exit_status) {
     if (!model_option.empty()) return model_option;
-    std::optional<std::string> path = pack::model_path_for_armature(armature_path);
+    // The armature's real place says where its pack is, whatever the working folder.
+    std::optional<std::string> path = pack::model_path_for_armature(real_input_path(armature_path));
+    if (path) path = shown_from_working_folder(*path);
     if (!path) {
         print_error(armature_path +
                     " is not at assets/<modid>/armatures/<path>.json, so its model cannot be "

@@ -10,13 +10,14 @@
 #include "armlint/utf8.hpp"
 #include "cli/checked_armature.hpp"
 #include "cli/commands.hpp"
+#include "pack/input_path.hpp"
 #include "render/markup.hpp"
 
 namespace armlint::cli {
 
 std::optional<Armature> load_checked_armature(const std::string& path, int& exit_status) {
     std::string open_error;
-    auto source = FileSource::open(path, open_error);
+    auto source = open_input_path(path, kMaxPictureInput, open_error);
     if (!source) {
         print_error("cannot read " + path + ": " + open_error);
         exit_status = kExitUsage;

@@ -2,6 +2,7 @@
 // file or standard output the picture goes to.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@ namespace armlint::cli {
 // The armature of `path` as the checker builds it. A file with errors is refused as `armlint
 // sample` refuses it: its diagnostics on standard error, and `exit_status` set to 1 (2 when it
 // cannot be read). The one place these commands call the checker.
+// What a picture command reads of a pipe or a jar member at most (a file on disk is streamed).
+inline constexpr std::uint64_t kMaxPictureInput = 256ull << 20;
+
 std::optional<Armature> load_checked_armature(const std::string& path, int& exit_status);
 
 // `--format` when given, else "html" for an -o path ending in .html or .htm, else "svg".

@@ -16,9 +16,11 @@
 #include "armlint/utf8.hpp"
 #include "cli/checked_armature.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_io.hpp"
 #include "cli/sample_state_machine.hpp"
 #include "cli/terminal.hpp"
 #include "cli/usage.hpp"
+#include "pack/input_path.hpp"
 
 namespace armlint::cli {
 
@@ -191,7 +193,7 @@ std::unique_ptr<Source> open_input(const SampleSettings& s, std::string& name) {
         return nullptr;
     }
     std::string open_error;
-    auto source = FileSource::open(s.file, open_error);
+    auto source = open_input_path(s.file, kMaxPictureInput, open_error);
     if (!source) print_error("cannot read " + name + ": " + open_error);
     return source;
 }

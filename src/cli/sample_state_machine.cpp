@@ -11,6 +11,7 @@
 #include "cli/load_state_machine.hpp"
 #include "cli/model_armatures.hpp"
 #include "cli/terminal.hpp"
+#include "pack/input_path.hpp"
 #include "pack/resource_location.hpp"
 
 namespace armlint::cli {
@@ -100,7 +101,10 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     request.times = s.request.times;
     request.poll_windows = s.request.poll_windows;
     request.armature = s.request;
-    ModelArmatures armatures(pack::pack_root_of(s.path));
+    // The ASM's real place says where its pack is, whatever the working folder.
+    std::optional<std::string> pack_root = pack::pack_root_of(real_input_path(s.path));
+    if (pack_root) pack_root = shown_from_working_folder(*pack_root);
+    ModelArmatures armatures(pack_root);
     MachineContext context{*machine, custom, [&armatures](const std::string& location) {
                                return armatures.find(location);
                            }};

@@ -77,10 +77,15 @@ FileCheck check_armature(Source& source, const CheckOptions& options) {
 // The errors that make Minecraft refuse a model, the only findings of a model's own: the first
 // of them also says why its elements cannot be counted. `policy` is the file's: a rule it turns
 // off stays off.
-constexpr RuleId kModelErrors[] = {
-    RuleId::not_json,           RuleId::empty_document, RuleId::top_level_not_object,
-    RuleId::comment_after_value, RuleId::trailing_comma, RuleId::null_value,
-    RuleId::wrong_kind,         RuleId::deep_nesting,   RuleId::non_standard_literal};
+constexpr RuleId kModelErrors[] = {RuleId::not_json,
+                                   RuleId::empty_document,
+                                   RuleId::top_level_not_object,
+                                   RuleId::comment_after_value,
+                                   RuleId::trailing_comma,
+                                   RuleId::null_value,
+                                   RuleId::wrong_kind,
+                                   RuleId::deep_nesting,
+                                   RuleId::non_standard_literal};
 
 FileRules model_errors(const FileRules* policy = nullptr) {
     FileRules rules = policy ? *policy : FileRules();
@@ -100,8 +105,8 @@ FileCheck check_model(Source& source, const CheckOptions& options) {
     json::Walker<model::Handler> walker(stream, model::grammar(), errors);
     walker.set_max_depth(options.max_depth);
     walker.run(stream);
-    FileCheck out{DiagnosticSink(model_errors(&options.rules), options.max_diagnostics), {}, {},
-                  {}};
+    FileCheck out{
+        DiagnosticSink(model_errors(&options.rules), options.max_diagnostics), {}, {}, {}};
     out.facts.kind = FileKind::block_model;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.model = walker.handler().take_facts();

@@ -15,9 +15,8 @@ namespace {
 constexpr std::string_view kArmatureKeys[] = {"joints"};
 constexpr std::string_view kStateMachineKeys[] = {"states", "start_state", "transitions",
                                                   "parameters"};
-constexpr std::string_view kModelKeys[] = {"parent",  "elements",         "textures",
-                                           "display", "ambientocclusion", "overrides",
-                                           "gui_light"};
+constexpr std::string_view kModelKeys[] = {"parent",           "elements",  "textures", "display",
+                                           "ambientocclusion", "overrides", "gui_light"};
 constexpr std::string_view kBlockstateKeys[] = {"variants", "multipart", "forge_marker"};
 
 template <std::size_t N>

@@ -20,7 +20,9 @@ struct TargetLess {
     }
 };
 
-bool is_model(const PackEntry& e) { return e.asset.folder == "models"; }
+bool is_model(const PackEntry& e) {
+    return e.asset.folder == "models";
+}
 bool is_armature_file(const PackEntry& e) {
     return e.asset.folder == "armatures" && e.facts && e.facts->kind == FileKind::armature;
 }

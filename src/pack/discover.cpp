@@ -282,8 +282,7 @@ class DirectoryWalk {
             }
             if (ec) {
                 const std::string rest = below(folder);
-                const std::string shown =
-                    rest.empty() ? root_text_ : display_of(rest) + "/";
+                const std::string shown = rest.empty() ? root_text_ : display_of(rest) + "/";
                 out_.unreadable.push_back({shown, ec.message(), !rest.empty()});
             }
         }
@@ -388,8 +387,7 @@ void sort_unique(std::vector<Input>& inputs) {
 void discover_path(const std::string& path, const DiscoveryOptions& options, IgnoreRules& ignores,
                    Collector& collect, Discovery& out) {
     if (std::optional<MemberPath> member = split_member_path(path)) {
-        collect.archive(real_path(member->archive), display_name(member->archive),
-                        &member->member);
+        collect.archive(real_path(member->archive), display_name(member->archive), &member->member);
         return;
     }
     std::error_code ec;

@@ -78,6 +78,46 @@ std::unique_ptr<Source> read_whole_stream(const std::string& path, std::uint64_t
 
 }  // namespace
 
+std::string real_input_path(const std::string& path) {
+    if (std::optional<MemberPath> member = split_member_path(path)) {
+        return real_path(member->archive) + "!/" + member->member;
+    }
+    return real_path(path);
+}
+
+std::string shown_from_working_folder(const std::string& real) {
+    std::error_code ec;
+    const std::string cwd = fs::current_path(ec).generic_string() + "/";
+    return !ec && real.starts_with(cwd) && real.size() > cwd.size() ? real.substr(cwd.size())
+                                                                    : real;
+}
+
+std::optional<std::string> read_input_path(const std::string& path, std::uint64_t max_size,
+                                           std::string& error) {
+    std::unique_ptr<Source> source = open_input_path(path, max_size, error);
+    if (!source) return std::nullopt;
+    std::string bytes;
+    char chunk[1 << 16];
+    for (std::size_t n; (n = source->read_at(bytes.size(), chunk, sizeof chunk)) > 0;) {
+        bytes.append(chunk, n);
+        if (bytes.size() > max_size) {
+            error = fmt::format("more than {} bytes", max_size);
+            return std::nullopt;
+        }
+    }
+    return bytes;
+}
+
+bool input_path_exists(const std::string& path) {
+    if (std::optional<MemberPath> member = split_member_path(path)) {
+        std::string error;
+        std::unique_ptr<Archive> archive = Archive::open(member->archive, {}, error);
+        return archive && archive->find(member->member) != nullptr;
+    }
+    std::error_code ec;
+    return fs::is_regular_file(path, ec);
+}
+
 std::unique_ptr<Source> open_input_path(const std::string& path, std::uint64_t max_size,
                                         std::string& error) {
     if (std::optional<MemberPath> member = split_member_path(path)) {

@@ -34,4 +34,18 @@ std::unique_ptr<Source> open_input_path(const std::string& path, std::uint64_t m
 // Whether a path names something that can be read once only (a pipe, a character device).
 bool is_stream_path(const std::string& path);
 
+// real_path, or for `x.jar!/member` the archive's real path with the member: the path whose
+// text holds the file's pack (`<root>assets/<ns>/...`).
+std::string real_input_path(const std::string& path);
+
+// A real path as messages show it: relative to the working folder when it is below it.
+std::string shown_from_working_folder(const std::string& real);
+
+// All the bytes of a path open_input_path accepts; nothing (and `error`) when it cannot be read.
+std::optional<std::string> read_input_path(const std::string& path, std::uint64_t max_size,
+                                           std::string& error);
+
+// Whether a file or an archive member exists at the path.
+bool input_path_exists(const std::string& path);
+
 }  // namespace armlint

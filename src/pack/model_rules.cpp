@@ -66,6 +66,7 @@ void report_counted(const PackEntry& armature, const FileFacts& facts, const Ele
                 fmt::format("joint `{}` names element {}, but the model has {} element{}",
                             shown(joint.name), e.element, count.count,
                             count.count == 1 ? "" : "s"));
+            d.pointer = e.pointer;
             const PackEntry& owner = *count.defined_by;
             const FileFacts& owner_facts = *owner.facts;
             const bool own = &owner == &model;
@@ -189,6 +190,7 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                     const PackEntry& last = *count.chain.back();
                     d.related.push_back(related_in(last, last.facts->model.parent_span,
                                                    "the parent outside the pack"));
+                    d.pointer = first->pointer;
                     sink.keep(std::move(d));
                 }
                 break;
@@ -205,6 +207,7 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                     Diagnostic d = rule_diagnostic(
                         RuleId::parent_cycle, looped.facts->model.parent_span,
                         fmt::format("the parents of `{}` lead back to it", model_name(looped)));
+                    d.pointer = "/parent";
                     d.related.push_back(
                         related_in(next, next.facts->model.parent_span,
                                    fmt::format("{} names its parent here", model_name(next))));

@@ -14,8 +14,8 @@ std::string render_concise(const std::vector<FileReport>& reports, const ReportO
     std::string out;
     for (const FileReport& report : reports) {
         if (report.unreadable) {
-            out += fmt::format("{}{}:{} {}error{}: {}\n", p.bold, report.path, p.reset,
-                               p.red, p.reset, unreadable_message(report));
+            out += fmt::format("{}{}:{} {}error{}: {}\n", p.bold, report.path, p.reset, p.red,
+                               p.reset, unreadable_message(report));
         }
         for (const Diagnostic& d : report.diagnostics) {
             out += fmt::format("{}{}:{}:{}:{} {}{}[{}]{}: {}\n", p.bold, report.path,

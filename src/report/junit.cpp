@@ -56,8 +56,7 @@ std::string testcase(const FileReport& report, Severity fail_on, std::size_t& fa
     std::string body;
     std::string other;
     if (report.unreadable) {
-        body += fmt::format("      <error message=\"{}\"/>\n",
-                            xml(unreadable_message(report)));
+        body += fmt::format("      <error message=\"{}\"/>\n", xml(unreadable_message(report)));
     }
     for (const Diagnostic& d : report.diagnostics) {
         if (d.severity >= fail_on) {

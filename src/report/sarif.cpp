@@ -226,8 +226,7 @@ void write_invocation(Writer& w, const std::vector<FileReport>& reports) {
         ok = false;
         w.StartObject();
         string(w, "level", "error");
-        text_object(w, "message",
-                    report.path + ": " + unreadable_message(report));
+        text_object(w, "message", report.path + ": " + unreadable_message(report));
         w.EndObject();
     }
     w.EndArray();

@@ -14,7 +14,8 @@ Summary summarize(const std::vector<FileReport>& reports, std::size_t skipped) {
         if (r.unreadable) ++s.unreadable;
         if (r.tally.total() > 0) ++s.files_with_diagnostics;
         const Tally& t = r.tally;
-        const std::size_t shown = t.errors + (t.lowest_shown <= Severity::warning ? t.warnings : 0) +
+        const std::size_t shown = t.errors +
+                                  (t.lowest_shown <= Severity::warning ? t.warnings : 0) +
                                   (t.lowest_shown <= Severity::info ? t.infos : 0);
         if (shown > 0 || r.unreadable) ++s.files_with_shown;
         s.errors += r.tally.errors;

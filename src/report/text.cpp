@@ -102,8 +102,8 @@ std::string render_text(const std::vector<FileReport>& reports, const ReportOpti
     std::string out;
     for (const FileReport& report : reports) {
         if (report.unreadable) {
-            out += fmt::format("{}{}:{} {}error{}: {}\n\n", p.bold, report.path,
-                               p.reset, p.red, p.reset, unreadable_message(report));
+            out += fmt::format("{}{}:{} {}error{}: {}\n\n", p.bold, report.path, p.reset, p.red,
+                               p.reset, unreadable_message(report));
             continue;
         }
         for (const Diagnostic& d : report.diagnostics)

@@ -71,7 +71,8 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
                 Related::at(Span::string_token(first->second), "first named here"));
     }
     if (current_joint_index_ < facts_.joints.size()) {
-        facts_.joints[current_joint_index_].elements.push_back({*index, span});
+        facts_.joints[current_joint_index_].elements.push_back(
+            {*index, span, walker_.value_pointer()});
     }
     if (current_joint_) {
         entry.user = current_joint_->elements.size();
