@@ -94,6 +94,18 @@ TEST(Paths, EveryFileOfThePackGivesTheSameAnswerFromEveryFolder) {
     EXPECT_GT(with_cross_file, 5u);  // the cross-file findings are among those compared
 }
 
+TEST(Paths, EveryCorpusFileGivesTheSameAnswerFromItsOwnFolder) {
+    const fs::path corpus = ARMLINT_SHARED_DIR "/corpus";
+    if (!fs::exists(corpus)) GTEST_SKIP() << "no ../shared/corpus";
+    const std::vector<fs::path> files = animation_files(corpus);
+    ASSERT_GT(files.size(), 100u);
+    for (const fs::path& file : files) {
+        const std::vector<std::string> expected = check_from("/", file.string());
+        EXPECT_EQ(check_from(file.parent_path().string(), file.filename().string()), expected)
+            << file;
+    }
+}
+
 TEST(Paths, StandardInputAndAJarMemberAgreeWithTheFile) {
     const fs::path root = source_dir();
     testing::TempDir dir("paths-jar");

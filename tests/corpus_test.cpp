@@ -137,9 +137,12 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
     }
     EXPECT_EQ(problems.size(), 69u) << ::testing::PrintToString(problems);
     for (const char* expected :
-         {"myanim_arm.json M602 4:18 ", "myanim_arm.json M602 5:18 ",
-          "harvesterarm.json M602 33:13 ", "harvesterarm.json M602 46:13 ",
-          "jimplayer.json M602 5:7 ", "compressor.json M602 5:7 ", "simple_chest.json M601 1:1 ",
+         {"myanim_arm.json M602 4:18 /joints/chamber/1",
+          "myanim_arm.json M602 5:18 /joints/trunk/2",
+          "harvesterarm.json M602 33:13 /joints/harvesterclaw/14",
+          "harvesterarm.json M602 46:13 /joints/harvesterarm/14",
+          "jimplayer.json M602 5:7 /joints/lid/1",
+          "compressor.json M602 5:7 /joints/joint_default/6", "simple_chest.json M601 1:1 ",
           "harvesterarm_old.json M601 1:1 ", "lexicon_firstperson.json M601 1:1 ",
           "inversion_pillar.json M601 1:1 ", "anidemo.json M601 1:1 ", "pump_head.json M601 1:1 ",
           "blockCrusher.json M606 1:1 "}) {
