@@ -27,7 +27,6 @@ enum class Placement : std::uint8_t {
     loose,         // outside any pack: its content says (an armature when it cannot tell)
 };
 
-
 struct ArmatureFacts {
     struct ElementIndex {
         std::int32_t element;  // Integer.parseInt of the key

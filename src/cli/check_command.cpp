@@ -94,8 +94,8 @@ ReportOptions report_options(const CheckSettings& settings, const RunSettings& r
 // Every report goes to its target; false when a file could not be written. `to_stderr`: what
 // would go to standard output goes to standard error (standard output holds fixed text).
 bool write_reports(const CheckSettings& settings, const RunSettings& run,
-                   const std::vector<FileReport>& reports, const std::string& pack,
-                   bool to_stderr, std::size_t skipped) {
+                   const std::vector<FileReport>& reports, const std::string& pack, bool to_stderr,
+                   std::size_t skipped) {
     auto out = [to_stderr](const std::string& text) {
         if (to_stderr) {
             std::fputs(text.c_str(), stderr);

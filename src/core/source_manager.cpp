@@ -49,7 +49,9 @@ FileId SourceManager::add_member(std::string archive_path, std::string member,
 
 FileId SourceManager::add_bytes(std::string display, std::string bytes, std::string path) {
     if (path.empty()) path = display;
-    entries_.push_back({std::move(display), std::move(path), {},
+    entries_.push_back({std::move(display),
+                        std::move(path),
+                        {},
                         std::make_shared<const std::string>(std::move(bytes))});
     return static_cast<FileId>(entries_.size());
 }

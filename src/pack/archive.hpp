@@ -17,8 +17,8 @@ struct ArchiveLimits {
     std::uint64_t max_member_size = 64ull << 20;  // --max-file-size (uncompressed)
     // A member is a zip bomb when it inflates past both (an ordinary armature of repeated
     // samples compresses over 100:1, but is small).
-    std::uint64_t max_compression_ratio = 100;    // uncompressed / compressed
-    std::uint64_t min_bomb_size = 16ull << 20;    // bytes uncompressed
+    std::uint64_t max_compression_ratio = 100;  // uncompressed / compressed
+    std::uint64_t min_bomb_size = 16ull << 20;  // bytes uncompressed
 };
 
 struct ArchiveMember {

@@ -18,8 +18,8 @@ namespace armlint {
 struct Input {
     FileId id = 0;
     FileKind kind = FileKind::armature;  // what its folder says
-    std::string display;  // the path as printed in messages (printable)
-    std::string path;     // the real path (input_path.hpp): the file, or the archive's path
+    std::string display;                 // the path as printed in messages (printable)
+    std::string path;  // the real path (input_path.hpp): the file, or the archive's path
     Placement placement = Placement::kind_folder;
     bool named = false;  // named on the command line (or standard input), not met in a walk
 };
