@@ -124,18 +124,22 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
     EXPECT_EQ(counts["A710"], 1);
     EXPECT_EQ(counts["K101"], 2);
     // Every ASM of the corpus loads in Forge: no load-time rule fires.
-    for (const char* load : {"A701", "A705", "A706", "A707", "A708", "A713", "A716", "A717"})
+    for (const char* load : {"A701", "A705", "A706", "A707", "A708", "A713", "A716"})
         EXPECT_EQ(counts[load], 0) << load;
+    // One `!transition:` Forge cannot take: blockCrusher's `stopping` trigger_positive fires
+    // `!transition:default`, and `default` has no clip (nor an edge from `stopping`).
+    EXPECT_EQ(counts["A717"], 1);
     for (const char* expected : {"lexicon_firstperson.json A702 7:33 /states/2",
                                  "lexicon_firstperson.json A702 7:44 /states/3",
                                  "blockCrusher.json A710 9:39 /clips/starting/1",
                                  "blockCrusher.json A703 20:5 /transitions/stopped",
+                                 "blockCrusher.json A717 11:64 /clips/stopping/3",
                                  "anidemo.json A715 6:26 /clips/default/1",
                                  "phenomena_asm.json K101 21:9 /transitions/default"}) {
         EXPECT_NE(std::find(problems.begin(), problems.end(), expected), problems.end())
             << expected << " in " << ::testing::PrintToString(problems);
     }
-    EXPECT_EQ(problems.size(), 69u) << ::testing::PrintToString(problems);
+    EXPECT_EQ(problems.size(), 70u) << ::testing::PrintToString(problems);
     for (const char* expected :
          {"myanim_arm.json M602 4:18 ", "myanim_arm.json M602 5:18 ",
           "harvesterarm.json M602 33:13 ", "harvesterarm.json M602 46:13 ",

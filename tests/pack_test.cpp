@@ -315,7 +315,7 @@ TEST(PackForge, OriginVariablesAreUnknownBeforeTheyExisted) {
 
 TEST(PackSummaryLine, SaysWhatThePackRunRead) {
     const auto run = run_armlint({"check", "samples/pack"});
-    EXPECT_NE(run.out.find("\npack: 12 armatures, 2 state machines, 13 models read; 11 checked "
+    EXPECT_NE(run.out.find("\npack: 12 armatures, 3 state machines, 13 models read; 11 checked "
                            "against their model\n"),
               std::string::npos)
         << run.out.substr(run.out.size() > 400 ? run.out.size() - 400 : 0);

@@ -63,9 +63,22 @@ struct StateMachineFacts {
         std::string clip;      // after it
         Span span;             // the string
         std::string pointer;
-        std::vector<std::string> states;  // the usable states whose clip trees reach it
+        std::vector<std::string> states;  // the usable states whose clip trees can fire its events
+        // The parameters the mod's code supplies (not in `parameters`) that decide whether and
+        // when its events fire: the time values between a state's root and it.
+        std::vector<std::string> code_parameters;
     };
     std::vector<ModelClip> model_clips;
+    // The event of a `["trigger_positive", clip, time, event]` clip.
+    struct TriggerEvent {
+        std::string text;
+        Span span;  // the event value
+        std::string pointer;
+        std::size_t clip_offset = 0;               // where the trigger_positive clip begins
+        std::vector<std::string> states;           // the usable states whose clip trees can fire it
+        std::vector<std::string> code_parameters;  // as for ModelClip, its own time included
+    };
+    std::vector<TriggerEvent> trigger_events;
     std::vector<std::string> states;  // the usable states: listed in `states`, with a clip
     std::vector<std::pair<std::string, std::string>> transitions;  // every from -> to edge
 };

@@ -79,6 +79,7 @@ class StateMachineRules {
         const StateMachineFacts& facts = machine.facts->state_machine;
         for (const StateMachineFacts::ModelClip& ref : facts.model_clips)
             check_reference(machine, facts, ref);
+        check_trigger_events(machine, facts);
     }
 
   private:
@@ -175,35 +176,88 @@ class StateMachineRules {
         check_transition_events(machine, facts, ref, *armature, *clip);
     }
 
-    // Each `!transition:NAME` of the clip, for each state that plays it.
+    // Each `!transition:NAME` of the clip, for each state that can fire it.
     void check_transition_events(const PackEntry& machine, const StateMachineFacts& facts,
                                  const StateMachineFacts::ModelClip& ref, const PackEntry& armature,
                                  const ArmatureFacts::Clip& clip) {
-        constexpr std::string_view kPrefix = "!transition:";
         for (const ArmatureFacts::Event& event : clip.events) {
-            if (!event.text.starts_with(kPrefix)) continue;
-            const std::string target = event.text.substr(kPrefix.size());
-            const bool usable =
-                std::find(facts.states.begin(), facts.states.end(), target) != facts.states.end();
-            for (const std::string& state : ref.states) {
-                const bool edge = std::find(facts.transitions.begin(), facts.transitions.end(),
-                                            std::pair(state, target)) != facts.transitions.end();
-                if (usable && edge) continue;
-                Diagnostic d = make(
-                    RuleId::transition_event_target, ref,
-                    usable ? fmt::format("state `{}` plays `{}`, whose event `{}` needs a "
-                                         "transition from `{}` to `{}`",
-                                         printable(state), written(ref), printable(event.text),
-                                         printable(state), printable(target))
-                           : fmt::format("state `{}` plays `{}`, whose event `{}` names no state "
-                                         "with a clip",
-                                         printable(state), written(ref), printable(event.text)));
-                d.help = usable ? fmt::format("add `\"{}\"` to the transitions of `{}`",
-                                              printable(target), printable(state))
-                                : std::string(rule_info(RuleId::transition_event_target).fix);
+            const EventSource source{event.text,
+                                     ref.span,
+                                     ref.pointer,
+                                     ref.states,
+                                     ref.code_parameters,
+                                     fmt::format("plays `{}`, whose event", written(ref)),
+                                     ""};
+            check_event(machine, facts, source, [&](Diagnostic& d) {
                 d.related.push_back(related_in(armature, event.span, "the event"));
-                add(machine, std::move(d));
+            });
+        }
+    }
+
+    // The `!transition:NAME` event of each trigger_positive, for each state that can fire it.
+    void check_trigger_events(const PackEntry& machine, const StateMachineFacts& facts) {
+        for (const StateMachineFacts::TriggerEvent& e : facts.trigger_events) {
+            const EventSource source{e.text,
+                                     e.span,
+                                     e.pointer,
+                                     e.states,
+                                     e.code_parameters,
+                                     "fires the trigger_positive event",
+                                     ", which"};
+            check_event(machine, facts, source, [](Diagnostic&) {});
+        }
+    }
+
+    struct EventSource {
+        const std::string& text;
+        Span span;
+        const std::string& pointer;
+        const std::vector<std::string>& states;
+        const std::vector<std::string>& code_parameters;
+        std::string how;     // "plays `x@y`, whose event", "fires the trigger_positive event"
+        std::string joiner;  // between the event and what it needs: "", ", which"
+    };
+
+    template <typename Decorate>
+    void check_event(const PackEntry& machine, const StateMachineFacts& facts,
+                     const EventSource& source, Decorate decorate) {
+        constexpr std::string_view kPrefix = "!transition:";
+        if (!source.text.starts_with(kPrefix)) return;
+        const std::string target = source.text.substr(kPrefix.size());
+        const bool usable =
+            std::find(facts.states.begin(), facts.states.end(), target) != facts.states.end();
+        for (const std::string& state : source.states) {
+            const bool edge = std::find(facts.transitions.begin(), facts.transitions.end(),
+                                        std::pair(state, target)) != facts.transitions.end();
+            if (usable && edge) continue;
+            const std::string what = fmt::format("state `{}` {} `{}`", printable(state), source.how,
+                                                 printable(source.text));
+            Diagnostic d = rule_diagnostic(
+                RuleId::transition_event_target, source.span,
+                usable ? fmt::format("{}{} needs a transition from `{}` to `{}`", what,
+                                     source.joiner, printable(state), printable(target))
+                       : fmt::format("{}{} names no state with a clip", what, source.joiner),
+                source.pointer);
+            d.help = usable ? fmt::format("add `\"{}\"` to the transitions of `{}`",
+                                          printable(target), printable(state))
+                            : std::string(rule_info(RuleId::transition_event_target).fix);
+            if (!source.code_parameters.empty()) {
+                std::string names;
+                const std::size_t n = source.code_parameters.size();
+                for (std::size_t i = 0; i < n; ++i) {
+                    names += fmt::format("{}`#{}`",
+                                         i == 0       ? ""
+                                         : i + 1 == n ? " and "
+                                                      : ", ",
+                                         printable(source.code_parameters[i]));
+                }
+                d.note = fmt::format(
+                    "{} When it fires depends on {}, which the mod's code supplies: armlint "
+                    "cannot tell whether it does in play, only that Forge throws when it does.",
+                    rule_info(RuleId::transition_event_target).forge, names);
             }
+            decorate(d);
+            add(machine, std::move(d));
         }
     }
 

@@ -157,9 +157,11 @@
  R"(armature: {"joints": {...}, "clips": {"open": {...}}})", ""},
 {transition_event_target, "A717", "transition-event-target", E, PACK,
  "A `!transition:NAME` event the state machine cannot take.",
- "When a state plays an armature clip, each `!transition:NAME` event of that clip makes the "
- "machine go to NAME: NAME must be a state with a clip, and `transitions` must list the "
- "edge from the playing state.",
+ "Each `!transition:NAME` event a state can fire makes the machine go to NAME: NAME must be a "
+ "state with a clip, and `transitions` must list the edge from that state. The events come "
+ "from the armature clips the state's tree plays (directly, through `apply`, either side of a "
+ "`slerp`) and from its `trigger_positive` clips; an `apply` or `slerp` held at a constant "
+ "time fires none.",
  R"(IllegalStateException "unknown state: NAME", or IllegalArgumentException "no transition )"
  R"(from current clip ..." when the event fires: a "Rendering Block Entity" crash.)",
  "Use a state's name, or add the edge to `transitions`.",

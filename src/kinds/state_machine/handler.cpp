@@ -86,6 +86,12 @@ void Handler::scalar(NodeId slot, const json::Scalar& value) {
                                "expected a string for the trigger event, found a boolean");
             } else if (!pending_.empty()) {
                 pending_.back().clip.event = valid_utf8(value.text);
+                facts_.trigger_events.push_back({pending_.back().clip.event,
+                                                 value.span,
+                                                 walker_.value_pointer(),
+                                                 pending_.back().clip.offset,
+                                                 {},
+                                                 {}});
             }
             break;
         case Node::state:
@@ -127,7 +133,7 @@ void Handler::end_document() {
     check_parameter_references();
     check_cycles();
     check_identity_names();
-    collect_model_clip_states();
+    collect_event_sources();
 }
 
 }  // namespace armlint::machine

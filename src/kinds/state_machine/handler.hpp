@@ -74,7 +74,9 @@ class Handler : public json::KindHandler {
     void check_parameter_references();
     void check_cycles();
     void check_identity_names();
-    void collect_model_clip_states();
+
+    // event_sources.cpp
+    void collect_event_sources();
 
     HandlerOptions options_;
     StateMachine machine_;

@@ -194,42 +194,4 @@ void Handler::check_identity_names() {
     check(parameter_names_, "parameter");
 }
 
-// Which states can fire each model clip's events: the model clips reached from the state's own
-// clip, through `#clip` references and the clip forms, except below an `apply` whose time is a
-// constant (its clip is held at one time, so no event of it ever fires).
-void Handler::collect_model_clip_states() {
-    for (const std::string& state : facts_.states) {
-        std::set<std::string> visited;
-        std::function<void(const ClipNode&, bool)> visit = [&](const ClipNode& node, bool held) {
-            switch (node.form) {
-                case ClipNode::Form::model:
-                    if (held) return;
-                    for (StateMachineFacts::ModelClip& m : facts_.model_clips) {
-                        if (m.span.begin == node.offset &&
-                            std::find(m.states.begin(), m.states.end(), state) == m.states.end()) {
-                            m.states.push_back(state);
-                        }
-                    }
-                    return;
-                case ClipNode::Form::reference:
-                    if (!visited.insert(node.name).second) return;
-                    if (const ClipNode* target = machine_.clip(node.name)) visit(*target, held);
-                    return;
-                case ClipNode::Form::apply:
-                    if (node.clips.empty()) return;
-                    visit(node.clips[0],
-                          held || (!node.values.empty() &&
-                                   node.values[0].form == TimeValue::Form::constant));
-                    return;
-                default:
-                    for (const ClipNode& child : node.clips)
-                        visit(child, held);
-                    return;
-            }
-        };
-        visited.insert(state);
-        if (const ClipNode* root = machine_.clip(state)) visit(*root, false);
-    }
-}
-
 }  // namespace armlint::machine

@@ -33,7 +33,7 @@ ClipNode Handler::clip_from_string(const json::Scalar& value) {
         clip.location = ref->location;
         clip.name = ref->clip;
         facts_.model_clips.push_back(
-            {ref->location, ref->clip, value.span, walker_.value_pointer(), {}});
+            {ref->location, ref->clip, value.span, walker_.value_pointer(), {}, {}});
         return clip;
     }
     Diagnostic* d = walker_.report(
