@@ -189,13 +189,14 @@ TEST(ClipTree, EqualOffsetsMergeInGuavasQueueOrder) {
     expect_same_events(events(f, merged, -1.0f, 0.0f), {{"a", 0.0f}, {"c", 0.0f}, {"b", 0.0f}});
 }
 
-TEST(ClipTree, SlerpIsNotEvaluatedButItsErrorsAndEventsAre) {
+TEST(ClipTree, SlerpIsABlendLeafWithItsErrorsAndEvents) {
     Fixture f;
     const ClipNode clip =
         slerp(model_clip("mod:block/x", "c"), identity_clip(), identity_value(), number(0.5f));
-    const EvalError error = play_error(f, clip);
-    EXPECT_EQ(error.kind, EvalErrorKind::not_evaluated);
-    EXPECT_EQ(eval_error_kind_name(error.kind), "not_evaluated");
+    const ClipPlay p = play(f, clip, 0.5f);
+    EXPECT_TRUE(p.plays_blend());
+    EXPECT_FALSE(p.plays_identity());
+    EXPECT_EQ(p.blend, &clip);
     EXPECT_EQ(
         play_error(f, slerp(reference("nope"), identity_clip(), identity_value(), number(0))).kind,
         EvalErrorKind::unresolved_clip);

@@ -146,7 +146,8 @@ TEST(StateSample, ErrorsAndMissingModelsAreReported) {
     errors.clear();
     collect_state_errors(report, errors, not_evaluated);
     EXPECT_TRUE(errors.empty());
-    EXPECT_EQ(not_evaluated.size(), 1u);
+    EXPECT_TRUE(not_evaluated.empty());
+    EXPECT_TRUE(report.blend);
 }
 
 }  // namespace

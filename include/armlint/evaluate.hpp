@@ -36,7 +36,7 @@ enum class EvalErrorKind : std::uint8_t {
     unknown_state,         // IllegalStateException "unknown state: X" (a !transition: target)
     no_transition,         // IllegalArgumentException "no transition from current clip ..."
     // Not a Forge failure: Forge computes a value here that armlint does not reproduce yet
-    // (slerp's TRSRTransformation blend). Never replaced by a made-up number.
+    // (none at present: slerp was the last). Never replaced by a made-up number.
     not_evaluated,
 };
 std::string_view eval_error_kind_name(EvalErrorKind kind);

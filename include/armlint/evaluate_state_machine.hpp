@@ -3,8 +3,8 @@
 // plays at an ASM time, the events of a poll and the `!transition:` events they trigger.
 //
 // Every Forge exception is an EvalError value (evaluate.hpp), never UB and never unbounded
-// recursion: reference cycles are Forge's StackOverflowError. What armlint does not reproduce
-// yet (slerp's blend) is the EvalErrorKind::not_evaluated result, never a made-up number.
+// recursion: reference cycles are Forge's StackOverflowError. A slerp blends per joint
+// (clip_joint_matrix: TRSRTransformation.slerp in float32, as Forge computes it).
 // No I/O here: model clips reach their armature through a resolver the caller supplies.
 #pragma once
 
@@ -42,19 +42,31 @@ inline constexpr std::size_t kMaxEvaluationDepth = 1024;
 EvalResult<float> evaluate_time_value(const TimeValue& value, float input,
                                       const StateMachine& machine, const CustomParameters& custom);
 
-// What a clip tree plays at one time: the identity clip, or an armature clip at a clip time.
-// apply, trigger_positive and #references have one child, so a tree plays one leaf.
+// What a clip tree plays at one time: the identity clip, an armature clip at a clip time, or a
+// slerp blend. apply, trigger_positive and #references have one child, so a tree plays one leaf
+// unless it reaches a slerp, whose pose is per joint (clip_joint_matrix).
 struct ClipPlay {
     const ClipNode* model = nullptr;     // the model clip reached; nullptr: an #identity clip
     const Armature* armature = nullptr;  // model: its armature, nullptr when Forge finds none
     const Clip* clip = nullptr;          // model: the clip, nullptr when missing (identity)
-    float time = 0;                      // model: the time the armature clip is sampled at
-    bool plays_identity() const { return clip == nullptr; }
+    const ClipNode* blend = nullptr;     // the outermost slerp reached, if any
+    float time = 0;                      // model: the armature clip's time; blend: the slerp's
+    bool plays_identity() const { return clip == nullptr && blend == nullptr; }
+    bool plays_blend() const { return blend != nullptr; }
 };
 
 // IClip.apply(joint).apply(time) for the tree `clip`: references are resolved first (as Forge
 // does when it builds the joint clip), then the time values from the root down.
 EvalResult<ClipPlay> play_clip(const ClipNode& clip, float time, const MachineContext& context);
+
+// IClip.apply(joint).apply(time): the matrix of `joint` a clip tree plays at `time`, slerps
+// blended (both sides at input(t), by clamp(progress(t), 0, 1)). A joint no clip animates, a
+// missing model clip and #identity give the identity.
+EvalResult<Matrix4> clip_joint_matrix(const ClipNode& clip, const std::string& joint, float time,
+                                      const MachineContext& context);
+
+// The joints that the armature clips a tree can play animate, in order of first appearance.
+std::vector<std::string> clip_tree_joints(const ClipNode& clip, const MachineContext& context);
 
 // IClip.pastEvents(last, now), newest first (ascending offset), as Forge's merge orders them.
 EvalResult<std::vector<FiredEvent>> clip_events(const ClipNode& clip, float last_poll_time,

@@ -26,7 +26,7 @@ struct StateSampleRequest {
 struct StateTimeSample {
     float t = 0;
     std::optional<float> clip_time;  // the time the armature clip is sampled at (model leaf)
-    std::optional<EvalError> error;  // Forge throws (or armlint does not evaluate, slerp)
+    std::optional<EvalError> error;  // Forge throws
 };
 
 struct StatePollSample {
@@ -48,6 +48,10 @@ struct StateSampleReport {
     // The armature clip at the clip times (and the poll windows mapped through the tree);
     // `file` is left for the caller to name.
     std::optional<SampleReport> armature;
+    // A tree that blends (a slerp): each joint's matrix at every time that evaluated, from the
+    // state's root (TimeSample.joints with a matrix or an error, no variables).
+    bool blend = false;
+    std::vector<TimeSample> blend_samples;
 };
 
 StateSampleReport sample_state(const MachineContext& context, std::string_view file,

@@ -54,4 +54,21 @@ Matrix4 compose(const Matrix4& a, const Matrix4& b);
 // TRSRTransformation.blockCenterToCorner: T(0.5)·M·T(-0.5) unless M is exactly the identity.
 Matrix4 block_center_to_corner(const Matrix4& m);
 
+// A TRSRTransformation's parts: M = T(translation)·L·S·R (trsr_slerp.cpp).
+struct Components {
+    vecmath::Vector3 translation{};
+    vecmath::Quat left{0, 0, 0, 1};
+    vecmath::Vector3 scale{1, 1, 1};
+    vecmath::Quat right{0, 0, 0, 1};
+};
+
+// genCheck() on a transformation made from a matrix: toAffine, then svdDecompose.
+Components decompose(const Matrix4& matrix);
+
+// new TRSRTransformation(translation, leftRot, scale, rightRot).getMatrix().
+Matrix4 from_all_components(const Components& components);
+
+// The parts of a.slerp(b, progress): translations and scales lerped, rotations slerped.
+Components slerp(const Components& from, const Components& to, float progress);
+
 }  // namespace armlint::trsr

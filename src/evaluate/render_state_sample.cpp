@@ -6,13 +6,16 @@
 //    "clip_time":… or null}],"armature":{the armature sample document} or null,
 //    "events":[{"from":…,"to":…,"fired":[{"text":…,"offset":…,"effect":…,"target":…}],
 //    "state_after":…}]}
-// with "error":{"kind":…,"message":…} on whatever failed, as in the armature sample.
+// with "error":{"kind":…,"message":…} on whatever failed, as in the armature sample. A state
+// that blends (slerp) has "plays":null, "armature":null and a "blend" member instead
+// (render_state_blend.hpp); its CSV rows are the joints' matrix entries.
 #include <utility>
 
 #include "armlint/float_format.hpp"
 #include "armlint/state_sample_report.hpp"
 #include "armlint/utf8.hpp"
 #include "output_escape.hpp"
+#include "render_state_blend.hpp"
 #include "text_table.hpp"
 
 namespace armlint {
@@ -31,13 +34,14 @@ std::string plays_line(const StateSampleReport& report) {
         if (report.model_missing) line += ", which Forge does not find: it plays the identity clip";
         return line;
     }
-    bool not_evaluated = false;
+    if (report.blend) {
+        return "a slerp blend (both sides at input(t), each joint's TRSRTransformation "
+               "slerped by clamp(progress(t), 0, 1))";
+    }
     for (const StateTimeSample& t : report.times) {
         if (!t.error) return "the identity clip (#identity: no motion, no events)";
-        not_evaluated |= t.error->kind == EvalErrorKind::not_evaluated;
     }
-    return not_evaluated ? "a slerp blend (not evaluated by armlint yet)"
-                         : "unknown: no time evaluated";
+    return "unknown: no time evaluated";
 }
 
 std::string render_times(const StateSampleReport& report) {
@@ -45,9 +49,7 @@ std::string render_times(const StateSampleReport& report) {
     table.columns = {{"t", true}, {"clip time", true}};
     for (const StateTimeSample& t : report.times) {
         std::string cell = t.clip_time ? format_float(*t.clip_time) : "-";
-        if (t.error) {
-            cell = t.error->kind == EvalErrorKind::not_evaluated ? "not evaluated" : "error";
-        }
+        if (t.error) cell = "error";
         table.rows.push_back({format_float(t.t), cell});
     }
     return "times\n" + render_text_table(table, 1, report.table_width);
@@ -100,6 +102,10 @@ std::string render_table(const StateSampleReport& report) {
     if (report.armature) {
         out += '\n';
         out += render_sample(*report.armature, SampleFormat::table);
+    }
+    if (report.blend) {
+        out += '\n';
+        out += render_blend_table(report);
     }
     if (report.with_events) {
         out += '\n';
@@ -187,6 +193,7 @@ std::string render_json(const StateSampleReport& report) {
     } else {
         out += "null";
     }
+    if (report.blend) render_blend_json(out, report);
     if (report.with_events) {
         out += ",\"events\":[";
         for (std::size_t i = 0; i < report.polls.size(); ++i) {
@@ -228,6 +235,7 @@ std::string render_csv(const StateSampleReport& report) {
         csv_row(out, clip, to, "poll" + window, "state_after", p.poll.state_after);
         if (p.poll.error) csv_row(out, clip, to, "poll" + window, "error", p.poll.error->message());
     }
+    render_blend_csv(out, report);
     if (report.armature) render_sample_csv_piece(out, *report.armature, SamplePiece::clips);
     return out;
 }

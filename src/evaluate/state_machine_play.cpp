@@ -11,7 +11,6 @@ namespace armlint {
 namespace {
 
 using asm_eval::ClipWalk;
-using asm_eval::state_machine_error;
 
 // The leaf a tree plays and the time values between the root and it, outermost first.
 struct PlayChain {
@@ -43,16 +42,13 @@ EvalResult<PlayChain> resolve_form(const ClipNode& node, ClipWalk& walk) {
         case ClipNode::Form::trigger_positive:
             return resolve_chain(node.clips.at(0), walk);
         case ClipNode::Form::slerp: {
-            // Both children are built (and may fail) before the blend is computed.
+            // Both children are built (and may fail) before the blend is computed; the slerp
+            // is the leaf: its pose is per joint (clip_joint_matrix).
             for (const ClipNode& child : node.clips) {
                 EvalResult<PlayChain> built = resolve_chain(child, walk);
                 if (!built) return built;
             }
-            return state_machine_error(
-                EvalErrorKind::not_evaluated,
-                "slerp is not evaluated by armlint yet: Forge blends two TRSRTransformations "
-                "(lerped translation and scale, slerped rotations), which armlint does not "
-                "reproduce bit for bit");
+            return PlayChain{&node, {}};
         }
     }
     return PlayChain{&node, {}};
@@ -77,6 +73,12 @@ EvalResult<ClipPlay> play_clip(const ClipNode& clip, float time, const MachineCo
         EvalResult<float> next = walk.time_value(*value, clip_time);
         if (!next) return next.error();
         clip_time = *next;
+    }
+    if (chain->leaf->form == ClipNode::Form::slerp) {
+        ClipPlay blend;
+        blend.blend = chain->leaf;
+        blend.time = clip_time;
+        return blend;
     }
     if (chain->leaf->form != ClipNode::Form::model) return ClipPlay{};
     ClipPlay play = walk.resolve_model(*chain->leaf);

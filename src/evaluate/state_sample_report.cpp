@@ -30,6 +30,31 @@ SampleRequest armature_request(const StateSampleReport& report, const ClipPlay& 
     return armature;
 }
 
+// Every joint of the blended tree at each time that evaluated, from the root.
+std::vector<TimeSample> blend_samples(const StateSampleReport& report, const ClipNode& root,
+                                      const MachineContext& context) {
+    const std::vector<std::string> joints = clip_tree_joints(root, context);
+    std::vector<TimeSample> samples;
+    for (const StateTimeSample& t : report.times) {
+        if (t.error) continue;
+        TimeSample sample;
+        sample.t = t.t;
+        for (const std::string& joint : joints) {
+            JointSample j;
+            j.joint = joint;
+            EvalResult<Matrix4> matrix = clip_joint_matrix(root, joint, t.t, context);
+            if (matrix) {
+                j.matrix = *matrix;
+            } else {
+                j.error = matrix.error();
+            }
+            sample.joints.push_back(std::move(j));
+        }
+        samples.push_back(std::move(sample));
+    }
+    return samples;
+}
+
 }  // namespace
 
 StateSampleReport sample_state(const MachineContext& context, std::string_view file,
@@ -57,6 +82,11 @@ StateSampleReport sample_state(const MachineContext& context, std::string_view f
         report.polls.push_back(
             {window, poll_state(request.state, window.from, window.to, context)});
     if (!played) return report;
+    if (played->plays_blend()) {
+        report.blend = true;
+        report.blend_samples = blend_samples(report, *root, context);
+        return report;
+    }
     if (played->model != nullptr) {
         report.reference = played->model->location + "@" + played->model->name;
         report.model_missing = played->plays_identity();
@@ -97,6 +127,11 @@ void collect_state_errors(const StateSampleReport& report, std::vector<std::stri
     }
     for (const StatePollSample& p : report.polls) {
         if (p.poll.error) add(*p.poll.error);
+    }
+    for (const TimeSample& t : report.blend_samples) {
+        for (const JointSample& j : t.joints) {
+            if (j.error) add(*j.error);
+        }
     }
     if (!report.armature) return;
     for (const ClipSample& clip : report.armature->clips) {
