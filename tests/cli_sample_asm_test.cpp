@@ -46,14 +46,37 @@ TEST(SampleAsmCli, UnknownStatesAndMissingParametersAreReported) {
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_NE(unknown.err.find("its states are: idle, spinning, stopped"), std::string::npos)
         << unknown.err;
+    // A parameter the state's tree reads from the mod's code: said once, before sampling.
     const auto missing = run_armlint({"sample", kAsm, "--state", "spinning", "--poll", "0:1"});
-    EXPECT_EQ(missing.exit_code, 1);
-    EXPECT_NE(missing.err.find("Couldn't resolve parameter value click_time"), std::string::npos)
-        << missing.err;
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_TRUE(missing.out.empty()) << missing.out;
+    EXPECT_EQ(missing.err,
+              "armlint: state `spinning` needs the parameter click_time, which the mod's code "
+              "supplies: give --param click_time=VALUE (Forge throws \"Couldn't resolve "
+              "parameter value\" without it)\n");
+    // `idle` reads only the file's own cycle_length: nothing is needed.
+    EXPECT_EQ(run_armlint({"sample", kAsm, "--state", "idle"}).exit_code, 0);
     const auto supplied = run_armlint(
         {"sample", kAsm, "--state", "spinning", "--param", "click_time=2.5", "--poll", "2:3"});
     EXPECT_EQ(supplied.exit_code, 0) << supplied.err;
     EXPECT_NE(supplied.out.find("spun_up"), std::string::npos) << supplied.out;
+}
+
+TEST(SampleAsmCli, AParamTheAsmNeverReadsIsAUsageError) {
+    const auto unknown = run_armlint({"sample", kAsm, "--state", "idle", "--param", "click_tme=1"});
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_TRUE(unknown.out.empty()) << unknown.out;
+    EXPECT_NE(unknown.err.find("--param click_tme: " + kAsm +
+                               " reads no parameter `click_tme` from the mod's code; the ones "
+                               "it reads from the mod's code are: click_time"),
+              std::string::npos)
+        << unknown.err;
+    // A name of the file's own `parameters`: Forge reads the file's value, never the mod's.
+    const auto shadowed =
+        run_armlint({"sample", kAsm, "--state", "idle", "--param", "cycle_length=2"});
+    EXPECT_EQ(shadowed.exit_code, 2);
+    EXPECT_NE(shadowed.err.find("defines `cycle_length` in its `parameters`"), std::string::npos)
+        << shadowed.err;
 }
 
 TEST(SampleAsmCli, JointsAreThoseOfThePlayedArmature) {

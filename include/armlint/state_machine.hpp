@@ -68,4 +68,15 @@ struct StateMachine {
     }
 };
 
+// The parameters the mod's code must supply (a `#name` the file's `parameters` do not define)
+// that `value` or the clip tree `clip` reads, following the file's parameters and `#clip`
+// references; appended to `out` once each, in order of first use (src/state_machine.cpp).
+void add_code_parameters(const TimeValue& value, const StateMachine& machine,
+                         std::vector<std::string>& out);
+void add_code_parameters(const ClipNode& clip, const StateMachine& machine,
+                         std::vector<std::string>& out);
+
+// Those that any parameter or clip of the file reads.
+std::vector<std::string> code_parameters(const StateMachine& machine);
+
 }  // namespace armlint

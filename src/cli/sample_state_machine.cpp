@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "armlint/java_numbers.hpp"
@@ -32,6 +33,59 @@ bool parse_params(const std::vector<std::string>& params, CustomParameters& cust
         custom[param.substr(0, equals)] = *value;
     }
     return true;
+}
+
+std::string name_list(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& name : names)
+        out += (out.empty() ? "" : ", ") + printable(name);
+    return out.empty() ? "(none)" : out;
+}
+
+// Every --param names a parameter the ASM reads from the mod's code (a usage error otherwise:
+// Forge would never look it up).
+bool params_used(const StateMachine& machine, const CustomParameters& custom,
+                 const std::string& file) {
+    const std::vector<std::string> used = code_parameters(machine);
+    for (const auto& [name, value] : custom) {
+        if (std::find(used.begin(), used.end(), name) != used.end()) continue;
+        const std::string why =
+            machine.parameter(name) != nullptr
+                ? "defines `" + printable(name) +
+                      "` in its `parameters`, which win over the mod's (Forge never reads this "
+                      "value)"
+                : "reads no parameter `" + printable(name) + "` from the mod's code";
+        print_error("--param " + printable(name) + ": " + file + " " + why +
+                    "; the ones it reads from the mod's code are: " + name_list(used));
+        return false;
+    }
+    return true;
+}
+
+// The parameters the state's tree reads from the mod's code are all given: Forge reads each
+// when it plays the state (the pose and the events of every frame), and throws "Couldn't
+// resolve parameter value" for one it lacks.
+bool params_given(const StateMachine& machine, const CustomParameters& custom,
+                  const std::string& state) {
+    std::vector<std::string> needed;
+    add_code_parameters(*machine.clip(state), machine, needed);
+    std::vector<std::string> missing;
+    for (const std::string& name : needed) {
+        if (!custom.contains(name)) missing.push_back(name);
+    }
+    if (missing.empty()) return true;
+    std::string options;
+    for (const std::string& name : missing)
+        options += (options.empty() ? "" : " ") + ("--param " + printable(name) + "=VALUE");
+    const bool one = missing.size() == 1;
+    std::string message = "state `" + printable(state) + "` needs " +
+                          (one ? "the parameter " : "the parameters ") + name_list(missing) +
+                          ", which the mod's code supplies: give " + options +
+                          " (Forge throws \"Couldn't resolve parameter value\" without " +
+                          (one ? "it" : "them") + ")";
+    if (needed.size() != missing.size()) message += "; its tree reads " + name_list(needed);
+    print_error(message);
+    return false;
 }
 
 std::string usable_states(const StateMachine& machine) {
@@ -94,7 +148,9 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     if (!machine) return status;
     CustomParameters custom;
     StateSampleRequest request;
-    if (!parse_params(s.params, custom) || !choose_state(*machine, s, request.state, s.name)) {
+    if (!parse_params(s.params, custom) || !params_used(*machine, custom, s.name) ||
+        !choose_state(*machine, s, request.state, s.name) ||
+        !params_given(*machine, custom, request.state)) {
         return kExitUsage;
     }
     request.times = s.request.times;

@@ -21,22 +21,6 @@ void add_unique(std::vector<std::string>& into, const std::string& name) {
     if (std::find(into.begin(), into.end(), name) == into.end()) into.push_back(name);
 }
 
-// The parameters `value` reads that the file does not define, following the ones it does.
-void code_parameters_of(const TimeValue& value, const StateMachine& machine,
-                        std::set<std::string>& seen, std::vector<std::string>& out) {
-    if (value.form == TimeValue::Form::parameter) {
-        if (!seen.insert(value.name).second) return;
-        if (const TimeValue* defined = machine.parameter(value.name)) {
-            code_parameters_of(*defined, machine, seen, out);
-        } else {
-            add_unique(out, value.name);
-        }
-        return;
-    }
-    for (const TimeValue& argument : value.arguments)
-        code_parameters_of(argument, machine, seen, out);
-}
-
 bool is_constant(const ClipNode& node) {
     return node.values.empty() || node.values[0].form == TimeValue::Form::constant;
 }
@@ -46,8 +30,7 @@ bool is_constant(const ClipNode& node) {
 void Handler::collect_event_sources() {
     using Names = std::vector<std::string>;
     auto with_time = [this](Names code, const TimeValue& value) {
-        std::set<std::string> seen;
-        code_parameters_of(value, machine_, seen, code);
+        add_code_parameters(value, machine_, code);
         return code;
     };
     auto note_state = [](auto& source, const std::string& state, const Names& code) {
