@@ -141,5 +141,29 @@ TEST(PlotCli, UserTextIsEscapedAndPrintable) {
     EXPECT_EQ(run.out.find("<b>"), std::string::npos);
 }
 
+// An event no poll fires (A718: exactly 1 in a clip that does not loop) is drawn as never
+// firing; the same event in a looping clip fires through the wrap and is drawn as usual.
+TEST(PlotCli, EventsThatNeverFireAreMarked) {
+    const testing::TempPack dir("plot-never");
+    const std::string file = dir.write("a.json", R"({
+  "joints": {"j": {"0": [1]}},
+  "clips": {
+    "shut": {"loop": false, "joint_clips": {"j": [{"variable": "offset_x", "type": "uniform",
+      "interpolation": "linear", "samples": [0, 1]}]}, "events": {"1": "closed"}},
+    "swing": {"loop": true, "joint_clips": {"j": [{"variable": "offset_x", "type": "uniform",
+      "interpolation": "linear", "samples": [0, 1]}]}, "events": {"1": "swung"}}}
+})");
+    const auto run = run_armlint({"plot", file});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find(R"(<g class="event never" data-event="closed" data-time="1" )"
+                           R"(data-fires="never">)"),
+              std::string::npos)
+        << run.out;
+    EXPECT_NE(run.out.find("closed @ 1 (never fires)"), std::string::npos);
+    EXPECT_NE(run.out.find(R"(<g class="event" data-event="swung" data-time="1">)"),
+              std::string::npos);
+    EXPECT_EQ(run.out.find("swung @ 1 (never fires)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace armlint

@@ -100,6 +100,9 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
     EXPECT_EQ(counts["C301"], 1);
     EXPECT_EQ(counts["J208"], 2);
     EXPECT_EQ(counts["E507"], 17);
+    // EmergingTechnology's harvesterarm has four `!action:` events at exactly 1 in clips that
+    // do not loop: no poll fires them (A718; `sample --poll 3.9:4.1,0:4` fires nothing).
+    EXPECT_EQ(counts["A718"], 4);
     // Across files: 6 armatures without a model (Forge never loads them), 6 element indices
     // past the end of the model's elements in 5 armatures (the joint moves nothing), and one
     // armature path with upper-case letters (never found in a jar). tests/pack_test.cpp has
@@ -134,12 +137,13 @@ TEST_F(Corpus, ReportsTheRealBugsAndNoOtherProblems) {
                                  "blockCrusher.json A710 9:39 /clips/starting/1",
                                  "blockCrusher.json A703 20:5 /transitions/stopped",
                                  "blockCrusher.json A717 11:64 /clips/stopping/3",
+                                 "harvesterarm.json A718 107:17 /clips/n90/events/1.0",
                                  "anidemo.json A715 6:26 /clips/default/1",
                                  "phenomena_asm.json K101 21:9 /transitions/default"}) {
         EXPECT_NE(std::find(problems.begin(), problems.end(), expected), problems.end())
             << expected << " in " << ::testing::PrintToString(problems);
     }
-    EXPECT_EQ(problems.size(), 70u) << ::testing::PrintToString(problems);
+    EXPECT_EQ(problems.size(), 74u) << ::testing::PrintToString(problems);
     for (const char* expected :
          {"myanim_arm.json M602 4:18 ", "myanim_arm.json M602 5:18 ",
           "harvesterarm.json M602 33:13 ", "harvesterarm.json M602 46:13 ",

@@ -63,4 +63,5 @@
 {"A711", 3, 24, "/parameters/progress/1"},  // parameter-from-code
 {"A713", 4, 15, "/clips/closed"},  // reference-cycle
 {"A714", 4, 5, "/clips/identity"},  // unreachable-identity-name
+{"A718", 34, 9, "/clips/open/events/1"},  // event-never-fires
 {"A712", 3, 24, "/parameters/progress/1"},  // undefined-parameter (with asm-parameters declared)

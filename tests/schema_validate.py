@@ -84,6 +84,7 @@ BEYOND_SCHEMA = {
     "angle-without-axis": "a rule about the combination of a joint's variables",
     "axis-without-angle": "a rule about the combination of a joint's variables",
     "duplicate-event-time": "two different keys that parse to the same float32",
+    "event-never-fires": "depends on the enclosing clip's loop and on Forge's event polling",
 }
 
 # Infos: the file is fine, so the schema must accept it.

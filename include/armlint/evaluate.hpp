@@ -146,4 +146,12 @@ struct FiredEvent {
 // The events pastEvents(last_poll_time, time) returns, newest first.
 EvalResult<std::vector<FiredEvent>> past_events(const Clip& clip, float last_poll_time, float time);
 
+// For each event of `clip` (Clip::events order), whether some pastEvents poll can fire it,
+// decided by polling the clip's events over the windows that could (event_reach.cpp). False
+// only for an event time in [0, 1] that none fires, such as exactly 1 in a clip that does not
+// loop. Non-finite and out-of-range times, an event a later one of the same time replaces, and
+// every event of a clip with more than kMaxReachEvents events count as reachable.
+inline constexpr std::size_t kMaxReachEvents = 64;
+std::vector<bool> reachable_events(const Clip& clip);
+
 }  // namespace armlint

@@ -109,9 +109,9 @@ enum class RuleId : std::uint16_t {
     model_clip_not_found,
     armature_without_clips,
     transition_event_target,
+    event_never_fires,
 };
-inline constexpr std::size_t kRuleCount =
-    static_cast<std::size_t>(RuleId::transition_event_target) + 1;
+inline constexpr std::size_t kRuleCount = static_cast<std::size_t>(RuleId::event_never_fires) + 1;
 
 struct Rule {
     RuleId id;

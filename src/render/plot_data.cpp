@@ -170,6 +170,11 @@ PlotClip plot_clip(const Clip& clip, const std::vector<std::string>& joints) {
     out.error = clip_init_error(clip);
     if (out.error) return out;
     out.events = stored_events(clip);
+    Clip stored{clip.name, clip.loop, {}, {}};
+    for (const StoredEvent& event : out.events)
+        stored.events.push_back(Event{event.time, event.text});
+    for (bool reachable : reachable_events(stored))
+        out.never_fires.push_back(!reachable);
     for (const JointClip& joint_clip : clip.joint_clips) {
         if (!joints.empty() &&
             std::find(joints.begin(), joints.end(), joint_clip.joint) == joints.end()) {

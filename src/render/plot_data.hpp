@@ -52,6 +52,7 @@ struct PlotClip {
     std::string name;
     bool loop = false;
     std::vector<StoredEvent> events;
+    std::vector<bool> never_fires;   // per event: no poll fires it (reachable_events, A718)
     std::vector<PlotChart> charts;   // joints in joint_clips order, groups in enum order
     std::optional<EvalError> error;  // the clip fails to initialise
 };

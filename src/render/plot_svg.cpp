@@ -173,10 +173,15 @@ void render_events(std::string& out, const PlotClip& clip) {
     const double bottom = clip_height(clip) - 20;
     double last_x = -1e9;
     int row = 0;
-    for (const StoredEvent& event : clip.events) {
+    for (std::size_t i = 0; i < clip.events.size(); ++i) {
+        const StoredEvent& event = clip.events[i];
         const bool on_axis = std::isfinite(event.time) && event.time >= 0 && event.time <= 1;
-        out += fmt::format(R"(<g class="event" data-event="{}" data-time="{}">)",
-                           escape_markup(event.text), format_float(event.time));
+        // An event no poll fires (A718) is drawn greyed, and says so.
+        const bool never = i < clip.never_fires.size() && clip.never_fires[i];
+        out += fmt::format(R"(<g class="event{}" data-event="{}" data-time="{}"{}>)",
+                           never ? " never" : "", escape_markup(event.text),
+                           format_float(event.time), never ? R"( data-fires="never")" : "");
+        const std::string suffix = never ? " (never fires)" : "";
         if (on_axis) {
             const double x = x_of(event.time);
             row = x - last_x < 110 ? 1 - row : 0;  // stagger labels that would overlap
@@ -184,9 +189,9 @@ void render_events(std::string& out, const PlotClip& clip) {
             const double label_y = kHeaderHeight - 22 + 12.0 * row;
             out += fmt::format(R"(<line x1="{0}" x2="{0}" y1="{1}" y2="{2}"/>)", number(x),
                                number(label_y + 3), number(bottom));
-            out +=
-                fmt::format(R"(<text x="{}" y="{}">{} @ {}</text>)", number(x + 3), number(label_y),
-                            escape_markup(event.text), format_float(event.time));
+            out += fmt::format(R"(<text x="{}" y="{}">{} @ {}{}</text>)", number(x + 3),
+                               number(label_y), escape_markup(event.text), format_float(event.time),
+                               suffix);
         } else {
             out += fmt::format(R"(<text x="{}" y="{}">{} @ {} (outside the axis)</text>)",
                                kLeft + kPlotWidth - 200, kHeaderHeight - 22,
@@ -245,6 +250,8 @@ constexpr const char* kPlotCss =
     ".armlint-plot .sample{stroke:#fff;stroke-width:1}"
     ".armlint-plot .event line{stroke:#c0392b;stroke-dasharray:2 2}"
     ".armlint-plot .event text{fill:#c0392b;font-size:11px}"
+    ".armlint-plot .event.never line{stroke:#999}"
+    ".armlint-plot .event.never text{fill:#999;font-style:italic}"
     ".armlint-plot .legend{font-size:12px}"
     ".armlint-plot .error{fill:#b00;font-weight:bold}";
 

@@ -167,3 +167,15 @@
  "Use a state's name, or add the edge to `transitions`.",
  R"("0.5": "!transition:closed" without "open": ["closed"] in transitions)",
  R"("0.5": "!transition:closed" with "open": ["closed"] in transitions)", ""},
+{event_never_fires, "A718", "event-never-fires", W, VAL,
+ "An event that no poll of the clip can fire.",
+ "An animation state machine polls a clip's events over the window between two frames; only "
+ "the fractional parts of the window's ends count. In a clip that does not loop, an event at "
+ "exactly `1` is never inside a window: armlint polls the clip with the windows that could "
+ "fire it, as Forge's pastEvents does, and none does.",
+ "Forge's pastEvents starts at the newest event not after the window's end (whose fraction is "
+ "below 1) and only goes back: the event never fires, and a `!transition:` there never "
+ "happens. In a looping clip the same event fires through the wrap to the last event.",
+ "Move the event just below 1 (e.g. `0.99`), or make the clip loop.",
+ R"("loop": false, ...{"1": "opened"})", R"("loop": false, ...{"0.99": "opened"})",
+ R"("loop": true, ...{"0.5": "opened"})"},

@@ -68,6 +68,7 @@ void Handler::end_clip(const json::Frame& frame) {
         }
     }
     clip_.pending_single_sample_linear.clear();
+    check_reachable_events();
     const auto& g = grammar();
     const bool complete =
         frame.has_field(g.field_index(id(Node::clip), id(Node::joint_clip_map))) &&

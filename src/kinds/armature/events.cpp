@@ -26,6 +26,7 @@ std::string plain_time(float time) {
 void Handler::start_events(const json::Frame& frame) {
     clip_.event_times.clear();
     clip_.event_key_ends.clear();
+    clip_.event_pointers.clear();
     clip_.event_model_index.clear();
     clip_.event_owner.clear();
     clip_.event_entries = 0;
@@ -128,6 +129,7 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
     entry.user = clip_.event_times.size();
     clip_.event_times.push_back(*time);
     clip_.event_key_ends.push_back(span.end);
+    clip_.event_pointers.push_back(walker_.value_pointer());
     clip_.event_owner.push_back(map.entry);
     if (current_clip_index_ < facts_.clips.size()) {
         auto& events = facts_.clips[current_clip_index_].events;
@@ -184,6 +186,31 @@ void Handler::on_event_text(const json::Scalar& value) {
     }
     if (current_clip_ && current_event_ < current_clip_->events.size()) {
         current_clip_->events[current_event_].text = std::move(text);
+    }
+}
+
+// A718: an event time in [0, 1] that no poll fires (exactly 1 in a clip that does not loop),
+// decided by the evaluator polling the clip's events (reachable_events).
+void Handler::check_reachable_events() {
+    Clip probe{clip_.name, clip_.loop.value_or(false), {}, {}};
+    for (float time : clip_.event_times)
+        probe.events.push_back(Event{time, {}});
+    const std::vector<bool> reachable = reachable_events(probe);
+    for (std::size_t i = 0; i < reachable.size(); ++i) {
+        if (reachable[i]) continue;
+        std::string text;
+        const std::size_t model = clip_.event_model_index[i];
+        if (current_clip_index_ < facts_.clips.size() &&
+            model < facts_.clips[current_clip_index_].events.size()) {
+            text = facts_.clips[current_clip_index_].events[model].text;
+        }
+        Diagnostic* d = walker_.report(
+            RuleId::event_never_fires, Span::string_token(clip_.event_key_ends[i]),
+            clip_.event_pointers[i],
+            fmt::format("the event `{}` at {} never fires: no poll of clip `{}`{} reaches it",
+                        shown(text), plain_time(clip_.event_times[i]), shown(clip_.name),
+                        probe.loop ? "" : ", which does not loop,"));
+        if (d != nullptr) d->help = R"(move it just below 1 (`"0.99"`), or add `"loop": true`)";
     }
 }
 

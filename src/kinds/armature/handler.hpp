@@ -75,6 +75,7 @@ class Handler : public json::KindHandler {
         std::size_t event_entries = 0;
         std::vector<float> event_times;  // distinct times (Float.compareTo equality)
         std::vector<std::size_t> event_key_ends;
+        std::vector<std::string> event_pointers;
         std::vector<std::size_t> event_model_index;
         std::vector<std::uint32_t> event_owner;  // the raw key whose value is each event's text
         std::size_t events_begin = 0;
@@ -109,6 +110,7 @@ class Handler : public json::KindHandler {
     void on_loop(const json::Scalar& value);
     void end_clip(const json::Frame& frame);
     // events.cpp
+    void check_reachable_events();
     void start_events(const json::Frame& frame);
     void on_event_time(const json::Frame& map, std::string_view key, json::KeyEntry& entry,
                        bool duplicate, bool plain);
