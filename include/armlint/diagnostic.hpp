@@ -26,6 +26,8 @@ enum class SpanStart : std::uint8_t {
 // the diagnostic belongs to, so one file's checks never need to know their own id.
 using FileId = std::uint32_t;
 inline constexpr FileId kThisFile = 0;
+// A file that does not exist (a missing model): a related location that is a path alone.
+inline constexpr FileId kNoFile = ~FileId{0};
 
 struct Span {
     std::size_t begin = 0;  // byte offset of the first byte (when start == exact)
@@ -60,6 +62,12 @@ struct Related {
     std::string path;
 
     static Related at(Span span, std::string message) { return {span, std::move(message), {}, {}}; }
+    // The path of a file that does not exist, with no line (kNoFile).
+    static Related missing_file(std::string path, std::string message) {
+        Span nowhere;
+        nowhere.file = kNoFile;
+        return {nowhere, std::move(message), {}, std::move(path)};
+    }
 };
 
 // A fix is byte-range edits of the file the diagnostic belongs to (clang's fix-its), made where
@@ -99,6 +107,9 @@ struct Diagnostic {
     std::string help;  // how to fix it ("did you mean `offset_x`?"); may be empty
     std::string note;  // what Forge does with it; defaults to the rule's Forge text
     std::vector<Related> related;
+    // What several diagnostics of one rule have in common (`mod:block/x, which has no model`):
+    // the text summary counts them under it. Empty: the diagnostic stands alone.
+    std::string cause;
     Location location;  // filled by locate()
     // Set when a later duplicate key discards the value this diagnostic is about (Forge
     // never binds it), so the diagnostic is not reported.

@@ -86,4 +86,8 @@ std::string summary_line(const Summary& summary);
 // files --fix may rewrite (not archive members); empty when none has a fix.
 std::string fixable_line(const std::vector<FileReport>& reports);
 
+// `A715: 17 references to mod:block/x, which has no model`: one line per rule and cause
+// (Diagnostic::cause) shared by two or more diagnostics, in first-seen order; empty if none.
+std::string cause_lines(const std::vector<FileReport>& reports);
+
 }  // namespace armlint

@@ -77,7 +77,9 @@ void locate_related(const SourceManager& sources, std::vector<Diagnostic>& diagn
     std::map<FileId, std::vector<Related*>> by_file;
     for (Diagnostic& d : diagnostics) {
         for (Related& r : d.related) {
-            if (r.span.file != kThisFile) by_file[r.span.file].push_back(&r);
+            if (r.span.file != kThisFile && r.span.file != kNoFile) {
+                by_file[r.span.file].push_back(&r);
+            }
         }
     }
     for (auto& [file, related] : by_file) {

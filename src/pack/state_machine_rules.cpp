@@ -133,12 +133,19 @@ class StateMachineRules {
             return;
         }
         if (index_.find(machine.tree, "models", loc) == nullptr) {
-            not_found(machine, ref,
-                      fmt::format("there is no model `assets/{}/models/{}.json`, so Forge never "
-                                  "reads the armature",
-                                  printable(loc.domain), printable(loc.path)),
-                      "add the block model of the same name (Forge reads armatures through "
-                      "their model)");
+            const std::string model =
+                fmt::format("assets/{}/models/{}.json", printable(loc.domain), printable(loc.path));
+            Diagnostic d = make(
+                RuleId::model_clip_not_found, ref,
+                fmt::format("`{}` finds no clip: there is no model `{}`, so Forge never reads the "
+                            "armature",
+                            written(ref), model));
+            d.help =
+                "add the block model of the same name (Forge reads armatures through their model)";
+            d.related.push_back(Related::missing_file(model, "the model Forge looks for"));
+            d.cause = fmt::format("{}:{}, which has no model", printable(loc.domain),
+                                  printable(loc.path));
+            add(machine, std::move(d));
             return;
         }
         const FileFacts* read = read_(*armature);
@@ -168,8 +175,14 @@ class StateMachineRules {
             Diagnostic d = make(RuleId::model_clip_not_found, ref,
                                 fmt::format("the armature `{}` has no clip `{}`", shown_armature,
                                             printable(ref.clip)));
-            d.help = did_you_mean(ref.clip, names, "its clips are");
-            d.related.push_back(related_in(*armature, Span::exact_range(0, 1), "the armature"));
+            d.help = did_you_mean(ref.clip, names, "its clips are ");
+            // The armature's clips (its first one), rather than the file's first byte.
+            d.related.push_back(a.clips.empty()
+                                    ? related_in(*armature, Span::exact_range(0, 1), "the armature")
+                                    : related_in(*armature, a.clips.front().span,
+                                                 "the armature's clips start here"));
+            d.cause = fmt::format("{}:{}, whose armature lacks the clip", printable(loc.domain),
+                                  printable(loc.path));
             add(machine, std::move(d));
             return;
         }

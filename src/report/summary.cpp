@@ -75,6 +75,34 @@ std::string summary_line(const Summary& s) {
     return line;
 }
 
+std::string cause_lines(const std::vector<FileReport>& reports) {
+    struct Group {
+        RuleId rule;
+        std::string cause;
+        std::size_t count;
+    };
+    std::vector<Group> groups;  // first-seen order
+    for (const FileReport& report : reports) {
+        for (const Diagnostic& d : report.diagnostics) {
+            if (d.cause.empty()) continue;
+            auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+                return g.rule == d.rule && g.cause == d.cause;
+            });
+            if (it == groups.end()) {
+                groups.push_back({d.rule, d.cause, 1});
+            } else {
+                ++it->count;
+            }
+        }
+    }
+    std::string out;
+    for (const Group& g : groups) {
+        if (g.count < 2) continue;
+        out += fmt::format("{}: {} references to {}\n", rule_info(g.rule).code, g.count, g.cause);
+    }
+    return out;
+}
+
 std::string fixable_line(const std::vector<FileReport>& reports) {
     std::size_t safe = 0, unsafe = 0;
     for (const FileReport& report : reports) {

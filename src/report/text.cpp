@@ -63,8 +63,14 @@ void render_diagnostic(std::string& out, const std::string& path, const Diagnost
                                r.location.start.line, r.location.start.column, r.message);
             continue;
         }
-        // A place in another file: its own excerpt, under its path.
+        // A place in another file: its own excerpt, under its path. A file that does not
+        // exist has its path alone.
         const Location& at = r.location;
+        if (at.start.line == 0) {
+            out += fmt::format("{}{}::: {}{}\n{}{} = {}{}\n", p.blue, gutter, p.reset, r.path,
+                               p.blue, gutter, p.reset, r.message);
+            continue;
+        }
         const std::string line_number = std::to_string(at.start.line);
         const std::string pad(std::max(gutter.size(), line_number.size()), ' ');
         out += fmt::format("{}{}::: {}{}:{}:{}\n", p.blue, pad, p.reset, r.path, at.start.line,
@@ -113,6 +119,7 @@ std::string render_text(const std::vector<FileReport>& reports, const ReportOpti
         }
     }
     if (!options.quiet) {
+        out += cause_lines(reports);
         out += summary_line(summarize(reports)) + "\n";
         if (const std::string line = fixable_line(reports); options.fix_hint && !line.empty()) {
             out += line + "\n";

@@ -6,7 +6,8 @@
  "`assets/<ns>/models/<P>.json` (same namespace and sub-path). Without that model nothing "
  "ever loads the armature.",
  "The vanilla model loader never asks for the file: no clip of it can play, and a state "
- "machine's `<model>@<clip>` reference finds no clip (an identity clip).",
+ "machine's `<model>@<clip>` reference finds no clip (an identity clip). The armature's other "
+ "findings stay reported: they are what Forge does once the model exists.",
  "Rename the armature (or the model) so their paths below `armatures/` and `models/` are "
  "the same.",
  "armatures/block/chest_lid.json, models/block/chest.json",

@@ -114,7 +114,7 @@ void Handler::head(bool is_clip, const json::Scalar& value) {
                                            ? fmt::format("`{}` is not a clip form", shown(text))
                                            : "a clip array must start with its form's name");
         if (d != nullptr) {
-            d->help = did_you_mean(text, kClipHeads, "a clip array starts with one of");
+            d->help = did_you_mean(text, kClipHeads, "a clip array starts with one of ");
             d->note = "The form names are case-sensitive.";
         }
         return;
