@@ -2,6 +2,8 @@
 // input(t), each joint's transformation decomposed, interpolated and multiplied back.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "armlint/evaluate_state_machine.hpp"
 #include "support/state_machines.hpp"
 
@@ -37,7 +39,8 @@ Armature armature() {
                true,
                {JointClip{"j", {fixed(Variable::axis_z, 1), fixed(Variable::angle, 0)}}},
                {}};
-    return Armature{{Joint{"j", {JointElement{0, {1.0f}}}}}, {turn, spin, still}};
+    Clip slide{"slide", true, {JointClip{"j", {linear(Variable::offset_x, {0, 1})}}}, {}};
+    return Armature{{Joint{"j", {JointElement{0, {1.0f}}}}}, {turn, spin, still, slide}};
 }
 
 struct Fixture {
@@ -109,6 +112,34 @@ TEST(Slerp, HalfwayBetweenNoTurnAndAnEighthTurnIsASixteenthTurn) {
     const float s = 0.38268343f;  // sin(22.5°)
     const Matrix4 expected = {c, -s, 0, 0.25f, s, c, 0, -0.10355339f, 0, 0, 1, 0, 0, 0, 0, 1};
     expect_near(f.joint(blend, 0.5f), expected, kTolerance, "a sixteenth turn");
+}
+
+// By hand, Forge's quirk: `slide` at 0 is the identity pose with no axis, which passes every
+// compose()/blockCenterToCorner() shortcut, so Forge slerps its own parts: the rotation is the
+// all-zero quaternion (AxisAngle4f without an axis). Quat4f.interpolate from it (dot 0, so
+// om = π/2) gives sin(π/4)·q: the quarter-turn's q = (0, 0, sin 22.5°, cos 22.5°) scaled by
+// 0.70710678, whose matrix is no rotation: m00 = 1 - 2z² = 0.8535534, m01 = -2wz = -0.35355339.
+// The translation is half the spin's (0.5, -0.20710678, 0) as above.
+TEST(Slerp, ARotationlessIdentityPoseBlendsAsTheZeroQuaternion) {
+    Fixture f;
+    const ClipNode blend = slerp(model_clip("mod:block/x", "slide"),
+                                 model_clip("mod:block/x", "spin"), identity_value(), number(0.5f));
+    // `slide` is sampled at 0 (its offset is 0 there), `spin` at 0.5: the input maps both.
+    const ClipNode at_half = slerp(apply(model_clip("mod:block/x", "slide"), number(0)),
+                                   apply(model_clip("mod:block/x", "spin"), number(0.5f)),
+                                   identity_value(), number(0.5f));
+    const Matrix4 expected = {0.8535534f,  -0.35355339f,
+                              0,           0.25f,
+                              0.35355339f, 0.8535534f,
+                              0,           -0.10355339f,
+                              0,           0,
+                              1,           0,
+                              0,           0,
+                              0,           1};
+    expect_near(f.joint(at_half, 0.0f), expected, kTolerance, "from the zero quaternion");
+    // Not a 22.5-degree rotation, which a decomposed identity would have given.
+    EXPECT_GT(std::fabs(f.joint(at_half, 0.0f)[0] - 0.92387953f), 0.05f);
+    EXPECT_TRUE(f.joint(blend, 0.0f) != f.joint(blend, 0.5f));
 }
 
 TEST(Slerp, ErrorsOfEitherSideAndOfItsTimesAreForges) {

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string_view>
 
 #include "armlint/evaluate.hpp"
 
@@ -70,5 +72,25 @@ Matrix4 from_all_components(const Components& components);
 
 // The parts of a.slerp(b, progress): translations and scales lerped, rotations slerped.
 Components slerp(const Components& from, const Components& to, float progress);
+
+// A TRSRTransformation object: its matrix, and its parts when it was built from them (Forge's
+// `full`); otherwise a slerp decomposes the matrix.
+struct Transformation {
+    Matrix4 matrix{};
+    std::optional<Components> components;
+
+    Components parts() const { return components ? *components : decompose(matrix); }
+};
+
+// MBJointClip.apply(t) as the object Forge returns (transform.cpp): the identity pose with no
+// pivot passes every compose() and blockCenterToCorner() shortcut, so Forge returns the
+// transformation built from its parts (a rotation without an axis is the all-zero quaternion);
+// every other pose is a new matrix.
+Transformation pose_transformation(const JointPose& pose);
+
+// MBClip.apply(joint).apply(t) as that object; a joint the clip does not animate is Forge's
+// static identity (decomposed from its matrix).
+EvalResult<Transformation> clip_joint_transformation(const Clip& clip, std::string_view joint,
+                                                     float t);
 
 }  // namespace armlint::trsr

@@ -18,12 +18,7 @@ namespace {
 
 using asm_eval::ClipWalk;
 
-struct Transformation {
-    Matrix4 matrix{};
-    std::optional<trsr::Components> components;  // built from parts (a slerp result)
-
-    trsr::Components parts() const { return components ? *components : trsr::decompose(matrix); }
-};
+using trsr::Transformation;
 
 // MathHelper.clamp(value, 0, 1): NaN passes through.
 float clamp_progress(float value) {
@@ -58,9 +53,7 @@ EvalResult<Transformation> joint_of_form(const ClipNode& node, const std::string
         case ClipNode::Form::model: {
             const ClipPlay play = walk.resolve_model(node);
             if (play.plays_identity()) return Transformation{identity_matrix(), std::nullopt};
-            EvalResult<Matrix4> matrix = clip_joint_transform(*play.clip, joint, time);
-            if (!matrix) return matrix.error();
-            return Transformation{*matrix, std::nullopt};
+            return trsr::clip_joint_transformation(*play.clip, joint, time);
         }
         case ClipNode::Form::reference: {
             EvalResult<const ClipNode*> target = walk.open_reference(node.name);

@@ -9,6 +9,40 @@ Matrix4 identity_matrix() {
     return vecmath::identity();
 }
 
+namespace trsr {
+
+Transformation pose_transformation(const JointPose& pose) {
+    const vecmath::Quat rotation = vecmath::quat_from_axis_angle(pose.axis, pose.angle_radians);
+    const Matrix4 base = from_components(pose.translation, rotation, pose.scale);
+    const bool no_pivot = pose.pivot[0] == 0 && pose.pivot[1] == 0 && pose.pivot[2] == 0;
+    if (no_pivot && is_identity(base)) {
+        // T(0).compose(base) and base.compose(T(-0)) return base, and blockCenterToCorner
+        // returns an identity unchanged: the object built from translation, rotation, scale.
+        Components parts;
+        parts.translation = pose.translation;
+        parts.left = rotation;
+        parts.scale = pose.scale;
+        return Transformation{base, parts};
+    }
+    return Transformation{pose_matrix(pose), std::nullopt};
+}
+
+EvalResult<Transformation> clip_joint_transformation(const Clip& clip, std::string_view joint,
+                                                     float t) {
+    if (auto error = clip_init_error(clip)) return *error;
+    const JointClip* joint_clip = find_joint_clip(clip, joint);
+    if (joint_clip == nullptr) return Transformation{identity_matrix(), std::nullopt};
+    EvalResult<JointPose> pose = evaluate_joint_clip(*joint_clip, clip.loop, t);
+    if (!pose) {
+        EvalError error = pose.error();
+        error.clip = clip.name;
+        return error;
+    }
+    return pose_transformation(*pose);
+}
+
+}  // namespace trsr
+
 Matrix4 pose_matrix(const JointPose& pose) {
     vecmath::Quat rotation = vecmath::quat_from_axis_angle(pose.axis, pose.angle_radians);
     Matrix4 base = trsr::from_components(pose.translation, rotation, pose.scale);
