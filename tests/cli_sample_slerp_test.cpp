@@ -62,6 +62,21 @@ TEST(SampleSlerpCli, JsonAndCsvCarryTheSameMatrices) {
         << csv.out;
 }
 
+TEST(SampleSlerpCli, JointsAreThoseEitherSideAnimates) {
+    std::vector<std::string> args = opening_args("csv");
+    args.insert(args.end(), {"--joint", "lid"});
+    const auto lid = run_armlint(args);
+    EXPECT_EQ(lid.exit_code, 0) << lid.err;
+    EXPECT_NE(lid.out.find("\nstate:opening,0.75,lid,m11,0.9659258\n"), std::string::npos);
+    args.back() = "hinge";
+    const auto hinge = run_armlint(args);
+    EXPECT_EQ(hinge.exit_code, 2);
+    EXPECT_NE(hinge.err.find("no joint `hinge` in the clips state `opening` blends; its joints "
+                             "are: lid"),
+              std::string::npos)
+        << hinge.err;
+}
+
 TEST(SampleSlerpCli, TheCorpusSlerpStatesAreEvaluated) {
     const std::string corpus = std::string(ARMLINT_SHARED_DIR) + "/corpus/";
     if (!std::filesystem::is_directory(corpus)) GTEST_SKIP() << corpus << " is not here";

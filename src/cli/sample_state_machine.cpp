@@ -170,6 +170,18 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
             return kExitUsage;
         }
     }
+    if (report.blend) {
+        // --joint names a joint that either side of the blend animates.
+        const std::vector<std::string> joints =
+            clip_tree_joints(*machine->clip(request.state), context);
+        for (const std::string& joint : s.request.joints) {
+            if (std::find(joints.begin(), joints.end(), joint) != joints.end()) continue;
+            print_error("no joint `" + printable(joint) + "` in the clips state `" +
+                        printable(request.state) +
+                        "` blends; its joints are: " + name_list(joints));
+            return kExitUsage;
+        }
+    }
     write_stdout(render_state_sample(report, s.format));
     print_notes(report, armatures);
     std::vector<std::string> errors, not_evaluated;

@@ -32,8 +32,14 @@ SampleRequest armature_request(const StateSampleReport& report, const ClipPlay& 
 
 // Every joint of the blended tree at each time that evaluated, from the root.
 std::vector<TimeSample> blend_samples(const StateSampleReport& report, const ClipNode& root,
-                                      const MachineContext& context) {
-    const std::vector<std::string> joints = clip_tree_joints(root, context);
+                                      const MachineContext& context,
+                                      const std::vector<std::string>& wanted) {
+    std::vector<std::string> joints = clip_tree_joints(root, context);
+    if (!wanted.empty()) {  // --joint: those, in the tree's order
+        std::erase_if(joints, [&](const std::string& j) {
+            return std::find(wanted.begin(), wanted.end(), j) == wanted.end();
+        });
+    }
     std::vector<TimeSample> samples;
     for (const StateTimeSample& t : report.times) {
         if (t.error) continue;
@@ -84,7 +90,7 @@ StateSampleReport sample_state(const MachineContext& context, std::string_view f
     if (!played) return report;
     if (played->plays_blend()) {
         report.blend = true;
-        report.blend_samples = blend_samples(report, *root, context);
+        report.blend_samples = blend_samples(report, *root, context, request.armature.joints);
         return report;
     }
     if (played->model != nullptr) {
