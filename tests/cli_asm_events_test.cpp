@@ -53,7 +53,8 @@ TEST(AsmEvents, TriggerAndSlerpEventsNeedTheirEdges) {
               std::string::npos)
         << found[0].note;
     // opening's slerp plays chest@open as its `to` side, whose event needs opening -> closed.
-    // `held` (a slerp held at 0.5) and `starting` (its edge is listed) fire nothing wrong.
+    // `held` (a slerp held at 0.5), `never` (a trigger_positive whose time is the constant 1,
+    // never negative) and `starting` (its edge is listed) fire nothing wrong.
     EXPECT_EQ(found[1].line, 11);
     EXPECT_NE(found[1].message.find("state `opening` plays `asmpack:block/chest@open`"),
               std::string::npos)
