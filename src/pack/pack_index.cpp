@@ -26,13 +26,6 @@ std::string key(std::string_view tree, std::string_view folder, std::string_view
     return k;
 }
 
-// How messages name a file found on disk: relative to the current directory when below it.
-std::string display_of(const std::string& absolute) {
-    std::error_code ec;
-    const std::string cwd = fs::current_path(ec).generic_string() + "/";
-    return printable(!ec && absolute.starts_with(cwd) ? absolute.substr(cwd.size()) : absolute);
-}
-
 std::string absolute_folder(const std::string& path) {
     std::error_code ec;
     std::string out = fs::absolute(path, ec).lexically_normal().generic_string();
@@ -41,6 +34,12 @@ std::string absolute_folder(const std::string& path) {
 }
 
 }  // namespace
+
+std::string display_of(const std::string& absolute) {
+    std::error_code ec;
+    const std::string cwd = fs::current_path(ec).generic_string() + "/";
+    return printable(!ec && absolute.starts_with(cwd) ? absolute.substr(cwd.size()) : absolute);
+}
 
 std::string tree_of(const std::string& path, const AssetFile& asset, bool in_archive) {
     if (in_archive) {

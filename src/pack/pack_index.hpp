@@ -76,6 +76,9 @@ class PackIndex {
     std::vector<std::string> extra_trees_;
 };
 
+// How messages name a file of a tree: relative to the current directory when below it.
+std::string display_of(const std::string& absolute);
+
 // The tree a file belongs to: for a member "<archive>!/x/assets/...", "<archive>!/x/"; for a
 // file, its absolute folder above `assets/`.
 std::string tree_of(const std::string& path, const AssetFile& asset, bool in_archive);

@@ -157,11 +157,25 @@
  R"(armature: {"joints": {...}, "clips": {"open": {...}}})", ""},
 {transition_event_target, "A717", "transition-event-target", E, PACK,
  "A `!transition:NAME` event the state machine cannot take.",
- "When a state plays an armature clip, each `!transition:NAME` event of that clip makes the "
- "machine go to NAME: NAME must be a state with a clip, and `transitions` must list the "
- "edge from the playing state.",
+ "Each `!transition:NAME` event a state can fire makes the machine go to NAME: NAME must be a "
+ "state with a clip, and `transitions` must list the edge from that state. The events come "
+ "from the armature clips the state's tree plays (directly, through `apply`, either side of a "
+ "`slerp`) and from its `trigger_positive` clips; an `apply` or `slerp` held at a constant "
+ "time fires none.",
  R"(IllegalStateException "unknown state: NAME", or IllegalArgumentException "no transition )"
  R"(from current clip ..." when the event fires: a "Rendering Block Entity" crash.)",
  "Use a state's name, or add the edge to `transitions`.",
  R"("0.5": "!transition:closed" without "open": ["closed"] in transitions)",
  R"("0.5": "!transition:closed" with "open": ["closed"] in transitions)", ""},
+{event_never_fires, "A718", "event-never-fires", W, VAL,
+ "An event that no poll of the clip can fire.",
+ "An animation state machine polls a clip's events over the window between two frames; only "
+ "the fractional parts of the window's ends count. In a clip that does not loop, an event at "
+ "exactly `1` is never inside a window: armlint polls the clip with the windows that could "
+ "fire it, as Forge's pastEvents does, and none does.",
+ "Forge's pastEvents starts at the newest event not after the window's end (whose fraction is "
+ "below 1) and only goes back: the event never fires, and a `!transition:` there never "
+ "happens. In a looping clip the same event fires through the wrap to the last event.",
+ "Move the event just below 1 (e.g. `0.99`), or make the clip loop.",
+ R"("loop": false, ...{"1": "opened"})", R"("loop": false, ...{"0.99": "opened"})",
+ R"("loop": true, ...{"0.5": "opened"})"},

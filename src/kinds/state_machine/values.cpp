@@ -33,7 +33,7 @@ ClipNode Handler::clip_from_string(const json::Scalar& value) {
         clip.location = ref->location;
         clip.name = ref->clip;
         facts_.model_clips.push_back(
-            {ref->location, ref->clip, value.span, walker_.value_pointer(), {}});
+            {ref->location, ref->clip, value.span, walker_.value_pointer(), {}, {}});
         return clip;
     }
     Diagnostic* d = walker_.report(
@@ -114,7 +114,7 @@ void Handler::head(bool is_clip, const json::Scalar& value) {
                                            ? fmt::format("`{}` is not a clip form", shown(text))
                                            : "a clip array must start with its form's name");
         if (d != nullptr) {
-            d->help = did_you_mean(text, kClipHeads, "a clip array starts with one of");
+            d->help = did_you_mean(text, kClipHeads, "a clip array starts with one of ");
             d->note = "The form names are case-sensitive.";
         }
         return;
