@@ -39,7 +39,7 @@ TEST(Policy, SelectorsByCodeNamePrefixAndAll) {
     EXPECT_EQ(rules_matching("V401"), std::vector<RuleId>{RuleId::unknown_variable});
     EXPECT_EQ(rules_matching("unknown-variable"), std::vector<RuleId>{RuleId::unknown_variable});
     EXPECT_EQ(rules_matching("v401"), std::vector<RuleId>{RuleId::unknown_variable});
-    EXPECT_EQ(rules_matching("V4").size(), 10u);
+    EXPECT_EQ(rules_matching("V4").size(), 11u);  // V401-V411
     EXPECT_EQ(rules_matching("ALL").size(), all_rules().size());
     EXPECT_TRUE(rules_matching("X1").empty());
     EXPECT_TRUE(rules_matching("").empty());

@@ -43,6 +43,7 @@
 {"V408", 23, 24, "/clips/open/joint_clips/lid/1/samples"},  // single-sample-linear
 {"V409", 20, 25, "/clips/open/joint_clips/lid/1/variable"},  // angle-without-axis
 {"V410", 14, 25, "/clips/open/joint_clips/lid/0/variable"},  // axis-without-angle
+{"V411", 13, 11, "/clips/open/joint_clips/lid/0"},  // missing-type
 {"E501", 34, 9, "/clips/open/events/half"},  // invalid-event-time
 {"E502", 34, 9, "/clips/open/events/NaN"},  // non-finite-event-time
 {"E503", 34, 9, "/clips/open/events/20"},  // event-time-out-of-range

@@ -46,6 +46,7 @@ STRUCTURAL = {
     "zero-weight": "exclusiveMinimum 2^-150, the largest double whose float is 0 (armlint: a "
                    "warning)",
     "missing-loop": "loop is required (armlint: a warning; Forge reads a missing loop as false)",
+    "missing-type": "type is required (armlint: a warning; Forge never reads type)",
     "loop-as-string": "loop must be a boolean (armlint: a warning)",
     "unknown-variable": "enum of the 14 variables",
     "type-not-uniform": "enum [\"uniform\"]",

@@ -56,6 +56,9 @@ struct Field {
     // The value `check --fix` adds when the field is missing: only where the file means the
     // same with it (what Forge reads for a missing one) or has one evident meaning. Empty: none.
     std::string_view added_when_missing = {};
+    // What Forge does when this field is missing: the note of its diagnostic (the rule's note
+    // covers every field). Empty: the rule's note.
+    std::string_view forge_when_missing = {};
 };
 
 // The numbers a number node takes without an error or a warning. Forge casts every number to a

@@ -77,6 +77,7 @@ enum class RuleId : std::uint16_t {
     single_sample_linear,
     angle_without_axis,
     axis_without_angle,
+    missing_type,
     // E: events
     invalid_event_time,
     non_finite_event_time,

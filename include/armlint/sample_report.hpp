@@ -25,6 +25,9 @@ struct SampleRequest {
     std::vector<std::string> joints;  // joint filter; empty: every joint clip of the clip
     bool with_matrix = false;         // add each joint's 4x4 transform
     bool with_elements = false;       // add the blended transform of every element index
+    // With with_elements: the model's element count when known; indices at or past it name no
+    // element (Forge never asks for them) and are left out.
+    std::optional<std::size_t> model_elements;
     std::vector<PollWindow> poll_windows;
 };
 

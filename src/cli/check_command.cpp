@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "armlint/plural.hpp"
 #include "armlint/report.hpp"
 #include "armlint/utf8.hpp"
 #include "cli/check_settings.hpp"
@@ -65,9 +66,7 @@ void warn_if_nothing_found(const RunSettings& run, const RunResult& result) {
 // After the summary, what the run read of the packs, when it read more than armatures.
 std::string pack_line(const PackSummary& pack) {
     if (pack.models_read == 0 && pack.archives == 0 && pack.matched == 0) return {};
-    auto count = [](std::size_t n, const char* word) {
-        return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-    };
+    auto count = [](std::size_t n, const char* word) { return counted(n, word); };
     std::string line = "pack: " + count(pack.armatures - pack.state_machines, "armature");
     if (pack.state_machines > 0) line += ", " + count(pack.state_machines, "state machine");
     line += ", " + count(pack.models_read, "model") + " read; " + std::to_string(pack.matched) +

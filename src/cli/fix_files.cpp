@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "armlint/plural.hpp"
 #include "armlint/utf8.hpp"
 #include "cli/replace_file.hpp"
 #include "fix/unified_diff.hpp"
@@ -33,9 +34,10 @@ FixResults settle_fixes(const std::vector<FileReport>& reports, bool write) {
         }
         if (report.origin == FileReport::Origin::archive_member) {
             std::fprintf(stderr,
-                         "armlint: note: %s is in an archive: not modified (%zu fixes available; "
+                         "armlint: note: %s is in an archive: not modified (%s available; "
                          "extract it to fix it)\n",
-                         printable(report.path).c_str(), report.fixed.size());
+                         printable(report.path).c_str(),
+                         counted(report.fixed.size(), "fix", "fixes").c_str());
             continue;
         }
         if (!write) {

@@ -2,13 +2,15 @@
 
 #include <fmt/format.h>
 
+#include "armlint/plural.hpp"
+
 #include "cli/commands.hpp"
 
 namespace armlint::cli {
 
 namespace {
 std::string count(std::size_t n, std::string_view word) {
-    return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+    return counted(n, word);
 }
 }  // namespace
 

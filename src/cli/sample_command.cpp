@@ -17,6 +17,7 @@
 #include "cli/checked_armature.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_io.hpp"
+#include "cli/sample_elements.hpp"
 #include "cli/sample_state_machine.hpp"
 #include "cli/terminal.hpp"
 #include "cli/usage.hpp"
@@ -239,7 +240,13 @@ int run_sample(const SampleSettings& s) {
     }
     SampleRequest request;
     if (!build_request(s, request) || !names_exist(*armature, s, name)) return kExitUsage;
+    ModelElements elements;
+    if (s.elements) {
+        elements = model_elements(s.file == "-" ? s.stdin_filename : s.file);
+        request.model_elements = elements.count;
+    }
     const auto errors = stream_report(*armature, name, request, sample_format(s), s.jobs);
+    if (s.elements) note_element_indices(*armature, elements);
     for (const std::string& m : errors)
         std::fprintf(stderr, "error: %s\n", printable(m).c_str());
     return errors.empty() ? kExitClean : kExitErrors;

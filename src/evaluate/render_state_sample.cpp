@@ -22,10 +22,19 @@ namespace armlint {
 
 namespace {
 
+// "transition to closed", "transition to closed throws": the effect in words, for the table and
+// the CSV (JSON keeps the effect's name and the target apart).
 std::string effect_text(const StateEvent& event) {
-    std::string text(state_event_effect_name(event.effect));
-    if (!event.target.empty()) text += " to " + printable(event.target);
-    return text;
+    const std::string to = "transition to " + printable(event.target);
+    if (event.target.empty()) return std::string(state_event_effect_name(event.effect));
+    switch (event.effect) {
+        case StateEvent::Effect::transition:
+            return to;
+        case StateEvent::Effect::failed:
+            return to + " throws";
+        default:
+            return std::string(state_event_effect_name(event.effect)) + " (" + to + ")";
+    }
 }
 
 std::string plays_line(const StateSampleReport& report) {
@@ -228,9 +237,7 @@ std::string render_csv(const StateSampleReport& report) {
         csv_row(out, clip, to, "poll" + window, "fired", std::to_string(p.poll.events.size()));
         for (const StateEvent& e : p.poll.events) {
             csv_row(out, clip, to, "event" + window, e.event.text, format_float(e.event.offset));
-            csv_row(out, clip, to, "effect" + window, e.event.text,
-                    std::string(state_event_effect_name(e.effect)) +
-                        (e.target.empty() ? "" : " to " + e.target));
+            csv_row(out, clip, to, "effect" + window, e.event.text, effect_text(e));
         }
         csv_row(out, clip, to, "poll" + window, "state_after", p.poll.state_after);
         if (p.poll.error) csv_row(out, clip, to, "poll" + window, "error", p.poll.error->message());

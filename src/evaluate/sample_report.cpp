@@ -29,9 +29,13 @@ JointSample sample_joint(const Clip& clip, const JointClip& joint_clip, float t,
     return sample;
 }
 
-std::vector<ElementSample> sample_elements(const Armature& armature, const Clip& clip, float t) {
+std::vector<ElementSample> sample_elements(const Armature& armature, const Clip& clip, float t,
+                                           std::optional<std::size_t> model_elements) {
     std::vector<ElementSample> elements;
     for (std::int32_t index : element_indices(armature)) {
+        if (model_elements && (index < 0 || static_cast<std::size_t>(index) >= *model_elements)) {
+            continue;
+        }
         ElementSample element;
         element.index = index;
         EvalResult<std::optional<Matrix4>> matrix = element_transform(armature, clip, index, t);
@@ -53,7 +57,8 @@ TimeSample sample_time(const Armature& armature, const Clip& clip, float t,
         if (!wanted(request.joints, joint_clip.joint)) continue;
         sample.joints.push_back(sample_joint(clip, joint_clip, t, request.with_matrix));
     }
-    if (request.with_elements) sample.elements = sample_elements(armature, clip, t);
+    if (request.with_elements)
+        sample.elements = sample_elements(armature, clip, t, request.model_elements);
     return sample;
 }
 

@@ -31,9 +31,9 @@ std::optional<EvalError> transition_error(const StateMachine& machine, const std
     }
     if (!has_edge(machine, current, target)) {
         return asm_eval::state_machine_error(
-            EvalErrorKind::no_transition, "no transition from current clip \"" + current +
-                                              "\" to the clip \"" + target +
-                                              "\" found.: Forge throws IllegalArgumentException");
+            EvalErrorKind::no_transition,
+            "Forge throws IllegalArgumentException \"no transition from current clip \"" + current +
+                "\" to the clip \"" + target + "\" found.\"");
     }
     return std::nullopt;
 }

@@ -109,7 +109,12 @@ void WalkerCore::report_duplicate_key(const NodeSpec& s, std::string_view key, S
                 "still fails the load.";
             break;
         case DuplicateKeys::merged:
-            d->note = "Forge merges both copies; write them as one.";
+            d->note =
+                "Forge merges the two copies: the state keeps the transitions of both, so "
+                "deleting one loses its edges.";
+            d->help = fmt::format(
+                "write one entry with the targets of both copies, `\"{}\": [\"a\", \"b\"]`",
+                shown(key));
             break;
     }
 }
@@ -129,6 +134,9 @@ void WalkerCore::report_missing_fields(const Frame& frame, std::string_view name
             d->fix = fix::one_edit(
                 Applicability::safe,
                 Edit::insert(last_token_end_, frame.has_key ? ", " + member : member));
+        }
+        if (d != nullptr && !field.forge_when_missing.empty()) {
+            d->note = std::string(field.forge_when_missing);
         }
         if (d == nullptr || field.presence != Presence::required) continue;
         const NodeSpec& value = spec(field.value);

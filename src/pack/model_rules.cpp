@@ -1,10 +1,13 @@
 #include "pack/model_rules.hpp"
 
+#include "pack/resource_location.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <set>
 
+#include "armlint/plural.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
 
@@ -39,8 +42,21 @@ std::string suggest_model(PackIndex& index, const PackEntry& armature) {
                 printable(p));
         }
     }
+    // A model that already has its own armature is no home for this one: say so rather than
+    // suggest a move onto another file.
+    const auto has_armature = [&](const std::string& p) {
+        return index.find(armature.tree, "armatures", {armature.asset.location.domain, p}) !=
+               nullptr;
+    };
+    const auto taken = [&](const std::string& p) {
+        return fmt::format(
+            "the model `models/{}.json` already has its armature, `armatures/{}.json`, and Forge "
+            "never reads this one: delete it, or add the model `models/{}.json` to play it",
+            printable(p), printable(p), printable(wanted));
+    };
     for (const std::string& p : paths) {
         if (file_name(p) == file_name(wanted)) {
+            if (has_armature(p)) return taken(p);
             return fmt::format(
                 "did you mean the model `models/{}.json`? Move the armature to "
                 "`armatures/{}.json`",
@@ -49,7 +65,11 @@ std::string suggest_model(PackIndex& index, const PackEntry& armature) {
     }
     std::vector<std::string_view> views(paths.begin(), paths.end());
     if (auto best = closest_name(wanted, views)) {
-        return fmt::format("did you mean the model `models/{}.json`?", printable(*best));
+        const std::string p(*best);
+        if (has_armature(p)) return taken(p);
+        return fmt::format(
+            "did you mean the model `models/{}.json`? Rename the armature to `armatures/{}.json`",
+            printable(p), printable(p));
     }
     return {};
 }
@@ -63,18 +83,17 @@ void report_counted(const PackEntry& armature, const FileFacts& facts, const Ele
             if (!sink.admit(RuleId::element_index_past_end)) continue;
             Diagnostic d = rule_diagnostic(
                 RuleId::element_index_past_end, e.span,
-                fmt::format("joint `{}` names element {}, but the model has {} element{}",
-                            shown(joint.name), e.element, count.count,
-                            count.count == 1 ? "" : "s"));
+                fmt::format("joint `{}` names element {}, but the model has {}", shown(joint.name),
+                            e.element, counted(count.count, "element")));
             d.pointer = e.pointer;
             const PackEntry& owner = *count.defined_by;
             const FileFacts& owner_facts = *owner.facts;
             const bool own = &owner == &model;
             const std::string where = own ? "the model" : "its parent " + model_name(owner);
             if (owner_facts.model.has_elements) {
-                d.related.push_back(
-                    related_in(owner, owner_facts.model.elements_span,
-                               fmt::format("{} has {} elements here", where, count.count)));
+                d.related.push_back(related_in(
+                    owner, owner_facts.model.elements_span,
+                    fmt::format("{} has {} here", where, counted(count.count, "element"))));
             } else {
                 d.related.push_back(
                     related_in(owner, kFileStart, where + " has no `elements` and no parent"));
@@ -182,11 +201,22 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
             case ElementCount::Outcome::outside:
                 if (const auto* first = first_index(*facts);
                     first && sink.admit(RuleId::element_count_unknown)) {
+                    // A builtin/ parent is made in code: no folder of files can supply it.
+                    const bool builtin =
+                        parse_resource_location(count.outside).path.starts_with("builtin/");
                     Diagnostic d = rule_diagnostic(
                         RuleId::element_count_unknown, first->span,
                         fmt::format("the element indices are not checked: the model's elements "
-                                    "come from `{}`, outside the pack",
-                                    shown(count.outside)));
+                                    "come from `{}`, {}",
+                                    shown(count.outside),
+                                    builtin ? "which the game makes in code (no file holds it)"
+                                            : "outside the pack"));
+                    if (builtin) {
+                        d.help =
+                            "Nothing to fix here; a `builtin/` model has no file, so `--assets` "
+                            "cannot supply it: compare the indices with the elements the mod "
+                            "draws";
+                    }
                     const PackEntry& last = *count.chain.back();
                     d.related.push_back(related_in(last, last.facts->model.parent_span,
                                                    "the parent outside the pack"));

@@ -19,12 +19,67 @@ std::string written(const StateMachineFacts::ModelClip& ref) {
     return printable(ref.location + "@" + ref.clip);
 }
 
+// What a suggested `<namespace>:<path>@<clip>` would find: a suggestion is offered as it
+// is only when Forge would play the clip through it.
+enum class Reach { plays, unreachable_namespace, no_model, no_clip };
+
+Reach reach_of(PackIndex& index, const ReadFile& read, const std::string& tree,
+               const ResourceLocation& loc, const std::string& clip) {
+    // 1.12.2 keeps a namespace only from two letters: no text names a one-letter one.
+    if (parse_resource_location(loc.domain + ":" + loc.path).domain != loc.domain) {
+        return Reach::unreachable_namespace;
+    }
+    if (index.find(tree, "models", loc) == nullptr) return Reach::no_model;
+    PackEntry* armature = index.find(tree, "armatures", loc);
+    const FileFacts* facts = armature != nullptr ? read(*armature) : nullptr;
+    if (facts != nullptr && facts->syntax_ok && facts->kind == FileKind::armature) {
+        const auto& clips = facts->armature.clips;
+        if (std::none_of(clips.begin(), clips.end(),
+                         [&](const ArmatureFacts::Clip& c) { return c.name == clip; })) {
+            return Reach::no_clip;
+        }
+    }
+    return Reach::plays;
+}
+
+// The help for the location the modder probably meant, `loc` (an armature that exists), once
+// checked against the pack: "did you mean" when it plays, else what it still lacks.
+std::string offer(PackIndex& index, const ReadFile& read, const std::string& tree,
+                  const ResourceLocation& loc, const std::string& clip,
+                  const std::string& mistakes) {
+    const std::string meant =
+        fmt::format("{}:{}@{}", printable(loc.domain), printable(loc.path), printable(clip));
+    switch (reach_of(index, read, tree, loc, clip)) {
+        case Reach::plays:
+            return fmt::format("did you mean `{}`{}?", meant, mistakes);
+        case Reach::unreachable_namespace:
+            return fmt::format(
+                "the armature is `assets/{}/armatures/{}.json`, but no location can name it: "
+                "Forge reads a one-letter namespace such as `{}:` as `minecraft:`; rename the "
+                "namespace folder to two letters or more",
+                printable(loc.domain), printable(loc.path), printable(loc.domain));
+        case Reach::no_model:
+            return fmt::format(
+                "`{}`{} names the armature `assets/{}/armatures/{}.json`, but it still finds no "
+                "clip: there is no model `assets/{}/models/{}.json` either (Forge reads "
+                "armatures through their model); add the model and write `{}`",
+                meant, mistakes, printable(loc.domain), printable(loc.path), printable(loc.domain),
+                printable(loc.path), meant);
+        case Reach::no_clip:
+            return fmt::format(
+                "`{}:{}`{} is the armature meant, but it has no clip `{}`: add the clip or "
+                "name one it has",
+                printable(loc.domain), printable(loc.path), mistakes, printable(clip));
+    }
+    return {};
+}
+
 // The location the modder probably meant, when the written one misses by a known mistake: a
 // leading '/', a `.json` suffix, upper-case letters in the file name, a one-letter or wrong
-// namespace. Empty when none fits.
-std::string near_miss(PackIndex& index, const std::string& tree, const ResourceLocation& loc,
-                      const std::string& written_location, const std::string& own_domain,
-                      const std::string& clip) {
+// namespace. Every suggestion is checked against the pack (offer). Empty when none fits.
+std::string near_miss(PackIndex& index, const ReadFile& read, const std::string& tree,
+                      const ResourceLocation& loc, const std::string& written_location,
+                      const std::string& own_domain, const std::string& clip) {
     std::string path = loc.path;
     std::string mistakes;
     if (path.starts_with('/')) mistakes += " without the leading `/`";
@@ -35,8 +90,7 @@ std::string near_miss(PackIndex& index, const std::string& tree, const ResourceL
         mistakes += mistakes.empty() ? " without `.json`" : " and `.json`";
     }
     auto suggestion = [&](const std::string& domain, const std::string& p) {
-        return fmt::format("did you mean `{}:{}@{}`{}?", printable(domain), printable(p),
-                           printable(clip), mistakes);
+        return offer(index, read, tree, {domain, p}, clip, mistakes);
     };
     if (path != loc.path && index.find(tree, "armatures", {loc.domain, path}) != nullptr) {
         return suggestion(loc.domain, path);
@@ -128,7 +182,7 @@ class StateMachineRules {
         PackEntry* armature = empty_folder ? nullptr : index_.find(machine.tree, "armatures", loc);
         if (armature == nullptr) {
             not_found(machine, ref, fmt::format("there is no armature `{}`", shown_armature),
-                      near_miss(index_, machine.tree, loc, ref.location,
+                      near_miss(index_, read_, machine.tree, loc, ref.location,
                                 machine.asset.location.domain, ref.clip));
             return;
         }

@@ -183,6 +183,16 @@ void write_result(Writer& w, const Artifact& file, const Diagnostic& d,
     w.StartArray();
     w.StartObject();
     write_physical_location(w, file, d.location);
+    if (!d.pointer.empty()) {
+        // The value at fault as a JSON pointer (RFC 6901), as in the JSON format.
+        key(w, "logicalLocations");
+        w.StartArray();
+        w.StartObject();
+        string(w, "fullyQualifiedName", d.pointer);
+        string(w, "kind", "value");
+        w.EndObject();
+        w.EndArray();
+    }
     w.EndObject();
     w.EndArray();
     if (!d.related.empty()) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "armlint/plural.hpp"
 #include "armlint/report.hpp"
 
 namespace armlint {
@@ -33,7 +34,7 @@ std::size_t Summary::hidden() const {
 
 namespace {
 std::string count(std::size_t n, std::string_view word) {
-    return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+    return counted(n, word);
 }
 }  // namespace
 

@@ -12,13 +12,14 @@
 {unknown_key, "K102", "unknown-key", W, VAL, "A key that Forge does not read.",
  "Only the documented keys have an effect; an unknown key is usually a typo of a real one.",
  "Gson ignores unknown keys at every level, so the intended setting silently has no effect.",
- "Use the key the documentation names (see the suggestion), or delete it.",
+ "Use the key the documentation names for this object, or delete it.",
  R"("interp": "nearest")", R"("interpolation": "nearest")", R"("interpolation": "nearest")",
  FixKind::unsafe,
  "Renames the key to the one known key it is closest to, when there is exactly one."},
 {missing_key, "K103", "missing-key", E, VAL, "A required key is missing.",
- "`joints` and `clips` (top level), `joint_clips` and `events` (clip), `variable`, `type`, "
- "`interpolation` and `samples` (variable clip) are required.",
+ "`joints` and `clips` (top level), `joint_clips` and `events` (clip), `variable`, "
+ "`interpolation` and `samples` (variable clip) are required, and so are the five keys of an "
+ "animation state machine.",
  "A missing field becomes null: no `joints` fails at bake, no `clips` when a clip is looked "
  "up, "
  "no `joint_clips` or `events` when the clip is first used, no `variable` at clip init, no "
@@ -26,8 +27,7 @@
  "Add the key; an empty object `{}` is fine for `events` and `joint_clips`.",
  R"("joint_clips": {...})", R"("joint_clips": {...}, "events": {})",
  R"("joint_clips": {...}, "events": {"0.5": "opened"})", FixKind::safe,
- "Adds `\"events\": {}` to a clip or `\"type\": \"uniform\"` to a variable clip; other keys "
- "have no evident value."},
+ "Adds `\"events\": {}` to a clip; other keys have no evident value."},
 {null_value, "K104", "null-value", E, VAL, "`null` where Forge binds a value.",
  "null is never a valid joint, clip, weight, sample, event text, variable clip or setting.",
  "Guava's immutable maps and lists throw NullPointerException at load (the model fails); null "

@@ -91,7 +91,7 @@
  "clips).",
  R"(It loads; the first time a state that uses it plays, IllegalArgumentException "Couldn't )"
  R"(resolve clip <name>" is thrown: a "Rendering Block Entity" crash.)",
- "Use the name of a clip in `clips` (see the suggestion), or add the clip.",
+ "Use the name of a clip in `clips`, or add the clip.",
  R"({"parameters": {}, "clips": {"idle": "#rest"}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
  R"({"parameters": {}, "clips": {"idle": "#rest", "rest": "#identity"}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
  ""},
@@ -115,7 +115,7 @@
  "every other name must be a key of `parameters`.",
  R"(IllegalArgumentException "Couldn't resolve parameter value <name>" the first time it is )"
  "evaluated: a \"Rendering Block Entity\" crash.",
- "Define the parameter, fix its name (see the suggestion), or add it to `asm-parameters`. "
+ "Define the parameter, fix its name, or add it to `asm-parameters`. "
  "(The examples assume `asm-parameters = [\"click_time\"]`.)",
  R"({"parameters": {}, "clips": {"idle": ["apply", "#identity", "#clik_time"]}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
  R"({"parameters": {}, "clips": {"idle": ["apply", "#identity", "#click_time"]}, "states": ["idle"], "transitions": {}, "start_state": "idle"})",
@@ -146,7 +146,7 @@
  "namespace all name other files.",
  R"(Forge logs "Unable to find clip <clip> in the model <location>" and plays an identity )"
  "clip instead: the block is drawn but does not move.",
- "Fix the location or the clip name (see the suggestion).",
+ "Fix the location or the clip name so that both name files and a clip that exist.",
  R"("open": "mymod:block/chest.json@open")", R"("open": "mymod:block/chest@open")", ""},
 {armature_without_clips, "A716", "armature-without-clips", E, PACK,
  "A `<model>@<clip>` reference to an armature that has no `clips` key.",

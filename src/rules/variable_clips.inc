@@ -5,7 +5,7 @@
  "origin_x/y/z.",
  "Gson turns an unknown name into null; EnumSet.add(null) throws NullPointerException when the "
  "clip is first used, and the clip fails on every later use too.",
- "Use one of the 14 names (see the suggestion).", R"("variable": "Angle")",
+ "Use one of the 14 names: offset_x/y/z, scale, scale_x/y/z, axis_x/y/z, angle, origin_x/y/z.", R"("variable": "Angle")",
  R"("variable": "angle")", R"("variable": "angle")", FixKind::unsafe,
  "Replaces the name with the one variable it is closest to, when there is exactly one."},
 {type_not_uniform, "V402", "type-not-uniform", E, VAL, R"(`type` is not "uniform".)",
@@ -63,3 +63,11 @@
  "An axis with no angle means angle 0: the identity.",
  "Add an `angle` variable or remove the axis.", R"({"variable": "offset_y")",
  R"({"variable": "angle")", R"({"variable": "angle")"},
+{missing_type, "V411", "missing-type", W, VAL, "A variable clip without `type`.",
+ R"(The documentation lists `type` for every variable clip, and it must be "uniform".)",
+ "Forge never reads `type`: a missing one behaves exactly like \"uniform\", so nothing fails; "
+ "the file just departs from the documented grammar.",
+ R"(Write `"type": "uniform"`.)", R"({"variable": "angle", "interpolation": "linear")",
+ R"({"variable": "angle", "type": "uniform", "interpolation": "linear")",
+ R"({"variable": "angle", "type": "uniform", "interpolation": "linear")", FixKind::safe,
+ "Adds `\"type\": \"uniform\"`, which is what Forge does without it."},

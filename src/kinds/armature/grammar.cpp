@@ -21,22 +21,60 @@ constexpr NodeId operator+(Node n) {
 }
 
 constexpr Field kRootFields[] = {
-    {"joints", +joint_map, required},
-    {"clips", +clip_map, required},
+    {"joints",
+     +joint_map,
+     required,
+     RuleId::missing_key,
+     {},
+     "Gson leaves `joints` null: baking the model throws NullPointerException, and Forge draws "
+     "the missing model instead."},
+    {"clips",
+     +clip_map,
+     required,
+     RuleId::missing_key,
+     {},
+     "Gson leaves `clips` null: the first clip lookup (a state machine's `<model>@<clip>`) "
+     "throws NullPointerException."},
     {"$schema", +schema_ref, optional},
 };
 constexpr Field kClipFields[] = {
     // Forge reads a missing `loop` as false; a missing `events` fails the clip's first use only
     // and then works as no events.
     {"loop", +loop, expected, RuleId::missing_loop, "false"},
-    {"joint_clips", +joint_clip_map, required},
-    {"events", +event_map, required, RuleId::missing_key, "{}"},
+    {"joint_clips",
+     +joint_clip_map,
+     required,
+     RuleId::missing_key,
+     {},
+     "Gson leaves `joint_clips` null: the clip throws NullPointerException when it is first "
+     "used, and on every later use."},
+    {"events", +event_map, required, RuleId::missing_key, "{}",
+     "Gson leaves `events` null: the clip's first use throws NullPointerException; the retry "
+     "works, with no events."},
 };
 constexpr Field kTrackFields[] = {
-    {"variable", +variable, required},
-    {"type", +type, required, RuleId::missing_key, "\"uniform\""},  // Forge never reads it
-    {"interpolation", +interpolation, required},
-    {"samples", +samples, required},
+    {"variable",
+     +variable,
+     required,
+     RuleId::missing_key,
+     {},
+     "Gson leaves `variable` null: the clip's initialisation throws NullPointerException "
+     "(EnumSet.add(null)), and the whole clip fails on every use."},
+    {"type", +type, expected, RuleId::missing_type, "\"uniform\""},  // Forge never reads it
+    {"interpolation",
+     +interpolation,
+     required,
+     RuleId::missing_key,
+     {},
+     "Gson leaves `interpolation` null: every evaluation of this joint clip throws "
+     "NullPointerException."},
+    {"samples",
+     +samples,
+     required,
+     RuleId::missing_key,
+     {},
+     "Gson leaves `samples` null: every evaluation of this joint clip throws "
+     "NullPointerException."},
 };
 
 bool is_digit(char c) {

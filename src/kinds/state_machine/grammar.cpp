@@ -18,9 +18,47 @@ constexpr NodeId operator+(Node n) {
 }
 
 constexpr Field kRootFields[] = {
-    {"parameters", +parameters, required},   {"clips", +clips, required},
-    {"states", +states, required},           {"transitions", +transitions, required},
-    {"start_state", +start_state, required},
+    {"parameters",
+     +parameters,
+     required,
+     RuleId::missing_key,
+     {},
+     "Forge logs `Animation State Machine should contain \"parameters\" key.` and uses its "
+     "fallback "
+     "machine (one state, `missingno`): nothing is animated, and the mod's first transition "
+     "throws IllegalStateException."},
+    {"clips",
+     +clips,
+     required,
+     RuleId::missing_key,
+     {},
+     "Forge logs `Animation State Machine should contain \"clips\" key.` and uses its fallback "
+     "machine (one state, `missingno`): nothing is animated, and the mod's first transition "
+     "throws IllegalStateException."},
+    {"states",
+     +states,
+     required,
+     RuleId::missing_key,
+     {},
+     "Forge logs `Animation State Machine should contain \"states\" key.` and uses its fallback "
+     "machine (one state, `missingno`): nothing is animated, and the mod's first transition "
+     "throws IllegalStateException."},
+    {"transitions",
+     +transitions,
+     required,
+     RuleId::missing_key,
+     {},
+     "Forge logs `Animation State Machine should contain \"transitions\" key.` and uses its "
+     "fallback "
+     "machine (one state, `missingno`): nothing is animated, and the mod's first transition "
+     "throws IllegalStateException."},
+    {"start_state",
+     +start_state,
+     required,
+     RuleId::missing_key,
+     {},
+     "Loading throws IllegalStateException `unknown state: null`, which Forge does not catch: "
+     "it reaches the mod's code that loads the machine (usually a crash)."},
 };
 
 bool operators_only(std::string_view s) {

@@ -27,11 +27,26 @@ bool contains(const std::vector<std::string_view>& names, std::string_view name)
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-void suggest(Diagnostic* d, std::string_view written, const std::vector<std::string_view>& names) {
+// The help of a name that names nothing: the close name, else the names there are (`what`:
+// "states", "clips", ...), so that the help always says what to write.
+void suggest(Diagnostic* d, std::string_view written, const std::vector<std::string_view>& names,
+             std::string_view what, std::string_view otherwise = {}) {
     if (d == nullptr) return;
     if (auto best = closest_name(written, names)) {
         d->help = fmt::format("did you mean `{}`?", shown(*best));
+        return;
     }
+    if (names.empty()) {
+        d->help = fmt::format("this file has no {}{}", what, otherwise);
+        return;
+    }
+    constexpr std::size_t kShown = 12;
+    std::string list;
+    for (std::size_t i = 0; i < names.size() && i < kShown; ++i)
+        list += fmt::format("{}`{}`", i == 0 ? "" : ", ", shown(names[i]));
+    if (names.size() > kShown) list += fmt::format(" and {} more", names.size() - kShown);
+    d->help =
+        fmt::format("the {} {} {}{}", what, names.size() == 1 ? "is" : "are", list, otherwise);
 }
 
 }  // namespace
@@ -59,7 +74,7 @@ void Handler::check_states() {
         Diagnostic* d = walker_.report(
             RuleId::unknown_start_state, start_->span, start_->pointer,
             fmt::format("the start state `{}` is not in `states`", shown(start_->name)));
-        suggest(d, start_->name, states);
+        suggest(d, start_->name, states, "states");
     } else if (!contains(clips, start_->name)) {
         walker_.report(RuleId::unknown_start_state, start_->span, start_->pointer,
                        fmt::format("the start state `{}` has no clip", shown(start_->name)));
@@ -73,7 +88,7 @@ void Handler::check_transitions() {
         Diagnostic* d = walker_.report(
             RuleId::transition_from_unknown_state, from.span, from.pointer,
             fmt::format("`{}` is not a state: its transitions are never used", shown(from.name)));
-        suggest(d, from.name, states);
+        suggest(d, from.name, states, "states", "; or delete the entry");
     }
     std::vector<std::string_view> usable(facts_.states.begin(), facts_.states.end());
     for (const Reference& target : targets_) {
@@ -84,7 +99,7 @@ void Handler::check_transitions() {
             RuleId::transition_to_unknown_state, target.span, target.pointer,
             listed ? fmt::format("the transition target `{}` has no clip", shown(target.name))
                    : fmt::format("the transition target `{}` is not a state", shown(target.name)));
-        if (!listed) suggest(d, target.name, states);
+        if (!listed) suggest(d, target.name, states, "states", "; or add it to `states`, with a clip");
     }
 }
 
@@ -100,7 +115,7 @@ void Handler::check_clip_references() {
         Diagnostic* d =
             walker_.report(RuleId::undefined_clip, ref.span, ref.pointer,
                            fmt::format("`#{}` names no clip of this file", shown(ref.name)));
-        suggest(d, ref.name, clips);
+        suggest(d, ref.name, clips, "clips", "; or add the clip");
     }
 }
 
@@ -121,7 +136,7 @@ void Handler::check_parameter_references() {
                 RuleId::undefined_parameter, ref.span, ref.pointer,
                 fmt::format("`#{}` is defined neither in `parameters` nor in `asm-parameters`",
                             shown(ref.name)));
-            suggest(d, ref.name, known);
+            suggest(d, ref.name, known, "known parameters", "; or add it to `asm-parameters`");
             continue;
         }
         if (listed.insert(ref.name).second) from_code.push_back(&ref);
