@@ -229,6 +229,197 @@ TEST(PreviewCli, ParentsAreFollowedWithinThePack) {
     EXPECT_NE(run.out.find(">no joint</text>"), std::string::npos);
 }
 
+// A model whose only parent is vanilla's (Solar's phenomena: `block/cube_all`, a texture of its
+// own): the elements are unknown without --assets, which the preview says instead of counting
+// them as none; with the project's fake vanilla folder it draws the parent's cube.
+const std::string kFakeVanilla = "tests/data/fake-vanilla";
+
+// The legend's notes under a standalone frame, their lines joined.
+std::string legend_notes(const std::string& svg) {
+    std::string out;
+    const std::regex line(R"re(<text class="note" y="[0-9.]+">([^<]*)</text>)re");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator();
+         ++it) {
+        out += (out.empty() ? "" : " ") + (*it)[1].str();
+    }
+    return out;
+}
+
+struct VanillaChild {
+    testing::TempPack pack{"preview-vanilla"};
+    std::string armature;
+    explicit VanillaChild(const std::string& texture) {
+        armature = pack.write("assets/demo/armatures/block/phenomena.json", R"({
+  "joints": {"center": {"0": [1.0]}},
+  "clips": {"shrink": {"loop": false, "joint_clips": {"center": [
+    {"variable": "scale", "type": "uniform", "interpolation": "linear", "samples": [1, 0.5]}]},
+    "events": {}}}
+})");
+        pack.write("assets/demo/models/block/phenomena.json",
+                   R"({"parent": "block/cube_all", "textures": {"all": ")" + texture + R"("}})");
+    }
+};
+
+TEST(PreviewCli, AParentOutsideThePackIsNamedNotCountedAsNoElements) {
+    const VanillaChild child("demo:blocks/phenomena");
+    const auto run = run_armlint({"preview", child.armature});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.err.find("parent `block/cube_all` is outside the pack (" +
+                           child.pack.path("assets/minecraft/models/block/cube_all.json") +
+                           " not found): its elements are unknown here; give the folder that "
+                           "holds it with --assets DIR"),
+              std::string::npos)
+        << run.err;
+    EXPECT_EQ(run.err.find("0 elements"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("moves nothing"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("no elements"), std::string::npos) << run.err;
+    EXPECT_EQ(count_of(run.out, "<g data-element="), 0u);
+    // The picture says why it is empty.
+    EXPECT_EQ(legend_notes(run.out),
+              "nothing drawn: the elements are in the parent `block/cube_all`, not in the pack: "
+              "give --assets DIR");
+    // Given folders that lack it, the preview says so too.
+    const testing::TempPack empty("preview-empty-assets");
+    empty.write("assets/minecraft/models/block/other.json", "{}");
+    const auto lacking = run_armlint({"preview", child.armature, "--assets", empty.path("assets")});
+    ASSERT_EQ(lacking.exit_code, 0) << lacking.err;
+    EXPECT_NE(lacking.err.find(empty.path("assets/minecraft/models/block/cube_all.json") +
+                               ": none found"),
+              std::string::npos)
+        << lacking.err;
+    EXPECT_NE(legend_notes(lacking.out).find("which no --assets folder has"), std::string::npos);
+    EXPECT_EQ(lacking.err.find("moves nothing"), std::string::npos) << lacking.err;
+}
+
+TEST(PreviewCli, AssetsFoldersGiveTheParentsElements) {
+    const VanillaChild child("demo:blocks/phenomena");
+    // The folder that holds assets/, the assets/ folder itself, with or without a slash.
+    for (const std::string& dir :
+         {kFakeVanilla, kFakeVanilla + "/", kFakeVanilla + "/assets", kFakeVanilla + "/assets/"}) {
+        const auto run = run_armlint({"preview", child.armature, "--assets", dir});
+        ASSERT_EQ(run.exit_code, 0) << dir << run.err;
+        EXPECT_NE(run.err.find("elements from the parent " + kFakeVanilla +
+                               "/assets/minecraft/models/block/cube.json"),
+                  std::string::npos)
+            << dir << run.err;
+        EXPECT_EQ(run.err.find("outside the pack"), std::string::npos) << dir << run.err;
+        EXPECT_EQ(count_of(run.out, "<g data-element="), 1u) << dir;
+        const std::string cube = element_group(run.out, 0);
+        EXPECT_NE(cube.find(R"(data-joint="center")"), std::string::npos) << dir;
+        EXPECT_EQ(count_of(cube, "data-face="), 3u) << dir;  // iso: up, north, west
+        // Its texture is in neither place: flat, and the legend says so.
+        EXPECT_NE(run.out.find(">center</text>"), std::string::npos) << dir;
+        EXPECT_EQ(legend_notes(run.out), "flat colours: textures not found: demo:blocks/phenomena")
+            << dir;
+    }
+    // The HTML page's legend says it too.
+    const auto html = run_armlint(
+        {"preview", child.armature, "--assets", kFakeVanilla, "--format", "html", "--frames", "2"});
+    ASSERT_EQ(html.exit_code, 0) << html.err;
+    EXPECT_NE(
+        html.out.find(
+            R"(<li class="note">flat colours: textures not found: demo:blocks/phenomena</li>)"),
+        std::string::npos);
+    EXPECT_EQ(run_armlint({"preview", child.armature, "--assets", "no/such/folder"}).exit_code, 2);
+}
+
+// Textures are looked up in the --assets folders too; a vanilla texture that is in none of them
+// is drawn flat, and the legend says which and where to find it.
+TEST(PreviewCli, VanillaTexturesComeFromTheAssetsFolders) {
+    const VanillaChild found("blocks/test_checker");
+    const auto textured = run_armlint({"preview", found.armature, "--assets", kFakeVanilla});
+    ASSERT_EQ(textured.exit_code, 0) << textured.err;
+    EXPECT_EQ(count_of(textured.out, "href=\"data:image/png;base64,iVBORw0KGgo"), 1u);
+    EXPECT_EQ(count_of(element_group(textured.out, 0), "<use href=\"#armlint-tex-0\""), 3u);
+    EXPECT_EQ(legend_notes(textured.out), "");
+    EXPECT_EQ(textured.out.find(">center</text>"), std::string::npos);  // no flat face
+
+    const VanillaChild stone("blocks/stone");
+    const auto flat = run_armlint({"preview", stone.armature, "--assets", kFakeVanilla});
+    ASSERT_EQ(flat.exit_code, 0) << flat.err;
+    EXPECT_NE(flat.err.find("textures not in the pack or the --assets folders, drawn in flat "
+                            "joint colours: minecraft:blocks/stone"),
+              std::string::npos)
+        << flat.err;
+    EXPECT_EQ(legend_notes(flat.out), "flat colours: textures not found: minecraft:blocks/stone");
+    EXPECT_EQ(flat.out.find("data:image"), std::string::npos);
+
+    // Without --assets, a vanilla texture of a model with its own elements says where to look.
+    const testing::TempPack pack("preview-vanilla-texture");
+    const std::string armature = pack.write("assets/demo/armatures/block/slab.json",
+                                            R"({"joints": {"j": {"0": [1]}}, "clips": {}})");
+    pack.write("assets/demo/models/block/slab.json", R"({"textures": {"a": "blocks/stone"},
+      "elements": [{"from": [0, 0, 0], "to": [16, 8, 16], "faces": {"up": {"texture": "#a"}}}]})");
+    const auto hint = run_armlint({"preview", armature});
+    ASSERT_EQ(hint.exit_code, 0) << hint.err;
+    EXPECT_EQ(legend_notes(hint.out),
+              "flat colours: textures not found: minecraft:blocks/stone (vanilla textures: give "
+              "--assets DIR)");
+}
+
+struct Compass {
+    std::string direction;
+    double x = 0, y = 0;
+};
+
+std::vector<Compass> compass_labels(const std::string& svg) {
+    std::vector<Compass> out;
+    const std::regex label(
+        R"re(<text class="compass[^"]*" data-direction="([^"]+)" x="(-?[0-9.]+)" y="(-?[0-9.]+)")re");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label);
+         it != std::sregex_iterator(); ++it) {
+        out.push_back({(*it)[1], std::stod((*it)[2]), std::stod((*it)[3])});
+    }
+    return out;
+}
+
+// Every view names all four directions, inside the picture and above the legend: across the
+// screen beside the floor's edges, and for front and side where the camera is and looks.
+TEST(PreviewCli, EveryViewNamesTheFourDirections) {
+    for (const char* view : {"iso", "front", "side", "top"}) {
+        const auto run = run_armlint({"preview", kPress, "--view", view});
+        ASSERT_EQ(run.exit_code, 0) << view << run.err;
+        const double width = attribute_number(run.out, "width");
+        std::smatch legend;
+        ASSERT_TRUE(std::regex_search(
+            run.out, legend,
+            std::regex(R"re(<g class="legend" transform="translate\(24 ([0-9.]+)\)")re")));
+        const double caption = std::stod(legend[1]);  // the caption's baseline
+        const std::vector<Compass> labels = compass_labels(run.out);
+        std::string named;
+        for (const Compass& c : labels) {
+            named += c.direction + " ";
+            EXPECT_GE(c.x, 6) << view << " " << c.direction;
+            EXPECT_LE(c.x, width - 6) << view << " " << c.direction;
+            EXPECT_GE(c.y, 12) << view << " " << c.direction;  // 12px text, baseline y
+            EXPECT_LT(c.y + 4, caption - 10) << view << " " << c.direction;  // the caption's top
+        }
+        for (const char* d : {"N", "E", "S", "W"})
+            EXPECT_NE(named.find(d), std::string::npos) << view << ": " << named;
+        const auto at = [&](const std::string& d) {
+            for (const Compass& c : labels)
+                if (c.direction == d) return c;
+            return Compass{};
+        };
+        const std::string v = view;
+        if (v == "top") {
+            EXPECT_LT(at("N").y, at("S").y);
+            EXPECT_LT(at("W").x, at("E").x);
+        } else if (v == "front") {  // from the north: east is on the left
+            EXPECT_LT(at("E").x, at("W").x);
+            EXPECT_NE(run.out.find(">seen from the N, looking S</text>"), std::string::npos);
+        } else if (v == "side") {  // from the east: south is on the left
+            EXPECT_LT(at("S").x, at("N").x);
+            EXPECT_NE(run.out.find(">seen from the E, looking W</text>"), std::string::npos);
+        } else {  // iso, from the north-west: the near edges N and W are lower, N on the left
+            EXPECT_GT(at("N").y, at("S").y);
+            EXPECT_GT(at("W").y, at("E").y);
+            EXPECT_LT(at("N").x, at("W").x);
+            EXPECT_LT(at("E").x, at("S").x);
+        }
+    }
+}
+
 TEST(PreviewCli, TheModelMustBeFound) {
     const testing::TempPack pack("preview-missing");
     const std::string armature = pack.write("assets/demo/armatures/block/x.json",

@@ -65,5 +65,19 @@ TEST(ResourceLocation, ForgeFindsOnlyLowerCaseFiles) {
     EXPECT_TRUE(forge_can_find(*file));
 }
 
+// `--assets DIR`: an assets/ folder stands for the folder above it; any other folder holds one.
+TEST(ResourceLocation, AssetsFolderRoots) {
+    EXPECT_EQ(asset_folder_root("vanilla/assets"), "vanilla/");
+    EXPECT_EQ(asset_folder_root("vanilla/assets/"), "vanilla/");
+    EXPECT_EQ(asset_folder_root("/x/vanilla/assets//"), "/x/vanilla/");
+    EXPECT_EQ(asset_folder_root("vanilla"), "vanilla/");
+    EXPECT_EQ(asset_folder_root("vanilla/"), "vanilla/");
+    EXPECT_EQ(asset_folder_root("assets"), "");
+    EXPECT_EQ(asset_folder_root("/assets"), "/");
+    EXPECT_EQ(asset_folder_root("my_assets"), "my_assets/");
+    EXPECT_EQ(parent_model_path(asset_folder_root("v/assets/"), "block/cube_all"),
+              "v/assets/minecraft/models/block/cube_all.json");
+}
+
 }  // namespace
 }  // namespace armlint::pack

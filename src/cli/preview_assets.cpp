@@ -1,5 +1,6 @@
 #include "cli/preview_assets.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -37,26 +38,35 @@ std::optional<std::pair<unsigned, unsigned>> png_size(const std::string& png) {
 }
 
 struct TextureLoader {
-    const std::string& pack_root;
+    const std::vector<std::string>& roots;  // the pack's, then the --assets folders'
     PreviewAssets& assets;
     std::map<std::string, int> by_location;  // location -> index or -1
     std::set<std::string> missing, undefined;
 
+    // The PNG of a location in the first root that has one.
+    std::optional<std::pair<std::string, std::string>> find(const std::string& location) const {
+        for (const std::string& root : roots) {
+            const std::string path = pack::texture_path(root, location);
+            if (std::optional<std::string> png = read_whole_file(path))
+                return std::pair{path, *png};
+        }
+        return std::nullopt;
+    }
+
     int load(const std::string& location) {
         if (auto it = by_location.find(location); it != by_location.end()) return it->second;
-        const std::string path = pack::texture_path(pack_root, location);
-        const std::optional<std::string> png = read_whole_file(path);
-        const auto size = png ? png_size(*png) : std::nullopt;
+        const auto found = find(location);
+        const auto size = found ? png_size(found->second) : std::nullopt;
         int index = -1;
         if (!size || size->first == 0) {
             missing.insert(pack::to_string(pack::parse_resource_location(location)));
         } else {
             // An animated texture (with a .mcmeta) is a strip of square frames; UV 0..16 is
             // its first frame.
-            const bool strip = std::filesystem::exists(path + ".mcmeta") &&
+            const bool strip = std::filesystem::exists(found->first + ".mcmeta") &&
                                size->second > size->first && size->second % size->first == 0;
             const double height = strip ? 16.0 * size->second / size->first : 16.0;
-            assets.textures.push_back({*png, height});
+            assets.textures.push_back({found->second, height});
             index = static_cast<int>(assets.textures.size()) - 1;
         }
         by_location[location] = index;
@@ -84,15 +94,38 @@ struct TextureLoader {
         const auto list = [](const std::set<std::string>& names) {
             return name_list({names.begin(), names.end()});
         };
+        // The picture says it too, shortly: a flat face is no texture of the model.
+        const auto shortly = [](const std::set<std::string>& names) {
+            constexpr std::size_t kShown = 3;
+            std::vector<std::string> shown;
+            for (const std::string& name : names) {
+                if (shown.size() == kShown) break;
+                shown.push_back(name);
+            }
+            std::string out = name_list(shown);
+            if (names.size() > kShown)
+                out += " and " + std::to_string(names.size() - kShown) + " more";
+            return out;
+        };
+        const bool other_roots = roots.size() > 1;
         if (!missing.empty()) {
-            assets.notes.push_back("textures not in the pack, drawn in flat joint colours: " +
-                                   list(missing));
+            assets.notes.push_back(std::string("textures not in the pack") +
+                                   (other_roots ? " or the --assets folders" : "") +
+                                   ", drawn in flat joint colours: " + list(missing));
+            const bool vanilla = std::any_of(missing.begin(), missing.end(), [](const auto& name) {
+                return name.starts_with("minecraft:");
+            });
+            assets.legend_notes.push_back(
+                "flat colours: textures not found: " + shortly(missing) +
+                (vanilla && !other_roots ? " (vanilla textures: give --assets DIR)" : ""));
         }
         if (!undefined.empty()) {
             assets.notes.push_back(
                 "texture variables the model never defines (vanilla draws "
                 "the missing texture): " +
                 list(undefined));
+            assets.legend_notes.push_back("flat colours: texture variables never defined: " +
+                                          shortly(undefined));
         }
     }
 };
@@ -116,14 +149,19 @@ std::optional<std::string> find_model(const std::string& armature_path,
 
 std::optional<PreviewAssets> load_preview_assets(const std::string& armature_path,
                                                  const std::string& model_option,
+                                                 const std::vector<std::string>& asset_folders,
                                                  int& exit_status) {
     const std::optional<std::string> model_path =
         find_model(armature_path, model_option, exit_status);
     if (!model_path) return std::nullopt;
     const auto model_file = pack::split_asset_path(*model_path, "models", ".json");
     const std::string pack_root = model_file ? model_file->pack_root : "";
-    render::ModelResolution resolution =
-        render::resolve_model(*model_path, pack_root, read_whole_file);
+    // The same folders `check --assets` searches, in the order given.
+    std::vector<std::string> roots{pack_root};
+    for (const std::string& dir : asset_folders)
+        roots.push_back(pack::asset_folder_root(dir));
+    render::ModelResolution resolution = render::resolve_model(
+        *model_path, pack_root, read_whole_file, {roots.begin() + 1, roots.end()});
     if (!resolution.model) {
         print_error(resolution.error + (model_option.empty()
                                             ? " (the model Forge reads for " + armature_path +
@@ -140,12 +178,21 @@ std::optional<PreviewAssets> load_preview_assets(const std::string& armature_pat
         assets.notes.push_back("Forge looks models up lower-cased, so it never finds " +
                                *model_path + " in a mod jar");
     }
-    if (assets.model.elements.empty()) {
+    const std::string& unresolved = assets.model.unresolved_parent;
+    if (!unresolved.empty()) {
+        // Forge takes the parent's elements at bake time; armlint cannot see them (M603).
+        assets.legend_notes.push_back(
+            "nothing drawn: the elements are in the parent `" + unresolved + "`, " +
+            (assets.model.unresolved_builtin ? "which is built into the game"
+             : roots.size() > 1              ? "which no --assets folder has"
+                                             : "not in the pack: give --assets DIR"));
+    } else if (assets.model.elements.empty()) {
         assets.notes.push_back("the model has no elements this pack can see: nothing to draw");
+        assets.legend_notes.push_back("nothing drawn: the model has no elements");
     } else if (assets.model.elements_file != *model_path) {
         assets.notes.push_back("elements from the parent " + assets.model.elements_file);
     }
-    TextureLoader loader{pack_root, assets, {}, {}, {}};
+    TextureLoader loader{roots, assets, {}, {}, {}};
     loader.assign_faces();
     loader.add_notes();
     return assets;

@@ -20,6 +20,7 @@ namespace {
 struct PreviewSettings {
     std::string file;
     std::string model;
+    std::vector<std::string> asset_folders;  // --assets, as `check --assets`
     std::string clip;
     std::string at;  // float32 as Java reads it; default 0
     std::string view = "iso";
@@ -77,6 +78,7 @@ render::PreviewStyle base_style(const Armature& armature, const PreviewAssets& a
                                    ? render::LegendEntry{armature.joints[j].name, joint_colour(j)}
                                    : render::LegendEntry{"no joint", kNoJointColour});
     }
+    style.legend_notes = assets.legend_notes;
     return style;
 }
 
@@ -200,14 +202,18 @@ int run_preview(const PreviewSettings& s) {
                     "; its clips are: " + name_list(names));
         return kExitUsage;
     }
-    const std::optional<PreviewAssets> assets = load_preview_assets(s.file, s.model, status);
+    const std::optional<PreviewAssets> assets =
+        load_preview_assets(s.file, s.model, s.asset_folders, status);
     if (!assets) return status;
     print_note("model " + assets->model_path);
     for (const std::string& note : assets->notes)
         print_note(note);
-    for (const std::string& note :
-         render::out_of_range_indices(*armature, assets->model.elements.size()))
-        print_note(note);
+    // Elements in a parent armlint cannot read are not none: their count is unknown (M603).
+    if (assets->model.unresolved_parent.empty()) {
+        for (const std::string& note :
+             render::out_of_range_indices(*armature, assets->model.elements.size()))
+            print_note(note);
+    }
     const render::PreviewStyle style = base_style(*armature, *assets, *parse_view(s.view));
     bool failed = false;
     const std::string text = picture_format(s.format, s.output) == "html"
@@ -226,6 +232,12 @@ Runner add_preview_command(CLI::App& app) {
     cmd->add_option("armature", s->file, "The armature file")->required();
     cmd->add_option("--model", s->model,
                     "The model JSON (default: models/<P>.json for armatures/<P>.json)");
+    cmd->add_option("--assets", s->asset_folders,
+                    "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
+                    "and textures outside the pack are looked up; repeatable")
+        ->option_text("DIR")
+        ->allow_extra_args(false)
+        ->check(CLI::ExistingDirectory);
     cmd->add_option("--clip", s->clip, "The clip (default: the first; HTML: every clip)");
     cmd->add_option("--at", s->at, "SVG: the clip time of the frame (default 0)");
     cmd->add_option("--view", s->view, "Camera")

@@ -151,12 +151,10 @@ std::vector<PackEntry*> PackIndex::entries_in(const std::string& tree) {
 
 void PackIndex::add_asset_folder(const std::string& dir) {
     std::error_code ec;
-    const fs::path folder = fs::absolute(dir, ec).lexically_normal();
-    // An `assets/` folder itself, or a folder that holds one (an extracted jar).
-    const fs::path tree = folder.filename() == "assets" ? folder.parent_path() : folder;
-    std::string t = tree.generic_string();
-    if (!t.ends_with('/')) t += '/';
-    extra_trees_.push_back(t);
+    // An `assets/` folder itself, or a folder that holds one (an extracted jar), as `preview
+    // --assets` reads it.
+    extra_trees_.push_back(
+        asset_folder_root(fs::absolute(dir, ec).lexically_normal().generic_string()));
 }
 
 std::vector<PackEntry*> PackIndex::entries_of(FileKind kind) {

@@ -128,6 +128,17 @@ std::optional<std::string> pack_root_of(std::string_view file_path) {
     return std::string(file_path.substr(0, at));
 }
 
+std::string asset_folder_root(std::string_view dir) {
+    while (dir.size() > 1 && dir.back() == '/')
+        dir.remove_suffix(1);
+    const std::size_t slash = dir.rfind('/');
+    const std::string_view last = slash == std::string_view::npos ? dir : dir.substr(slash + 1);
+    if (last == "assets") dir = dir.substr(0, dir.size() - last.size());
+    std::string root(dir);
+    if (!root.empty() && !root.ends_with('/')) root += '/';
+    return root;
+}
+
 bool forge_can_find(const AssetFile& file) {
     return lower_ascii(file.location.domain) == file.location.domain &&
            lower_ascii(file.location.path) == file.location.path;

@@ -78,6 +78,11 @@ std::optional<ModelClipFiles> model_clip_files(std::string_view pack_root,
 // path has no such part.
 std::optional<std::string> pack_root_of(std::string_view file_path);
 
+// The pack root an `--assets DIR` folder stands for: DIR without its last part when that part is
+// `assets` (the folder itself was given), else DIR (a folder that holds `assets/`, an extracted
+// jar). Trailing slashes do not matter; the result is empty or ends with '/'.
+std::string asset_folder_root(std::string_view dir);
+
 // Forge looks files up by lower-cased locations, so on a case-sensitive file system (a mod jar)
 // it never finds a file whose domain or sub-path has upper-case letters.
 bool forge_can_find(const AssetFile& file);

@@ -1,7 +1,8 @@
 // A model as vanilla bakes it: its elements (its own non-empty list, otherwise its parent's,
 // recursively: ModelBlock.getElements) and its texture variables (the child's entry wins, `#`
 // references resolved from the top of the chain: ModelBlock.resolveTextureName). Parents are
-// followed within one pack; the caller supplies the file reading.
+// followed within one pack, then in the other pack roots given (`--assets`), in order; the
+// caller supplies the file reading.
 #pragma once
 
 #include <functional>
@@ -22,6 +23,10 @@ struct ResolvedModel {
     std::string elements_file;  // where the elements came from (empty: none found)
     std::vector<std::pair<std::string, std::string>> textures;  // variable -> value, merged
     std::vector<std::string> notes;  // parents outside the pack, vanilla's objections, ...
+    // The parent the chain stopped at without finding elements: one no root has, or a
+    // builtin/ one. Empty when the elements are known (found, or the chain has no parent).
+    std::string unresolved_parent;
+    bool unresolved_builtin = false;  // the parent is code (builtin/), not a file
 };
 
 struct ModelResolution {
@@ -29,8 +34,11 @@ struct ModelResolution {
     std::string error;  // the model file itself is missing or not JSON
 };
 
+// `other_roots`: more pack roots (each empty or ending with '/') searched for a parent the pack
+// does not have.
 ModelResolution resolve_model(const std::string& model_path, const std::string& pack_root,
-                              const ReadFile& read_file);
+                              const ReadFile& read_file,
+                              const std::vector<std::string>& other_roots = {});
 
 // The texture location a face's variable ends at ("ns:path" or "path"), or nothing when the
 // chain does not define it (vanilla then draws the missing texture).

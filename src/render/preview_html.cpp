@@ -30,6 +30,7 @@ output{font-variant-numeric:tabular-nums;min-width:150px}
 .timeline .seam{position:absolute;top:-2px;font-size:11px;color:#6b6458}
 .legend{list-style:none;padding:0;display:flex;gap:14px;flex-wrap:wrap;font-size:13px}
 .legend span{display:inline-block;width:12px;height:12px;margin-right:5px;vertical-align:-1px}
+.legend .note{flex-basis:100%;color:#6b5a2e}
 )";
 
 // Shows one frame at a time by cloning its template into the stage; the slider, the clip
@@ -144,6 +145,8 @@ void render_legend(std::string& out, const PreviewStyle& style) {
         out += fmt::format(R"(<li><span style="background:{}"></span>{}</li>)", entry.colour,
                            escape_markup(entry.label));
     }
+    for (const std::string& note : style.legend_notes)
+        out += R"(<li class="note">)" + escape_markup(note) + "</li>";
     out += "</ul>";
 }
 

@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kMargin = 24;     // pixels around the model
 constexpr double kLegendRow = 22;  // pixels per legend line (standalone frames)
+constexpr double kLegendGap = 14;  // pixels from the margin's end to the caption's baseline
 
 struct Pixels {
     const PreviewStyle& style;
@@ -82,7 +83,10 @@ void render_face(std::string& out, const SceneFace& face, const ElementLook& loo
         number(m[3], 4), number(m[4], 3), number(m[5], 3), number(1 - face.brightness, 3));
 }
 
-// The block's floor (y = 0) as a 4-pixel grid with the compass points, to tell the views apart.
+// The block's floor (y = 0) as a 4-pixel grid, and the compass points, to tell the views apart.
+// A direction the view shows across the screen is named beside the middle of that floor edge,
+// outward, inside the margin; the two that point at and away from the camera (front, side) are
+// named in the top margin, as where the camera is and where it looks.
 void render_floor(std::string& out, const PreviewStyle& style, const Pixels& to_px) {
     const View view = make_view(style.view);
     const auto at = [&](double x, double z) {
@@ -98,17 +102,60 @@ void render_floor(std::string& out, const PreviewStyle& style, const Pixels& to_
                                i == 0 || i == 4 ? R"( class="edge")" : "");
         }
     }
-    if (style.view != ViewKind::front && style.view != ViewKind::side) {
-        const std::array<std::pair<const char*, Point2>, 4> compass = {{{"N", at(0.5, -0.12)},
-                                                                        {"S", at(0.5, 1.12)},
-                                                                        {"W", at(-0.12, 0.5)},
-                                                                        {"E", at(1.12, 0.5)}}};
-        for (const auto& [letter, p] : compass) {
-            out += fmt::format(R"(<text x="{}" y="{}">{}</text>)", number(p[0]), number(p[1] + 4),
-                               letter);
+    struct Direction {
+        const char* letter;
+        double x, z;  // the middle of its floor edge
+    };
+    constexpr std::array<Direction, 4> kCompass = {
+        {{"N", 0.5, 0}, {"E", 1, 0.5}, {"S", 0.5, 1}, {"W", 0, 0.5}}};
+    constexpr double kOutward = 14;  // pixels from the edge to the letter's centre
+    const Point2 centre = at(0.5, 0.5);
+    const char* near = nullptr;
+    const char* far = nullptr;
+    for (const Direction& d : kCompass) {
+        const Point2 edge = at(d.x, d.z);
+        const double dx = edge[0] - centre[0], dy = edge[1] - centre[1];
+        const double length = std::hypot(dx, dy);
+        if (length < 1) {  // edge-on: the direction points at or away from the camera
+            const double depth = project(view, {d.x, 0, d.z}).depth;
+            (depth > project(view, {0.5, 0, 0.5}).depth ? near : far) = d.letter;
+            continue;
         }
+        // The letter's middle is 4 pixels above its baseline (12px text).
+        out += fmt::format(R"(<text class="compass" data-direction="{}" x="{}" y="{}">{}</text>)",
+                           d.letter, number(edge[0] + dx / length * kOutward),
+                           number(edge[1] + dy / length * kOutward + 4), d.letter);
+    }
+    if (near != nullptr && far != nullptr) {
+        out +=
+            fmt::format(R"(<text class="compass camera" data-direction="{0} {1}" x="{2}" y="16">)"
+                        R"(seen from the {0}, looking {1}</text>)",
+                        near, far, number(kMargin));
     }
     out += "</g>";
+}
+
+// The legend notes as lines of at most `width` pixels (7 pixels a character, 13px text), broken
+// between words.
+std::vector<std::string> note_lines(const PreviewStyle& style, double width) {
+    const auto fits = static_cast<std::size_t>(std::max(width / 7, 20.0));
+    std::vector<std::string> lines;
+    for (const std::string& note : style.legend_notes) {
+        std::string line;
+        std::size_t from = 0;
+        while (from < note.size()) {
+            const std::size_t space = std::min(note.find(' ', from), note.size());
+            const std::string word = note.substr(from, space - from);
+            if (!line.empty() && printable(line + " " + word).size() > fits) {
+                lines.push_back(line);
+                line.clear();
+            }
+            line += (line.empty() ? "" : " ") + word;
+            from = space + 1;
+        }
+        if (!line.empty()) lines.push_back(line);
+    }
+    return lines;
 }
 
 // Where each legend entry goes: rows that fit `width` pixels. Text width is estimated at 7.5
@@ -125,9 +172,15 @@ std::vector<Point2> legend_positions(const PreviewStyle& style, double width) {
     return positions;
 }
 
-double legend_height(const PreviewStyle& style, double width) {
+// The baseline of the last entry row (the caption's, 0, when there are no entries).
+double last_entry_row(const PreviewStyle& style, double width) {
     const std::vector<Point2> positions = legend_positions(style, width);
-    return (positions.empty() ? kLegendRow : positions.back()[1]) + kLegendRow;
+    return positions.empty() ? 0 : positions.back()[1];
+}
+
+double legend_height(const PreviewStyle& style, double width) {
+    const auto notes = static_cast<double>(note_lines(style, width).size());
+    return last_entry_row(style, width) + (notes + 1) * kLegendRow;
 }
 
 void render_legend(std::string& out, const PreviewStyle& style, const FrameLabel& label, double top,
@@ -145,6 +198,12 @@ void render_legend(std::string& out, const PreviewStyle& style, const FrameLabel
             R"(<rect x="{}" y="{}" width="12" height="12" fill="{}"/><text x="{}" y="{}">{}</text>)",
             number(x), number(y - 10), style.legend[i].colour, number(x + 16), number(y),
             escape_markup(style.legend[i].label));
+    }
+    double y = last_entry_row(style, width);
+    for (const std::string& line : note_lines(style, width)) {
+        y += kLegendRow;
+        out +=
+            fmt::format(R"(<text class="note" y="{}">{}</text>)", number(y), escape_markup(line));
     }
     out += "</g>";
 }
@@ -175,8 +234,10 @@ std::string preview_css() {
            ".armlint-preview .floor line{stroke:#cfc8bb;stroke-width:1}"
            ".armlint-preview .floor line.edge{stroke:#a79f90}"
            ".armlint-preview .floor text{fill:#8a8274;font-size:12px;text-anchor:middle}"
+           ".armlint-preview .floor text.camera{text-anchor:start}"
            ".armlint-preview .legend text{fill:#333}"
-           ".armlint-preview .legend .caption{font-weight:bold}";
+           ".armlint-preview .legend .caption{font-weight:bold}"
+           ".armlint-preview .legend .note{fill:#6b5a2e}";
 }
 
 std::string texture_defs(const PreviewStyle& style) {
@@ -198,7 +259,8 @@ std::string render_preview_frame(const PreviewStyle& style, const Scene& scene,
         (style.bounds.max_y - style.bounds.min_y) * style.scale + 2 * kMargin;
     const double legend_width = std::max(width - 2 * kMargin, 240.0);
     const double height =
-        model_height + (standalone ? legend_height(style, legend_width) + kLegendRow / 2 : 0);
+        model_height +
+        (standalone ? kLegendGap + legend_height(style, legend_width) - kLegendRow / 2 : 0);
     // Pixels per block and where the block's centre is: a point p of the block is drawn at
     // centre + scale * (p - 0.5) along the view's right and down.
     const Point2 centre = to_px({0, 0});
@@ -223,7 +285,7 @@ std::string render_preview_frame(const PreviewStyle& style, const Scene& scene,
             render_face(out, face, look, element.index, to_px);
         out += "</g>";
     }
-    if (standalone) render_legend(out, style, label, model_height + 4, legend_width);
+    if (standalone) render_legend(out, style, label, model_height + kLegendGap, legend_width);
     return out + "</svg>\n";
 }
 

@@ -35,8 +35,9 @@ struct PreviewStyle {
     std::vector<PreviewTexture> textures;
     std::vector<ElementLook> elements;  // by element index
     std::vector<LegendEntry> legend;
-    Bounds bounds;       // screen area every frame fits in (blocks)
-    double scale = 256;  // pixels per block
+    std::vector<std::string> legend_notes;  // lines under the legend: why faces are flat, ...
+    Bounds bounds;                          // screen area every frame fits in (blocks)
+    double scale = 256;                     // pixels per block
 };
 
 // Pixel scale and bounds that fit `bounds` (and the block's floor) into about `size` pixels.
