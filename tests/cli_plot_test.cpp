@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <tuple>
 
 #include "armlint/utf8.hpp"
 #include "support/checking.hpp"
@@ -77,6 +78,74 @@ TEST(PlotCli, NearestIsDrawnAsStepsWithRisers) {
     EXPECT_EQ(run.out.find(R"(data-joint="piston")"), std::string::npos);  // --joint filters
     EXPECT_EQ(run.out.find(R"(data-clip="open")"), std::string::npos);     // --clip filters
     EXPECT_NE(run.out.find(R"(data-event="piston_out" data-time="0.25")"), std::string::npos);
+}
+
+// The value-axis tick labels of a chart, from the bottom up.
+std::vector<double> value_ticks(const std::string& chart) {
+    std::vector<double> ticks;
+    const std::regex tick(
+        R"re(<text class="tick" x="[0-9.]+" y="[0-9.]+" text-anchor="end">(-?[0-9.]+)</text>)re");
+    for (auto it = std::sregex_iterator(chart.begin(), chart.end(), tick);
+         it != std::sregex_iterator(); ++it) {
+        ticks.push_back(std::stod((*it)[1]));
+    }
+    return ticks;
+}
+
+// One chart of a plot: from its title ("lid · translation") to the next chart's.
+std::string chart_of(const std::string& svg, const std::string& title) {
+    const std::size_t at = svg.find(">" + title + "</text>");
+    if (at == std::string::npos) return "";
+    const std::size_t next = svg.find(R"(<text class="chart-title")", at);
+    return svg.substr(at, next == std::string::npos ? std::string::npos : next - at);
+}
+
+// A constant (one sample, or equal samples: Forge still interpolates, with float rounding) is a
+// flat line in a band around its value, not rounding noise zoomed to fill the chart; a curve
+// that varies by a hair gets an axis no narrower than the minimum span.
+TEST(PlotCli, AConstantIsAFlatLineNotZoomedNoise) {
+    const testing::TempPack dir("plot-constant");
+    const std::string file = dir.write("a.json", R"({
+  "joints": {"lid": {"0": [1]}, "hair": {"1": [1]}},
+  "clips": {"hold": {"loop": true, "joint_clips": {
+    "lid": [{"variable": "offset_z", "type": "uniform", "interpolation": "linear",
+             "samples": [-0.4375]},
+            {"variable": "angle", "type": "uniform", "interpolation": "linear",
+             "samples": [33.3, 33.3, 33.3]}],
+    "hair": [{"variable": "offset_x", "type": "uniform", "interpolation": "linear",
+              "samples": [0.3, 0.3001]}]},
+    "events": {}}}
+})");
+    const auto run = run_armlint({"plot", file});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    for (const auto& [title, joint, variable, value] :
+         {std::tuple{"lid · translation", "lid", "offset_z", -0.4375},
+          std::tuple{"lid · angle (degrees)", "lid", "angle", 33.3},
+          std::tuple{"hair · translation", "hair", "offset_x", 0.30005}}) {
+        const std::string chart = chart_of(run.out, title);
+        ASSERT_FALSE(chart.empty()) << title;
+        const std::vector<double> ticks = value_ticks(chart);
+        ASSERT_GE(ticks.size(), 2u) << title;
+        EXPECT_LE(ticks.size(), 7u) << title;
+        EXPECT_GE(ticks.back() - ticks.front(), 0.05) << title;  // no axis of float steps
+        EXPECT_LT(ticks.front(), value) << title;                // the value is inside the axis
+        EXPECT_GT(ticks.back(), value) << title;
+        // Distinct labels: none is printed too short for its step.
+        for (std::size_t i = 1; i < ticks.size(); ++i)
+            EXPECT_GT(ticks[i], ticks[i - 1]) << title << " " << i;
+        if (std::string(variable) == "offset_x") continue;  // the one that varies
+        // One flat line, inside the plot area, away from its frame.
+        std::smatch plot;
+        ASSERT_TRUE(std::regex_search(
+            chart, plot, std::regex(R"re(<rect class="plot" x="[0-9.]+" y="([0-9.]+)")re")));
+        const double top = std::stod(plot[1]);
+        const auto points = path_points(curve_d(chart, joint, variable));
+        ASSERT_GT(points.size(), 2u) << title;
+        for (const auto& point : points)
+            EXPECT_EQ(point.second, points.front().second) << title;
+        EXPECT_GT(points.front().second, top + 10) << title;
+        EXPECT_LT(points.front().second, top + 70) << title;
+    }
 }
 
 TEST(PlotCli, UnknownNamesAreUsageErrors) {

@@ -82,5 +82,38 @@ TEST(PlotData, ChartsPerJointAndGroupWithEvents) {
     EXPECT_EQ(plot_clip(clip, {"latch"}).charts.size(), 1u);
 }
 
+// A constant is evaluated as a * (1 - t) + a * t, a float step off here and there: still flat,
+// in a band around the value. A curve that varies by less than the minimum span gets that span.
+TEST(PlotData, AxesNeverSpanLessThanAMinimum) {
+    Clip clip{"hold", true, {}, {}};
+    clip.joint_clips.push_back(
+        {"lid",
+         {track(Variable::offset_z, Interpolation::linear, {-0.4375f}),
+          track(Variable::angle, Interpolation::linear, {33.3f, 33.3f, 33.3f})}});
+    clip.joint_clips.push_back(
+        {"hair", {track(Variable::offset_x, Interpolation::linear, {0.3f, 0.3001f})}});
+    const PlotClip plotted = plot_clip(clip, {});
+    ASSERT_EQ(plotted.charts.size(), 3u);
+    const PlotChart& offset = plotted.charts[0];
+    EXPECT_NEAR(offset.max - offset.min, 0.5, 1e-9);  // 0.25 each way, or a quarter of the value
+    EXPECT_NEAR((offset.max + offset.min) / 2, -0.4375, 1e-6);
+    const PlotChart& angle = plotted.charts[1];
+    EXPECT_NEAR(angle.max - angle.min, 0.5 * 33.3, 1e-4);
+    const PlotChart& hair = plotted.charts[2];
+    EXPECT_NEAR(hair.max - hair.min, 0.1, 1e-9);
+    EXPECT_NEAR((hair.max + hair.min) / 2, 0.30005, 1e-6);
+    // Zero, flat: a band of 0.5; a large value varying a little: a thousandth of its size.
+    Clip other{"other", true, {}, {}};
+    other.joint_clips.push_back(
+        {"a",
+         {track(Variable::offset_y, Interpolation::linear, {0}),
+          track(Variable::angle, Interpolation::linear, {1000, 1000.01f})}});
+    const PlotClip more = plot_clip(other, {});
+    ASSERT_EQ(more.charts.size(), 2u);
+    EXPECT_DOUBLE_EQ(more.charts[0].min, -0.25);
+    EXPECT_DOUBLE_EQ(more.charts[0].max, 0.25);
+    EXPECT_NEAR(more.charts[1].max - more.charts[1].min, 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace armlint::render

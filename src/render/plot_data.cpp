@@ -137,8 +137,14 @@ PlotCurve trace_curve(const std::string& joint, const Track& track, bool loop) {
 
 namespace {
 
-// The value axis: every finite value the chart shows, padded; a flat curve gets a band around
-// its value so that it does not sit on the frame.
+// The value axis: every finite value the chart shows, padded. A curve that is flat but for
+// float rounding (a constant evaluated as a * (1 - t) + a * t) is flat: it gets a band around
+// its value so that it does not sit on the frame. Any other axis spans at least
+// kMinimumSpan (a thousandth of the values' size when they are large), so that rounding noise
+// never fills a chart.
+constexpr double kMinimumSpan = 0.1;
+constexpr double kRounding = 1e-6;  // relative: a few float steps of the values' size
+
 void fit_range(PlotChart& chart) {
     double low = std::numeric_limits<double>::max(), high = -low;
     const auto take = [&](double v) {
@@ -155,10 +161,18 @@ void fit_range(PlotChart& chart) {
         take(curve.value_at_one);
     }
     if (low > high) low = 0, high = 1;
-    const double pad =
-        high - low < 1e-9 ? std::max(0.25, std::fabs(low) * 0.25) : (high - low) * 0.08;
-    chart.min = low - pad;
-    chart.max = high + pad;
+    const double size = std::max(std::fabs(low), std::fabs(high));
+    const double middle = low / 2 + high / 2;
+    if (high - low <= kRounding * size) {
+        const double pad = std::max(0.25, size * 0.25);
+        chart.min = middle - pad;
+        chart.max = middle + pad;
+        return;
+    }
+    const double pad = (high - low) * 0.08;
+    const double half = std::max(kMinimumSpan, size * 1e-3) / 2;
+    chart.min = std::min(low - pad, middle - half);
+    chart.max = std::max(high + pad, middle + half);
 }
 
 }  // namespace
