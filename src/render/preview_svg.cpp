@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "armlint/float_format.hpp"
 #include "armlint/utf8.hpp"
@@ -83,10 +84,7 @@ void render_face(std::string& out, const SceneFace& face, const ElementLook& loo
         number(m[3], 4), number(m[4], 3), number(m[5], 3), number(1 - face.brightness, 3));
 }
 
-// The block's floor (y = 0) as a 4-pixel grid, and the compass points, to tell the views apart.
-// A direction the view shows across the screen is named beside the middle of that floor edge,
-// outward, inside the margin; the two that point at and away from the camera (front, side) are
-// named in the top margin, as where the camera is and where it looks.
+// The block's floor (y = 0) as a 4-pixel grid, under the model.
 void render_floor(std::string& out, const PreviewStyle& style, const Pixels& to_px) {
     const View view = make_view(style.view);
     const auto at = [&](double x, double z) {
@@ -102,16 +100,32 @@ void render_floor(std::string& out, const PreviewStyle& style, const Pixels& to_
                                i == 0 || i == 4 ? R"( class="edge")" : "");
         }
     }
+    out += "</g>";
+}
+
+// The compass points, to tell the views apart. A direction the view shows across the screen is
+// named in the margin, where the line from the floor's centre through the middle of that floor
+// edge leaves the model's area: never over the model (whose area every frame fits in) nor the
+// legend, like the letters on a map's border. The two that point at and away from the camera
+// (front, side) are named in the top margin, as where the camera is and where it looks.
+void render_compass(std::string& out, const PreviewStyle& style, const Pixels& to_px, double width,
+                    double height) {
+    const View view = make_view(style.view);
+    const auto at = [&](double x, double z) {
+        const ScreenPoint p = project(view, {x, 0, z});
+        return to_px({p.x, p.y});
+    };
     struct Direction {
         const char* letter;
         double x, z;  // the middle of its floor edge
     };
     constexpr std::array<Direction, 4> kCompass = {
         {{"N", 0.5, 0}, {"E", 1, 0.5}, {"S", 0.5, 1}, {"W", 0, 0.5}}};
-    constexpr double kOutward = 14;  // pixels from the edge to the letter's centre
+    constexpr double kInset = 12;  // pixels from the model's area into the margin
     const Point2 centre = at(0.5, 0.5);
     const char* near = nullptr;
     const char* far = nullptr;
+    out += R"(<g class="compass">)";
     for (const Direction& d : kCompass) {
         const Point2 edge = at(d.x, d.z);
         const double dx = edge[0] - centre[0], dy = edge[1] - centre[1];
@@ -121,10 +135,18 @@ void render_floor(std::string& out, const PreviewStyle& style, const Pixels& to_
             (depth > project(view, {0.5, 0, 0.5}).depth ? near : far) = d.letter;
             continue;
         }
-        // The letter's middle is 4 pixels above its baseline (12px text).
+        const double ux = dx / length, uy = dy / length;
+        // How far the line runs inside the model's area [margin, size - margin].
+        double run = std::numeric_limits<double>::max();
+        if (ux > 1e-9) run = std::min(run, (width - kMargin - centre[0]) / ux);
+        if (ux < -1e-9) run = std::min(run, (kMargin - centre[0]) / ux);
+        if (uy > 1e-9) run = std::min(run, (height - kMargin - centre[1]) / uy);
+        if (uy < -1e-9) run = std::min(run, (kMargin - centre[1]) / uy);
+        // The letter's middle there, kept inside the picture; 4 pixels above its baseline.
+        const double x = std::clamp(centre[0] + ux * (run + kInset), 8.0, width - 8);
+        const double y = std::clamp(centre[1] + uy * (run + kInset), 8.0, height - 8);
         out += fmt::format(R"(<text class="compass" data-direction="{}" x="{}" y="{}">{}</text>)",
-                           d.letter, number(edge[0] + dx / length * kOutward),
-                           number(edge[1] + dy / length * kOutward + 4), d.letter);
+                           d.letter, number(x), number(y + 4), d.letter);
     }
     if (near != nullptr && far != nullptr) {
         out +=
@@ -233,8 +255,8 @@ std::string preview_css() {
            ".armlint-preview .greyed{filter:grayscale(1);opacity:.35}"
            ".armlint-preview .floor line{stroke:#cfc8bb;stroke-width:1}"
            ".armlint-preview .floor line.edge{stroke:#a79f90}"
-           ".armlint-preview .floor text{fill:#8a8274;font-size:12px;text-anchor:middle}"
-           ".armlint-preview .floor text.camera{text-anchor:start}"
+           ".armlint-preview .compass text{fill:#8a8274;font-size:12px;text-anchor:middle}"
+           ".armlint-preview .compass text.camera{text-anchor:start}"
            ".armlint-preview .legend text{fill:#333}"
            ".armlint-preview .legend .caption{font-weight:bold}"
            ".armlint-preview .legend .note{fill:#6b5a2e}";
@@ -285,6 +307,7 @@ std::string render_preview_frame(const PreviewStyle& style, const Scene& scene,
             render_face(out, face, look, element.index, to_px);
         out += "</g>";
     }
+    render_compass(out, style, to_px, width, model_height);
     if (standalone) render_legend(out, style, label, model_height + kLegendGap, legend_width);
     return out + "</svg>\n";
 }
