@@ -321,6 +321,9 @@ TEST(PreviewCli, AssetsFoldersGiveTheParentsElements) {
             R"(<li class="note">flat colours: textures not found: demo:blocks/phenomena</li>)"),
         std::string::npos);
     EXPECT_EQ(run_armlint({"preview", child.armature, "--assets", "no/such/folder"}).exit_code, 2);
+    // --help (and so the man page and the completion, made from the same options) lists it.
+    const auto help = run_armlint({"preview", "--help"});
+    EXPECT_NE(help.out.find("--assets DIR"), std::string::npos) << help.out;
 }
 
 // Textures are looked up in the --assets folders too; a vanilla texture that is in none of them

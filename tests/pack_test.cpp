@@ -303,6 +303,21 @@ TEST(PackFiles, AssetsFoldersResolveParentsOutsideThePack) {
     EXPECT_EQ(find(with, kDemo + "armatures/block/chest.json", "M603"), nullptr);
 }
 
+// The project's fake vanilla folder, given as its assets/ folder with a trailing slash (as a
+// shell completes it): the same tree as without the slash.
+TEST(PackFiles, AssetsFolderWithATrailingSlash) {
+    const std::string chest = "samples/pack/" + kDemo + "armatures/block/chest.json";
+    for (const std::string dir : {"tests/data/fake-vanilla", "tests/data/fake-vanilla/assets/"}) {
+        const Findings with = check_json({chest}, "samples/pack/", nullptr, {"--assets", dir});
+        const Found* past = find(with, kDemo + "armatures/block/chest.json", "M602");
+        ASSERT_NE(past, nullptr) << dir;
+        EXPECT_TRUE(
+            past->related_path.ends_with("fake-vanilla/assets/minecraft/models/block/cube.json"))
+            << dir << ": " << past->related_path;
+        EXPECT_EQ(find(with, kDemo + "armatures/block/chest.json", "M603"), nullptr) << dir;
+    }
+}
+
 TEST(PackForge, OriginVariablesAreUnknownBeforeTheyExisted) {
     const std::string doc =
         R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": true, "joint_clips": {)"
