@@ -115,5 +115,21 @@ TEST(ConfigErrors, PathsAreRelativeToTheCurrentDirectoryWithoutDotSegments) {
     EXPECT_EQ(given.err.find("/./"), std::string::npos);
 }
 
+TEST(ConfigErrors, AreReportedInFileOrder) {
+    testing::TempDir dir("config-order");
+    // toml++ keeps keys sorted by name: fail-on, max-warnings, rules, severity, zzz.
+    dir.write("armlint.toml",
+              "zzz = 1\nseverity = \"loud\"\nmax-warnings = -1\nfail-on = \"never\"\n"
+              "[rules]\nV401 = \"loud\"\nC301 = \"loud\"\n");
+    const auto run = run_armlint({"check", "-"}, kWarning, {}, dir.str());
+    EXPECT_EQ(run.exit_code, 2);
+    std::vector<int> lines;
+    for (std::size_t at = run.err.find("armlint.toml:"); at != std::string::npos;
+         at = run.err.find("armlint.toml:", at + 1)) {
+        lines.push_back(std::stoi(run.err.substr(at + 13)));
+    }
+    EXPECT_EQ(lines, (std::vector<int>{1, 2, 3, 4, 6, 7})) << run.err;
+}
+
 }  // namespace
 }  // namespace armlint

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <toml++/toml.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "armlint/armature.hpp"
 #include "armlint/suggest.hpp"
@@ -265,6 +267,11 @@ bool parse_config(std::string_view text, const std::string& path, Config& config
     try {
         const toml::table root = toml::parse(text, path);
         Reader(shown, config, errors).read(root);
+        // toml++ keeps a table's keys sorted by name, not by line: report in file order.
+        std::stable_sort(errors.begin() + static_cast<std::ptrdiff_t>(errors_before), errors.end(),
+                         [](const ConfigError& a, const ConfigError& b) {
+                             return std::tie(a.line, a.column) < std::tie(b.line, b.column);
+                         });
     } catch (const toml::parse_error& e) {
         errors.push_back(
             {shown, e.source().begin.line, e.source().begin.column, std::string(e.description())});
