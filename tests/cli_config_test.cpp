@@ -35,6 +35,64 @@ TEST(ShowSettings, PrintsTheFileAndTheResolvedSettingsWithoutChecking) {
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.sarif"));
 }
 
+// The setting on `line` and the origin comment just above it.
+std::string origin_of(const std::string& out, const std::string& line) {
+    const auto at = out.find("\n" + line);
+    if (at == std::string::npos) return "(no line " + line + ")";
+    const auto start = out.rfind('\n', at - 1) + 1;
+    return out.substr(start, at - start);
+}
+
+TEST(ShowSettings, PrintsEverySettingAndWhereItCameFrom) {
+    testing::TempDir dir("show-origins");
+    dir.write("armlint.toml",
+              "select = [\"V\", \"C\"]\nforge = \"1.11.2\"\nexclude = [\"**/gen/**\"]\n"
+              "[rules]\nC303 = \"off\"\nV402 = \"warning\"\n"
+              "[per-file-ignores]\n\"legacy/**\" = [\"C301\"]\n");
+    dir.write("vanilla/.keep", "");
+    const auto run = run_armlint({"check", "--show-settings", "--ignore", "V401", "--assets",
+                                  "vanilla", "--max-depth", "50", "--jobs", "2"},
+                                 "", {}, dir.str());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::string file = "# from: the configuration file armlint.toml";
+    const std::string fallback = "# from: the default";
+    const std::vector<std::pair<std::string, std::string>> expected = {
+        {"paths = [\".\"]\n", fallback},
+        {"format = [\"text\"]\n", fallback},
+        {"severity = \"warning\"\n", fallback},
+        {"fail-on = \"error\"\n", fallback},
+        {"# max-warnings is not set\n", fallback},
+        {"exclude = [\"**/gen/**\"]\n", file},
+        {"jobs = 2\n", "# from: the command line (--jobs)"},
+        {"select = [\"V\", \"C\"]\n", file},
+        {"ignore = [\"V401\"]\n", "# from: the command line (--ignore)"},
+        {"forge = \"1.11.2\"\n", file},
+        {"assets = [\"vanilla\"]\n", "# from: the command line (--assets)"},
+        {"max-depth = 50\n", "# from: the command line (--max-depth)"},
+        {"max-file-size = 67108864", fallback},
+        {"[per-file-ignores]\n\"legacy/**\" = [\"C301\"]\n", file},
+    };
+    for (const auto& [line, origin] : expected)
+        EXPECT_EQ(origin_of(run.out, line), origin) << line << "\n" << run.out;
+    // Each rule says what set it, and nothing when it has its default.
+    for (const char* rule : {"V401 = \"off\"      # unknown-variable (--ignore)\n",
+                             "C303 = \"off\"      # ", "V402 = \"warning\"  # "}) {
+        EXPECT_NE(run.out.find(rule), std::string::npos) << rule << "\n" << run.out;
+    }
+    EXPECT_NE(run.out.find("([rules] in armlint.toml)\n"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("(not in `select` in armlint.toml)\n"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("C301 = \"warning\"  # missing-loop\n"), std::string::npos) << run.out;
+    // The command line wins over the file, and says so.
+    const auto given =
+        run_armlint({"check", "--show-settings", "--select", "K", "--forge", "1.12.2", "sub"}, "",
+                    {}, dir.str());
+    EXPECT_EQ(origin_of(given.out, "select = [\"K\"]\n"), "# from: the command line (--select)")
+        << given.out;
+    EXPECT_EQ(origin_of(given.out, "forge = \"1.12.2\"\n"), "# from: the command line (--forge)");
+    EXPECT_EQ(origin_of(given.out, "paths = [\"sub\"]\n"), "# from: the command line");
+    EXPECT_NE(given.out.find("(not in --select)\n"), std::string::npos) << given.out;
+}
+
 TEST(ShowSettings, SaysWhenNoFileIsUsed) {
     testing::TempDir dir("show-none");
     const auto none = run_armlint({"check", "--show-settings"}, "", {}, dir.str());

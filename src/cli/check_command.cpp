@@ -324,7 +324,14 @@ Runner add_check_command(CLI::App& app) {
     add_rule_options(cmd, *s);
     add_input_options(cmd, *s);
     add_pack_options(cmd, *s);
-    return [s] { return run_check(*s); };
+    return [s, cmd] {
+        for (const CLI::Option* opt : cmd->get_options()) {
+            if (opt->count() == 0) continue;
+            s->given.insert(opt->get_lnames().empty() ? opt->get_name()
+                                                      : "--" + opt->get_lnames().front());
+        }
+        return run_check(*s);
+    };
 }
 
 }  // namespace armlint::cli

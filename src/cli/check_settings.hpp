@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct CheckSettings {
     bool diff = false;          // --diff: print what --fix would change, change nothing
     bool unsafe_fixes = false;  // --unsafe-fixes: unsafe fixes too
     std::size_t max_depth = kDefaultMaxDepth;
+    // The options given on the command line, by their long name ("--severity"; "PATH" for
+    // paths): --show-settings says which settings came from there.
+    std::set<std::string, std::less<>> given;
 };
 
 struct RunSettings {
@@ -50,6 +54,9 @@ struct RunSettings {
     Gates gates;
     Severity severity = Severity::warning;  // asked for; policy.lowest_shown may be lower
     std::vector<OutputTarget> outputs;
+    // Per rule (by RuleId), what turned it off or set its severity ("--ignore", "[rules] in
+    // armlint.toml"); empty: the default.
+    std::vector<std::string> rule_origins;
 };
 
 // Reads the configuration the settings ask for (or the nearest one) and merges the command line

@@ -41,10 +41,13 @@ class Reader {
   private:
     void read_top_level(const toml::key& key, const toml::node& node) {
         const std::string_view name = key.str();
+        config_.keys.emplace(name);
         if (name == "select") {
             config_.select = selectors(node, "select");
+            config_.select_written = strings(node, name, false);
         } else if (name == "ignore") {
             config_.ignore = selectors(node, "ignore");
+            config_.ignore_written = strings(node, name, false);
         } else if (name == "include" || name == "exclude") {
             (name == "include" ? config_.include : config_.exclude) = strings(node, name);
         } else if (name == "fail-on") {
@@ -92,17 +95,19 @@ class Reader {
         }
     }
 
-    std::vector<std::string> strings(const toml::node& node, std::string_view what) {
+    // The strings of an array; with `report`, anything else is an error.
+    std::vector<std::string> strings(const toml::node& node, std::string_view what,
+                                     bool report = true) {
         std::vector<std::string> out;
         const toml::array* array = node.as_array();
         if (array == nullptr) {
-            error(node.source(), fmt::format("`{}` must be an array of strings", what));
+            if (report) error(node.source(), fmt::format("`{}` must be an array of strings", what));
             return out;
         }
         for (const toml::node& element : *array) {
             if (auto s = element.value<std::string>()) {
                 out.push_back(*s);
-            } else {
+            } else if (report) {
                 error(element.source(), fmt::format("`{}` must be an array of strings", what));
             }
         }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +32,8 @@ struct Config {
     std::string base_dir;  // its folder: the globs are relative to it
     std::optional<std::vector<RuleId>> select;
     std::vector<RuleId> ignore;
+    std::vector<std::string> select_written, ignore_written;  // the selectors as in the file
+    std::set<std::string, std::less<>> keys;                  // the top-level keys the file sets
     std::vector<RuleSetting> rules;
     std::vector<PerFileIgnore> per_file_ignores;
     std::vector<std::string> include;  // extra globs for the directory walk

@@ -2,6 +2,7 @@
 // command line wins: --select and --ignore replace the file's lists, the rest override.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -57,23 +58,41 @@ bool parse_selectors(const std::vector<std::string>& selectors, std::vector<Rule
     return true;
 }
 
-// The configuration first, then the command line, which wins.
-bool build_policy(const CheckSettings& settings, const Config& config, Policy& policy) {
+// The configuration first, then the command line, which wins. `origins` says, per rule, what
+// turned it off or changed its severity (`in_file`: " in armlint.toml").
+bool build_policy(const CheckSettings& settings, const Config& config, const std::string& in_file,
+                  Policy& policy, std::vector<std::string>& origins) {
+    origins.assign(policy.enabled.size(), "");
+    auto mark = [&origins](const std::vector<RuleId>& rules, const std::string& why) {
+        for (RuleId id : rules)
+            origins[static_cast<std::size_t>(id)] = why;
+    };
     for (const RuleSetting& r : config.rules) {
-        if (r.severity) policy.set_severity(r.rule, *r.severity);
+        if (!r.severity) continue;
+        policy.set_severity(r.rule, *r.severity);
+        mark({r.rule}, "[rules]" + in_file);
     }
     std::vector<RuleId> select, ignore;
     if (!parse_selectors(settings.select, select) || !parse_selectors(settings.ignore, ignore)) {
         return false;
     }
-    if (!settings.select.empty()) {
-        policy.select_only(select);
-    } else if (config.select) {
-        policy.select_only(*config.select);
+    const bool select_given = !settings.select.empty();
+    if (select_given || config.select) {
+        const std::vector<RuleId>& chosen = select_given ? select : *config.select;
+        policy.select_only(chosen);
+        for (std::size_t i = 0; i < origins.size(); ++i) {
+            if (std::find(chosen.begin(), chosen.end(), static_cast<RuleId>(i)) == chosen.end()) {
+                origins[i] = select_given ? "not in --select" : "not in `select`" + in_file;
+            }
+        }
     }
-    policy.turn_off(settings.ignore.empty() ? config.ignore : ignore);
+    const bool ignore_given = !settings.ignore.empty();
+    policy.turn_off(ignore_given ? ignore : config.ignore);
+    mark(ignore_given ? ignore : config.ignore, ignore_given ? "--ignore" : "`ignore`" + in_file);
     for (const RuleSetting& r : config.rules) {
-        if (!r.severity) policy.turn_off({r.rule});
+        if (r.severity) continue;
+        policy.turn_off({r.rule});
+        mark({r.rule}, "[rules]" + in_file);
     }
     policy.per_file_ignores = config.per_file_ignores;
     return true;
@@ -109,7 +128,8 @@ bool resolve(const CheckSettings& settings, RunSettings& run) {
     run.paths = settings.paths.empty() ? std::vector<std::string>{"."} : settings.paths;
     std::string error;
     if (!parse_outputs(settings.formats, run.outputs, error)) return print_error(error), false;
-    if (!read_config(settings, run) || !build_policy(settings, run.config, run.policy)) {
+    if (!read_config(settings, run) || !build_policy(settings, run.config, " in " + run.config_note,
+                                                     run.policy, run.rule_origins)) {
         return false;
     }
     run.gates = build_gates(settings, run);
