@@ -72,6 +72,10 @@ TEST(AsmEvents, SampleThrowsWhereCheckReportsTheTriggerEvent) {
     EXPECT_NE(run.err.find("no transition from current clip \"stopping\" to the clip \"closed\""),
               std::string::npos)
         << run.err;
+    // Named like every other command's errors.
+    EXPECT_NE(run.err.find("armlint: no transition from current clip"), std::string::npos)
+        << run.err;
+    EXPECT_EQ(run.err.find("\nerror: "), std::string::npos) << run.err;
 }
 
 TEST(AsmEvents, BlockCrushersStoppingEventIsAnError) {

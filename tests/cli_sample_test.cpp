@@ -135,6 +135,9 @@ TEST(SampleCli, APollThatWouldHangForgeIsAnErrorNotAHang) {
     fs::remove(path);
     EXPECT_EQ(run.exit_code, 1) << run.out;
     EXPECT_NE(run.err.find("clip 'spin'"), std::string::npos) << run.err;
+    // Named like every other command's errors: "armlint: ", not "error: ".
+    EXPECT_EQ(run.err.rfind("armlint: ", 0), 0u) << run.err;
+    EXPECT_EQ(run.err.find("\nerror: "), std::string::npos) << run.err;
 }
 
 TEST(SampleCli, StandardInputWorksLikeCheck) {

@@ -241,7 +241,7 @@ int run_sample(const SampleSettings& s) {
     if (!build_request(s, request) || !names_exist(*armature, s, name)) return kExitUsage;
     const auto errors = stream_report(*armature, name, request, sample_format(s), s.jobs);
     for (const std::string& m : errors)
-        std::fprintf(stderr, "error: %s\n", printable(m).c_str());
+        print_error(m);
     return errors.empty() ? kExitClean : kExitErrors;
 }
 

@@ -193,7 +193,7 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     for (const std::string& m : not_evaluated)
         std::fprintf(stderr, "note: %s\n", printable(m).c_str());
     for (const std::string& m : errors)
-        std::fprintf(stderr, "error: %s\n", printable(m).c_str());
+        print_error(m);
     return errors.empty() ? kExitClean : kExitErrors;
 }
 
