@@ -192,13 +192,18 @@ TEST(NoFilesFound, SaysSoOnStandardErrorAndExitsZero) {
     dir.write("assets/m/models/block/a.json", kBad);
     const auto run = run_armlint({"check", "assets/m/models"}, "", {}, dir.str());
     EXPECT_EQ(run.exit_code, 0);
-    EXPECT_EQ(run.err.rfind("armlint: warning: no armature files found under assets/m/models", 0),
-              0u)
+    EXPECT_EQ(
+        run.err.rfind("armlint: warning: no armature or ASM files found under assets/m/models", 0),
+        0u)
         << run.err;
+    // It says where a walk looks: armatures/ and asms/, and how models are checked.
+    for (const char* folder : {"`armatures`", "`asms`", "`models`"})
+        EXPECT_NE(run.err.find(folder), std::string::npos) << folder << "\n" << run.err;
     EXPECT_NE(run.out.find("0 errors, 0 warnings in 0 of 0 files"), std::string::npos);
     const auto found = run_armlint({"check", "assets/m/models/block/a.json"}, "", {}, dir.str());
-    EXPECT_EQ(found.err.find("no armature files"), std::string::npos);
-    EXPECT_EQ(run_armlint({"check", "-"}, "{}").err.find("no armature files"), std::string::npos);
+    EXPECT_EQ(found.err.find("no armature or ASM files"), std::string::npos);
+    EXPECT_EQ(run_armlint({"check", "-"}, "{}").err.find("no armature or ASM files"),
+              std::string::npos);
 }
 
 }  // namespace

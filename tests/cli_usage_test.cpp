@@ -66,6 +66,13 @@ TEST(Usage, HelpCommandPrintsTheSameHelpAsTheFlag) {
     EXPECT_EQ(run_armlint({"help", "man"}).exit_code, 2);  // hidden commands have no help page
 }
 
+TEST(Usage, CheckHelpSaysItReadsArmaturesAsmsAndModels) {
+    const std::string help = run_armlint({"help", "check"}).out;
+    for (const char* folder : {"armatures/", "asms/", "models/", "`asms`"})
+        EXPECT_NE(help.find(folder), std::string::npos) << folder << "\n" << help;
+    EXPECT_NE(run_armlint({"--help"}).out.find("asms/"), std::string::npos);
+}
+
 TEST(Usage, HelpShowsTheRealSyntax) {
     const std::string check = run_armlint({"help", "check"}).out;
     for (const char* syntax :

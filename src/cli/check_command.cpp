@@ -56,9 +56,10 @@ void warn_if_nothing_found(const RunSettings& run, const RunResult& result) {
     for (const std::string& p : run.paths)
         paths += (paths.empty() ? "" : ", ") + p;
     std::fprintf(stderr,
-                 "armlint: warning: no armature files found under %s (a folder is searched for "
-                 "*.json files below a folder named `armatures`, and for the configuration's "
-                 "`include` globs)\n",
+                 "armlint: warning: no armature or ASM files found under %s (a folder is "
+                 "searched for *.json files below folders named `armatures` and `asms`, and for "
+                 "the configuration's `include` globs; the models below `models` are checked "
+                 "with the armatures that use them, or when named as files)\n",
                  paths.c_str());
 }
 
@@ -311,13 +312,15 @@ void write_stdout(const std::string& text) {
 
 Runner add_check_command(CLI::App& app) {
     auto s = std::make_shared<CheckSettings>();
-    CLI::App* cmd = app.add_subcommand("check",
-                                       "Check armature files against the grammar and "
-                                       "what Forge 1.12.2 does with them");
+    CLI::App* cmd = app.add_subcommand(
+        "check",
+        "Check armatures (armatures/), animation state machines (asms/) and the block models "
+        "they use (models/) against the grammar and what Forge 1.12.2 does with them");
     cmd->add_option("PATH", s->paths,
-                    "Files, directories (every *.json below an `armatures` folder, with the "
-                    "models below `models` they need), .jar or .zip archives, or - for standard "
-                    "input; default: the current directory")
+                    "Files (an armature, an ASM or a model), directories (every *.json below an "
+                    "`armatures` or `asms` folder, with the models below `models` they need), "
+                    ".jar or .zip archives, or - for standard input; default: the current "
+                    "directory")
         ->option_text("...");
     add_output_options(cmd, *s);
     add_fix_options(cmd, *s);
