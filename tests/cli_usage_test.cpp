@@ -2,6 +2,9 @@
 // list options that take comma lists and repetition everywhere, and help that shows the syntax.
 #include <gtest/gtest.h>
 
+#include <regex>
+#include <sstream>
+
 #include "support/checking.hpp"
 #include "support/process.hpp"
 
@@ -64,6 +67,32 @@ TEST(Usage, HelpCommandPrintsTheSameHelpAsTheFlag) {
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_NE(unknown.err.find("did you mean 'check'?"), std::string::npos);
     EXPECT_EQ(run_armlint({"help", "man"}).exit_code, 2);  // hidden commands have no help page
+}
+
+// Every option that takes a value shows its value's name in the man page, as --help does.
+TEST(Usage, ManPageNamesTheValueOfEveryOption) {
+    const std::string man = run_armlint({"man"}).out;
+    for (const char* command : {"check", "sample", "rules", "plot", "preview", "completion"}) {
+        const std::string help = run_armlint({"help", command}).out;
+        std::istringstream lines(help);
+        const std::regex value_option(R"(^  (?:-\w,)?--([a-z-]+) (\S+))");
+        for (std::string line; std::getline(lines, line);) {
+            std::smatch m;
+            if (!std::regex_search(line, m, value_option)) continue;
+            std::string roff_name;
+            for (char c : m[1].str())
+                roff_name += c == '-' ? std::string("\\-") : std::string(1, c);
+            const std::string head = "\\-\\-" + roff_name + "\\fR \\fI";
+            EXPECT_NE(man.find(head), std::string::npos)
+                << command << " --" << m[1] << " has no value name in the man page";
+        }
+    }
+    EXPECT_NE(man.find("\\fB\\-\\-view\\fR \\fIiso|front|side|top\\fR"), std::string::npos);
+    const std::string preview = run_armlint({"help", "preview"}).out;
+    for (const char* words :
+         {"iso (default", "front (from the north)", "side (from the east)", "top (from above"}) {
+        EXPECT_NE(preview.find(words), std::string::npos) << words << "\n" << preview;
+    }
 }
 
 TEST(Usage, CheckHelpSaysItReadsArmaturesAsmsAndModels) {

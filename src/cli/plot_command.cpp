@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/render_io.hpp"
+#include "cli/usage.hpp"
 #include "render/plot_data.hpp"
 #include "render/plot_svg.hpp"
 
@@ -91,14 +92,12 @@ Runner add_plot_command(CLI::App& app) {
     auto s = std::make_shared<PlotSettings>();
     CLI::App* cmd = app.add_subcommand(
         "plot", "Draw the curves of every animated variable of clips over one cycle (SVG, HTML)");
-    cmd->add_option("file", s->file, "The armature file")->required();
-    cmd->add_option("--clip", s->clips, "A clip to plot (repeatable); default: every clip")
-        ->allow_extra_args(false);
-    cmd->add_option("--joint", s->joints, "A joint to plot (repeatable); default: every joint")
-        ->allow_extra_args(false);
-    cmd->add_option("--format", s->format, "svg (default) or html (default when -o ends in .html)")
-        ->check(CLI::IsMember({"svg", "html"}));
-    cmd->add_option("-o,--output", s->output, "Write to this file instead of standard output");
+    cmd->add_option("FILE", s->file, "The armature file")->option_text("REQUIRED")->required();
+    add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
+                    "Clips to plot; default: every clip");
+    add_list_option(cmd, "--joint", s->joints, "NAME[,NAME...]",
+                    "Animated joints to plot; default: every animated joint");
+    add_picture_output_options(cmd, s->format, s->output);
     return [s] { return run_plot(*s); };
 }
 

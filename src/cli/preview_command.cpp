@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/preview_assets.hpp"
 #include "cli/render_io.hpp"
+#include "cli/usage.hpp"
 #include "render/preview_data.hpp"
 #include "render/preview_html.hpp"
 
@@ -20,8 +21,8 @@ namespace {
 struct PreviewSettings {
     std::string file;
     std::string model;
-    std::string clip;
-    std::string at;  // float32 as Java reads it; default 0
+    std::vector<std::string> clips;  // HTML: these (default every one); SVG: at most one
+    std::string at;                  // float32 as Java reads it; default 0
     std::string view = "iso";
     int frames = 60;
     bool highlight_moving = false;
@@ -141,13 +142,35 @@ const Clip* find_clip(const Armature& armature, const std::string& name) {
     return it == armature.clips.end() ? nullptr : &*it;
 }
 
+// --clip names clips of the armature, and one clip only for an SVG frame; else a usage error.
+bool clips_exist(const Armature& armature, const PreviewSettings& s) {
+    for (const std::string& name : s.clips) {
+        if (find_clip(armature, name)) continue;
+        std::vector<std::string> names;
+        for (const Clip& clip : armature.clips)
+            names.push_back(clip.name);
+        print_error("no clip `" + name + "` in " + s.file + "; its clips are: " + name_list(names));
+        return false;
+    }
+    if (s.clips.size() > 1 && picture_format(s.format, s.output) != "html") {
+        print_error("an SVG frame shows one clip, and --clip names " +
+                    std::to_string(s.clips.size()) +
+                    "; give one, or play several in an HTML page (--format html)");
+        return false;
+    }
+    return true;
+}
+
 std::string render_html(const Armature& armature, const PreviewAssets& assets,
                         const PreviewSettings& s, render::PreviewStyle style, bool& failed) {
     const render::View view = render::make_view(style.view);
     const std::vector<float> times = render::cycle_times(s.frames);
     std::vector<const Clip*> chosen;
     for (const Clip& clip : armature.clips) {
-        if (s.clip.empty() || clip.name == s.clip) chosen.push_back(&clip);
+        if (s.clips.empty() ||
+            std::find(s.clips.begin(), s.clips.end(), clip.name) != s.clips.end()) {
+            chosen.push_back(&clip);
+        }
     }
     if (chosen.empty()) chosen.push_back(nullptr);  // no clips: the rest pose alone
     std::vector<RenderedClip> clips;
@@ -173,8 +196,8 @@ std::string render_svg(const Armature& armature, const PreviewAssets& assets,
                        const PreviewSettings& s, float t, render::PreviewStyle style,
                        bool& failed) {
     const render::View view = render::make_view(style.view);
-    const Clip* clip = s.clip.empty() ? (armature.clips.empty() ? nullptr : &armature.clips[0])
-                                      : find_clip(armature, s.clip);
+    const Clip* clip = s.clips.empty() ? (armature.clips.empty() ? nullptr : &armature.clips[0])
+                                       : find_clip(armature, s.clips[0]);
     // The frame fits the whole cycle's frame size, as the same frame of the HTML page does.
     std::vector<RenderedClip> cycle{
         render_clip(armature, clip, assets, render::cycle_times(s.frames), view)};
@@ -192,14 +215,7 @@ int run_preview(const PreviewSettings& s) {
     if (!armature) return status;
     const std::optional<float> t = s.at.empty() ? std::optional<float>(0) : java_parse_float(s.at);
     if (!t) return print_error("--at: `" + s.at + "` is not a number"), kExitUsage;
-    if (!s.clip.empty() && !find_clip(*armature, s.clip)) {
-        std::vector<std::string> names;
-        for (const Clip& clip : armature->clips)
-            names.push_back(clip.name);
-        print_error("no clip `" + s.clip + "` in " + s.file +
-                    "; its clips are: " + name_list(names));
-        return kExitUsage;
-    }
+    if (!clips_exist(*armature, s)) return kExitUsage;
     const std::optional<PreviewAssets> assets = load_preview_assets(s.file, s.model, status);
     if (!assets) return status;
     print_note("model " + assets->model_path);
@@ -223,22 +239,30 @@ Runner add_preview_command(CLI::App& app) {
     auto s = std::make_shared<PreviewSettings>();
     CLI::App* cmd = app.add_subcommand(
         "preview", "Draw the model moved by a clip, as Forge moves it (SVG frame, HTML player)");
-    cmd->add_option("armature", s->file, "The armature file")->required();
+    cmd->add_option("ARMATURE", s->file, "The armature file")->option_text("REQUIRED")->required();
     cmd->add_option("--model", s->model,
-                    "The model JSON (default: models/<P>.json for armatures/<P>.json)");
-    cmd->add_option("--clip", s->clip, "The clip (default: the first; HTML: every clip)");
-    cmd->add_option("--at", s->at, "SVG: the clip time of the frame (default 0)");
-    cmd->add_option("--view", s->view, "Camera")
-        ->check(CLI::IsMember({"iso", "front", "side", "top"}))
-        ->capture_default_str();
-    cmd->add_option("--frames", s->frames, "HTML: frames per cycle")
-        ->check(CLI::Range(1, 1000))
-        ->capture_default_str();
+                    "The model JSON (default: models/<P>.json for armatures/<P>.json)")
+        ->option_text("PATH");
+    add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
+                    "Clips to draw (default: SVG the first clip, HTML every clip); an SVG "
+                    "frame shows one clip");
+    cmd->add_option("--at", s->at, "SVG: the clip time of the frame (default 0)")->option_text("T");
+    std::string views;
+    for (std::string_view v : render::kViewNames)
+        views += (views.empty() ? "" : "|") + std::string(v);
+    cmd->add_option("--view", s->view,
+                    "The camera: iso (default; from the north-west, 30 degrees above, the "
+                    "inventory's angle), front (from the north), side (from the east) or top "
+                    "(from above, north up)")
+        ->option_text(views)
+        ->check(CLI::IsMember(
+            std::vector<std::string>(render::kViewNames.begin(), render::kViewNames.end())));
+    cmd->add_option("--frames", s->frames, "HTML: frames per cycle, 1 to 1000 (default 60)")
+        ->option_text("N")
+        ->check(CLI::Range(1, 1000));
     cmd->add_flag("--highlight-moving", s->highlight_moving,
                   "Grey out the elements the clip never moves");
-    cmd->add_option("--format", s->format, "svg (default) or html (default when -o ends in .html)")
-        ->check(CLI::IsMember({"svg", "html"}));
-    cmd->add_option("-o,--output", s->output, "Write to this file instead of standard output");
+    add_picture_output_options(cmd, s->format, s->output);
     return [s] { return run_preview(*s); };
 }
 

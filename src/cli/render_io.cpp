@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "armlint/check.hpp"
@@ -29,11 +31,22 @@ std::optional<Armature> load_checked_armature(const std::string& path, int& exit
 
 std::string picture_format(const std::string& format, const std::string& output_path) {
     if (!format.empty()) return format;
-    const auto ends_with = [&](const std::string& suffix) {
-        return output_path.size() >= suffix.size() &&
-               output_path.compare(output_path.size() - suffix.size(), suffix.size(), suffix) == 0;
-    };
-    return ends_with(".html") || ends_with(".htm") ? "html" : "svg";
+    // The extension in any case: `-o Press.HTML` is a page too.
+    std::string extension = std::filesystem::path(output_path).extension().string();
+    for (char& c : extension)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return extension == ".html" || extension == ".htm" ? "html" : "svg";
+}
+
+void add_picture_output_options(CLI::App* cmd, std::string& format, std::string& output) {
+    cmd->add_option("--format", format,
+                    "svg (the default) or html (the default when -o ends in .html or .htm, in "
+                    "any case)")
+        ->option_text("svg|html")
+        ->check(CLI::IsMember({"svg", "html"}));
+    cmd->add_option("-o,--output", output,
+                    "Write to PATH instead of standard output (- is standard output)")
+        ->option_text("PATH");
 }
 
 int write_picture(const std::string& output_path, const std::string& text) {

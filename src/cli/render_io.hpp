@@ -2,6 +2,7 @@
 // file or standard output the picture goes to.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,8 +20,12 @@ inline constexpr std::uint64_t kMaxPictureInput = 256ull << 20;
 
 std::optional<Armature> load_checked_armature(const std::string& path, int& exit_status);
 
-// `--format` when given, else "html" for an -o path ending in .html or .htm, else "svg".
+// `--format` when given, else "html" for an -o path ending in .html or .htm (in any case), else
+// "svg".
 std::string picture_format(const std::string& format, const std::string& output_path);
+
+// --format svg|html and -o PATH, the same for every picture command.
+void add_picture_output_options(CLI::App* cmd, std::string& format, std::string& output);
 
 // Writes `text` to `output_path`, or to standard output when it is empty. Returns the exit
 // status: 0, or 2 with a message when the file cannot be written.
