@@ -66,7 +66,38 @@ TEST(Usage, HelpCommandPrintsTheSameHelpAsTheFlag) {
     const auto unknown = run_armlint({"help", "chek"});
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_NE(unknown.err.find("did you mean 'check'?"), std::string::npos);
-    EXPECT_EQ(run_armlint({"help", "man"}).exit_code, 2);  // hidden commands have no help page
+    // man and completion are commands like the others.
+    EXPECT_EQ(run_armlint({"help", "man"}).exit_code, 0);
+    EXPECT_EQ(run_armlint({"help", "completion"}).exit_code, 0);
+}
+
+// The commands --help lists: the names in its "Subcommands" section.
+std::vector<std::string> listed_commands() {
+    const std::string help = run_armlint({"--help"}).out;
+    std::vector<std::string> names;
+    std::istringstream lines(help.substr(help.find("Subcommands:")));
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line) && line.starts_with("  ")) {
+        names.push_back(line.substr(2, line.find(' ', 2) - 2));
+    }
+    return names;
+}
+
+TEST(Usage, HelpHelpAndTheManPageNameEveryCommand) {
+    const std::vector<std::string> commands = listed_commands();
+    for (const char* command : {"check", "sample", "rules", "explain", "schema", "plot", "preview",
+                                "help", "man", "completion"}) {
+        EXPECT_NE(std::find(commands.begin(), commands.end(), command), commands.end()) << command;
+    }
+    std::string named = "The command: ";
+    for (std::size_t i = 0; i < commands.size(); ++i)
+        named += (i == 0 ? "" : i + 1 == commands.size() ? " or " : ", ") + commands[i];
+    const std::string help = run_armlint({"help", "help"}).out;
+    EXPECT_NE(help.find(named), std::string::npos) << named << "\n" << help;
+    const std::string man = run_armlint({"man"}).out;
+    for (const std::string& command : commands)
+        EXPECT_NE(man.find(".SS \"armlint " + command + "\""), std::string::npos) << command;
 }
 
 // Every option that takes a value shows its value's name in the man page, as --help does.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmake --install` into a temporary prefix and `cpack -G DEB`: the same files in both (binary,
-# schema, man page, bash completion), a man page that lists every command option and every rule,
-# a completion script that loads in bash, and a .deb that depends on the dlopened libraries.
+# schema, man page, bash, zsh and fish completion), a man page that lists every command option and
+# every rule, completion scripts that load in their shells, and a .deb that depends on the
+# dlopened libraries.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1
@@ -11,7 +12,8 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 expected=(bin/armlint share/armlint/armature.schema.json share/man/man1/armlint.1
-          share/bash-completion/completions/armlint)
+          share/bash-completion/completions/armlint share/zsh/vendor-completions/_armlint
+          share/fish/vendor_completions.d/armlint.fish)
 
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 for f in "${expected[@]}"; do
@@ -46,6 +48,13 @@ got=$(bash -c 'source "$1"; complete -p armlint
 grep -q '^complete .*-F _armlint armlint$' <<<"$got" || fail "complete -p armlint: $got"
 grep -qx 'error warning info' <<<"$got" || fail "--severity does not complete: $got"
 grep -qx 'check' <<<"$got" || fail "commands do not complete: $got"
+# zsh and fish: their syntax, where the shell is installed.
+if command -v zsh >/dev/null; then
+  zsh -n "$prefix/share/zsh/vendor-completions/_armlint" || fail "_armlint is not valid zsh"
+fi
+if command -v fish >/dev/null; then
+  fish -n "$prefix/share/fish/vendor_completions.d/armlint.fish" || fail "armlint.fish is not valid fish"
+fi
 
 # The .deb: the same files below /usr, and the dependencies.
 command -v cpack >/dev/null && command -v dpkg-deb >/dev/null ||

@@ -27,9 +27,11 @@ Runner add_schema_command(CLI::App& app);
 Runner add_plot_command(CLI::App& app);
 Runner add_preview_command(CLI::App& app);
 Runner add_help_command(CLI::App& app);
-// Hidden: the build runs them to make the man page and the bash completion script.
+// The build also runs these two, to make the man page and the completion scripts.
 Runner add_man_command(CLI::App& app);
 Runner add_completion_command(CLI::App& app);
+// After every command is added: `armlint help`'s COMMAND lists them (the list is the app's).
+void name_help_topics(CLI::App& app);
 
 // "armlint: <message>" on standard error, the message made printable.
 void print_error(const std::string& message);

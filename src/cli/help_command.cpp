@@ -9,8 +9,8 @@ namespace armlint::cli {
 Runner add_help_command(CLI::App& app) {
     auto command = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand("help", "Print the help of armlint, or of one command");
-    cmd->add_option("COMMAND", *command, "The command: check, sample, rules, explain or schema")
-        ->option_text("(optional)");
+    // The commands it names are listed by name_help_topics, once they are all added.
+    cmd->add_option("COMMAND", *command, "The command")->option_text("(optional)");
     return [&app, command] {
         if (command->empty()) {
             // app.help() would print the help of the command being run: this one.
@@ -26,6 +26,15 @@ Runner add_help_command(CLI::App& app) {
         write_stdout(sub->help("armlint"));
         return kExitClean;
     };
+}
+
+void name_help_topics(CLI::App& app) {
+    std::string names;
+    const std::vector<const CLI::App*> commands = visible_commands(app);
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        names += (i == 0 ? "" : i + 1 == commands.size() ? " or " : ", ") + commands[i]->get_name();
+    }
+    app.get_subcommand("help")->get_option("COMMAND")->description("The command: " + names);
 }
 
 }  // namespace armlint::cli

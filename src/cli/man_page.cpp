@@ -1,4 +1,4 @@
-// `armlint man` (hidden): the man page armlint.1, in roff, made from the same tables as --help
+// `armlint man`: the man page armlint.1, in roff, made from the same tables as --help
 // (the CLI11 commands and options) and `armlint rules` (the rule table). The build runs it, so
 // the installed page always matches the binary.
 #include <fmt/format.h>
@@ -106,8 +106,7 @@ std::string man_page(const CLI::App& app) {
 }  // namespace
 
 Runner add_man_command(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("man", "Print the man page (roff)");
-    cmd->group("");
+    app.add_subcommand("man", "Print the man page armlint.1 (roff; read it with man -l -)");
     return [&app] {
         write_stdout(man_page(app));
         return kExitClean;

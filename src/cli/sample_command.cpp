@@ -17,6 +17,7 @@
 #include "cli/checked_armature.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_io.hpp"
+#include "cli/sample_list.hpp"
 #include "cli/sample_state_machine.hpp"
 #include "cli/terminal.hpp"
 #include "cli/usage.hpp"
@@ -40,6 +41,7 @@ struct SampleSettings {
     std::vector<std::string> params;  // an ASM's custom parameters, "name=value"
     std::string format = "table";
     unsigned jobs = 0;  // 0: one per core
+    std::string list;   // --list: clips, joints or states; empty: sample
 };
 
 // Times are float32, read the way Java's Float.parseFloat reads them.
@@ -218,6 +220,7 @@ int run_state_machine_sample(Source& source, const SampleSettings& s, const std:
     settings.state = s.state;
     settings.params = s.params;
     settings.format = sample_format(s);
+    settings.list = s.list;
     if (!build_request(s, settings.request)) return kExitUsage;
     return run_sample_state_machine(source, settings);
 }
@@ -232,6 +235,7 @@ int run_sample(const SampleSettings& s) {
         checked_armature(*source, name, "sampling", "it is not sampled", status, &state_machine);
     if (state_machine) return run_state_machine_sample(*source, s, name);
     if (!armature) return status;
+    if (!s.list.empty()) return list_armature_names(*armature, s.list, name);
     if (!s.state.empty() || !s.params.empty()) {
         print_error("--state and --param are for animation state machines; " + name +
                     " is an armature (choose its clips with --clip)");
@@ -283,6 +287,11 @@ Runner add_sample_command(CLI::App& app) {
                     "Evaluate N clips at a time; 0 (the default) means one per core")
         ->option_text("N")
         ->check(CLI::Range(0u, 1024u));
+    cmd->add_option("--list", s->list,
+                    "Print the names the file offers, one a line, and sample nothing: clips or "
+                    "joints of an armature (for --clip, --joint), states of an ASM (--state)")
+        ->option_text(kListKinds)
+        ->check(CLI::IsMember({"clips", "joints", "states"}));
     return [s] { return run_sample(*s); };
 }
 

@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/load_state_machine.hpp"
 #include "cli/model_armatures.hpp"
+#include "cli/sample_list.hpp"
 #include "cli/terminal.hpp"
 #include "pack/input_path.hpp"
 #include "pack/resource_location.hpp"
@@ -147,6 +148,7 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     int status = kExitClean;
     const std::optional<StateMachine> machine = load_state_machine(source, s.name, status);
     if (!machine) return status;
+    if (!s.list.empty()) return list_state_names(*machine, s.list, s.name);
     CustomParameters custom;
     StateSampleRequest request;
     if (!parse_params(s.params, custom) || !params_used(*machine, custom, s.name) ||

@@ -16,6 +16,7 @@ struct StateSampleSettings {
     std::vector<std::string> params;  // "name=value"
     SampleRequest request;            // times, poll windows, joints, matrix, elements
     SampleFormat format = SampleFormat::table;
+    std::string list;  // --list states: print the states instead of sampling
 };
 
 int run_sample_state_machine(Source& source, const StateSampleSettings& settings);

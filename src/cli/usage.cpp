@@ -150,7 +150,7 @@ std::optional<int> reject_unknown_command(const CLI::App& app,
     const std::string& word = args.front();
     if (word == "-h" || word == "--help" || word == "--version") return std::nullopt;
     if (!word.starts_with('-')) {
-        // Hidden commands (man, completion) run, but are never suggested.
+        // A hidden command runs, but is never suggested.
         if (find_command(app, word) != nullptr) return std::nullopt;
         return reject_command_word(app, word) ? std::optional<int>(2) : std::nullopt;
     }
