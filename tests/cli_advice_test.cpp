@@ -189,8 +189,8 @@ TEST(Advice, ATransitionThatThrowsIsSaidInOrder) {
     EXPECT_TRUE(has(run.out, "transition to closed throws")) << run.out;
     EXPECT_FALSE(has(run.out, "transition throws to")) << run.out;
     EXPECT_TRUE(has(run.err,
-                    "Forge throws IllegalArgumentException \"no transition from current "
-                    "clip \"stopping\" to the clip \"closed\" found.\""))
+                    "Forge throws IllegalArgumentException: no transition from current "
+                    "clip \"stopping\" to the clip \"closed\" found.\n"))
         << run.err;
     EXPECT_FALSE(has(run.err, "found.:")) << run.err;
 }

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <toml++/toml.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "armlint/armature.hpp"
 #include "armlint/suggest.hpp"
@@ -39,10 +41,13 @@ class Reader {
   private:
     void read_top_level(const toml::key& key, const toml::node& node) {
         const std::string_view name = key.str();
+        config_.keys.emplace(name);
         if (name == "select") {
             config_.select = selectors(node, "select");
+            config_.select_written = strings(node, name, false);
         } else if (name == "ignore") {
             config_.ignore = selectors(node, "ignore");
+            config_.ignore_written = strings(node, name, false);
         } else if (name == "include" || name == "exclude") {
             (name == "include" ? config_.include : config_.exclude) = strings(node, name);
         } else if (name == "fail-on") {
@@ -90,17 +95,19 @@ class Reader {
         }
     }
 
-    std::vector<std::string> strings(const toml::node& node, std::string_view what) {
+    // The strings of an array; with `report`, anything else is an error.
+    std::vector<std::string> strings(const toml::node& node, std::string_view what,
+                                     bool report = true) {
         std::vector<std::string> out;
         const toml::array* array = node.as_array();
         if (array == nullptr) {
-            error(node.source(), fmt::format("`{}` must be an array of strings", what));
+            if (report) error(node.source(), fmt::format("`{}` must be an array of strings", what));
             return out;
         }
         for (const toml::node& element : *array) {
             if (auto s = element.value<std::string>()) {
                 out.push_back(*s);
-            } else {
+            } else if (report) {
                 error(element.source(), fmt::format("`{}` must be an array of strings", what));
             }
         }
@@ -265,6 +272,11 @@ bool parse_config(std::string_view text, const std::string& path, Config& config
     try {
         const toml::table root = toml::parse(text, path);
         Reader(shown, config, errors).read(root);
+        // toml++ keeps a table's keys sorted by name, not by line: report in file order.
+        std::stable_sort(errors.begin() + static_cast<std::ptrdiff_t>(errors_before), errors.end(),
+                         [](const ConfigError& a, const ConfigError& b) {
+                             return std::tie(a.line, a.column) < std::tie(b.line, b.column);
+                         });
     } catch (const toml::parse_error& e) {
         errors.push_back(
             {shown, e.source().begin.line, e.source().begin.column, std::string(e.description())});

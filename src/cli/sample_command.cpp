@@ -18,6 +18,7 @@
 #include "cli/commands.hpp"
 #include "cli/render_io.hpp"
 #include "cli/sample_elements.hpp"
+#include "cli/sample_list.hpp"
 #include "cli/sample_state_machine.hpp"
 #include "cli/terminal.hpp"
 #include "cli/usage.hpp"
@@ -41,6 +42,7 @@ struct SampleSettings {
     std::vector<std::string> params;  // an ASM's custom parameters, "name=value"
     std::string format = "table";
     unsigned jobs = 0;  // 0: one per core
+    std::string list;   // --list: clips, joints or states; empty: sample
 };
 
 // Times are float32, read the way Java's Float.parseFloat reads them.
@@ -219,6 +221,7 @@ int run_state_machine_sample(Source& source, const SampleSettings& s, const std:
     settings.state = s.state;
     settings.params = s.params;
     settings.format = sample_format(s);
+    settings.list = s.list;
     if (!build_request(s, settings.request)) return kExitUsage;
     return run_sample_state_machine(source, settings);
 }
@@ -233,6 +236,7 @@ int run_sample(const SampleSettings& s) {
         checked_armature(*source, name, "sampling", "it is not sampled", status, &state_machine);
     if (state_machine) return run_state_machine_sample(*source, s, name);
     if (!armature) return status;
+    if (!s.list.empty()) return list_armature_names(*armature, s.list, name);
     if (!s.state.empty() || !s.params.empty()) {
         print_error("--state and --param are for animation state machines; " + name +
                     " is an armature (choose its clips with --clip)");
@@ -248,7 +252,7 @@ int run_sample(const SampleSettings& s) {
     const auto errors = stream_report(*armature, name, request, sample_format(s), s.jobs);
     if (s.elements) note_element_indices(*armature, elements);
     for (const std::string& m : errors)
-        std::fprintf(stderr, "error: %s\n", printable(m).c_str());
+        print_error(m);
     return errors.empty() ? kExitClean : kExitErrors;
 }
 
@@ -290,6 +294,11 @@ Runner add_sample_command(CLI::App& app) {
                     "Evaluate N clips at a time; 0 (the default) means one per core")
         ->option_text("N")
         ->check(CLI::Range(0u, 1024u));
+    cmd->add_option("--list", s->list,
+                    "Print the names the file offers, one a line, and sample nothing: clips or "
+                    "joints of an armature (for --clip, --joint), states of an ASM (--state)")
+        ->option_text(kListKinds)
+        ->check(CLI::IsMember({"clips", "joints", "states"}));
     return [s] { return run_sample(*s); };
 }
 
