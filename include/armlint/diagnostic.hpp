@@ -114,8 +114,14 @@ struct Diagnostic {
     // Set when a later duplicate key discards the value this diagnostic is about (Forge
     // never binds it), so the diagnostic is not reported.
     bool discarded = false;
+    // armlint cannot read the file past this diagnostic: the rest of the file is not checked.
+    // Every output format says so (the note ends with kStopsReadingNote).
+    bool stops_reading = false;
     std::optional<Fix> fix;
 };
+
+inline constexpr std::string_view kStopsReadingNote =
+    "armlint cannot read past this point: the rest of the file is not checked.";
 
 // A diagnostic of `rule` with the rule table's severity, help and Forge note, which the maker
 // may then refine.
@@ -153,6 +159,9 @@ struct FileReport {
     bool unreadable = false;              // the path could not be read (exit status 2)
     bool unreadable_folder = false;       // ... and it is a folder met in a walk
     std::string read_error;
+    // False when armlint could not read the file to its end (a syntax error it cannot read past):
+    // what follows that point is not checked.
+    bool read_to_end = true;
     // Where the checked bytes came from, for --fix: a file on disk (its path), standard input,
     // or an archive member (never rewritten).
     enum class Origin : std::uint8_t { file, standard_input, archive_member };

@@ -96,6 +96,7 @@ struct StateMachineFacts {
 struct FileFacts {
     FileKind kind = FileKind::armature;
     bool syntax_ok = false;           // the whole file was read as JSON
+    bool read_to_end = true;          // false: a syntax error armlint cannot read past
     ArmatureFacts armature;           // when kind == armature
     ModelFacts model;                 // when kind == block_model
     StateMachineFacts state_machine;  // when kind == state_machine

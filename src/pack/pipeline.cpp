@@ -128,6 +128,7 @@ FileReport finish(const SourceManager& sources, const RunOptions& options, Check
         report.read_error = c.read_error;
         return report;
     }
+    report.read_to_end = c.check->facts.read_to_end;
     std::vector<Diagnostic> all = c.check->sink.take_diagnostics(report.tally);
     std::vector<Diagnostic> added;
     for (Diagnostic& d : all) {

@@ -22,6 +22,11 @@ std::string render_concise(const std::vector<FileReport>& reports, const ReportO
                                d.location.start.line, d.location.start.column, p.reset,
                                p.of(d.severity), severity_name(d.severity), rule_info(d.rule).code,
                                p.reset, valid_utf8(d.message));
+            // The one line says it too: nothing after it was checked.
+            if (d.stops_reading) {
+                out.pop_back();
+                out += " (armlint cannot read past it: the rest of the file is not checked)\n";
+            }
         }
         if (const std::string line = not_shown_line(report); !line.empty()) {
             out += fmt::format("{}{}:{} {}\n", p.bold, report.path, p.reset, line);

@@ -58,6 +58,7 @@ std::string render_github(const std::vector<FileReport>& reports, const ReportOp
             const Location& at = d.location;
             std::string message = valid_utf8(d.message);
             if (!d.help.empty()) message += "\nhelp: " + valid_utf8(d.help);
+            if (d.stops_reading) message += fmt::format("\nnote: {}", kStopsReadingNote);
             out += fmt::format("::{} file={},line={},col={},endLine={},endColumn={},title={}::{}\n",
                                command(d.severity), file, at.start.line, at.start.column,
                                at.end.line, at.end.column, escape_property(rule_info(d.rule).code),

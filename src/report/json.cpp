@@ -56,6 +56,10 @@ void write_diagnostic(Writer& w, const Diagnostic& d) {
     write_string(w, "message", d.message);
     write_string(w, "help", d.help);
     write_string(w, "note", d.note);
+    if (d.stops_reading) {
+        w.Key("stops_reading");
+        w.Bool(true);
+    }
     w.Key("related");
     w.StartArray();
     for (const Related& r : d.related) {
@@ -94,6 +98,8 @@ std::string render_json(const std::vector<FileReport>& reports, const ReportOpti
         w.EndArray();
         write_uint(w, "dropped", report.tally.not_shown);
         write_uint(w, "hidden", report.tally.hidden());
+        w.Key("read_to_end");
+        w.Bool(report.read_to_end);
         w.EndObject();
     }
     w.EndArray();

@@ -178,6 +178,7 @@ void write_result(Writer& w, const Artifact& file, const Diagnostic& d,
     string(w, "level", level(d.severity));
     std::string message = d.message;
     if (!d.help.empty()) message += fmt::format(" (help: {})", d.help);
+    if (d.stops_reading) message += fmt::format(" {}", kStopsReadingNote);
     text_object(w, "message", message);
     key(w, "locations");
     w.StartArray();
@@ -220,6 +221,15 @@ void write_invocation(Writer& w, const std::vector<FileReport>& reports) {
             w.StartObject();
             string(w, "level", "warning");
             text_object(w, "message", report.path + ": " + line);
+            w.EndObject();
+        }
+        if (!report.unreadable && !report.read_to_end) {
+            w.StartObject();
+            string(w, "level", "warning");
+            text_object(w, "message",
+                        report.path +
+                            ": armlint could not read the file to its end; the rest of the file "
+                            "is not checked");
             w.EndObject();
         }
         if (!report.unreadable) continue;
