@@ -200,7 +200,9 @@ TEST(Check, NumbersBeyondFloatAndDouble) {
     EXPECT_EQ(codes(samples("[1e40, 0]")), "V406");
     EXPECT_EQ(codes(samples("[NaN, 0]")), "S009 V405");
     EXPECT_EQ(codes(samples("[-Infinity, 0]")), "S009 V405");
-    EXPECT_EQ(codes(samples("[1e400, 0]")), "V406");  // too big even for a double
+    // Too big even for RapidJSON's double: read as Gson reads it, Infinity, and on past it.
+    EXPECT_EQ(codes(samples("[1e400, 0]")), "V405");
+    EXPECT_EQ(codes(samples("[1e400, 1e40]")), "V405 V406");
     // Finite as written but beyond double range: Gson reads Infinity, and the file reads on.
     EXPECT_EQ(codes(samples("[1.8e308, 0]")), "V405");
     const auto beyond = check_text(samples("[0, -1.8e308]")).diagnostics;

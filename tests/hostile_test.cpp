@@ -177,8 +177,10 @@ TEST(Hostile, TenThousandDigitNumbers) {
     };
     const auto weight = check(R"({"joints": {"lid": {"0": [)" + digits + R"(]}}, "clips": {}})");
     EXPECT_EQ(weight.exit_code, 1) << weight.out;
-    EXPECT_NE(weight.out.find("<stdin>:1:27: error[J206]: the weight is too big even for a double"),
-              std::string::npos)
+    // Gson reads it as Infinity, and so does armlint, which reads on past it.
+    EXPECT_NE(weight.out.find("<stdin>:1:27: error[J206]: the weight `7777"), std::string::npos)
+        << weight.out;
+    EXPECT_NE(weight.out.find("` is beyond double range, so infinite"), std::string::npos)
         << weight.out;
     const std::string clip =
         R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": true, "joint_clips": )";
@@ -188,10 +190,8 @@ TEST(Hostile, TenThousandDigitNumbers) {
               R"("samples": [0.)" +
               digits + ", -" + digits + R"(]}]}, "events": {}}}})");
     EXPECT_EQ(samples.exit_code, 1) << samples.out;
-    EXPECT_NE(samples.out.find("error[V406]: the sample is too big even for a double"),
-              std::string::npos)
-        << samples.out;
-    EXPECT_EQ(samples.out.find('\n'), samples.out.rfind('\n')) << "one diagnostic only";
+    EXPECT_NE(samples.out.find("error[V405]: the sample `-7777"), std::string::npos) << samples.out;
+    EXPECT_EQ(samples.out.find("error["), samples.out.rfind("error[")) << "one error only";
     const auto events =
         check(clip + R"({}, "events": {"0.)" + digits + R"(": "a", ")" + digits + R"(": "b"}}}})");
     EXPECT_EQ(events.exit_code, 1) << events.out.substr(0, 300);

@@ -9,6 +9,7 @@
 {"S009", 2, 14, "/$schema"},  // non-standard-literal
 {"S010", 1, 1, ""},  // byte-order-mark
 {"S011", 1, 1, ""},  // asm-file
+{"S013", 13, 13, "/clips/open/joint_clips/lid/0"},  // lenient-syntax
 {"K101", 36, 7, "/clips/open/loop"},  // duplicate-key
 {"K102", 11, 7, "/clips/open/Loop"},  // unknown-key
 {"K103", 9, 13, "/clips/open"},  // missing-key

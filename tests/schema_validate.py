@@ -65,6 +65,7 @@ STRUCTURAL = {
 SYNTAX = {
     "not-json": "a syntax error",
     "comment": "JSON has no comments",
+    "lenient-syntax": "single quotes, unquoted names, `=` and `;` are not JSON",
     "trailing-comma": "JSON has no trailing commas",
     "empty-document": "an empty file is not JSON",
     "comment-after-value": "JSON has no comments",

@@ -39,6 +39,7 @@ enum class RuleId : std::uint16_t {
     byte_order_mark,
     asm_file,
     armature_outside_armatures,
+    lenient_syntax,
     // K: keys and value kinds, at every level
     duplicate_key,
     unknown_key,

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <rapidjson/error/error.h>
 
+#include <algorithm>
 #include <cctype>
 
 #include "armlint/utf8.hpp"
@@ -37,9 +38,12 @@ void WalkerCore::scan_comments(std::size_t token_end, bool is_string) {
         comment_gap_ = last_token_end_;
         char next = 0;
         stream_.byte_at(slash + 1, next);
-        Diagnostic* d =
-            report(RuleId::comment, Span::exact_range(slash, slash + 2), container_pointer(),
-                   next == '*' ? "block comment `/* */`" : "line comment `//`");
+        const bool hash = is_hash_comment(slash);
+        Diagnostic* d = report(RuleId::comment, Span::exact_range(slash, slash + (hash ? 1 : 2)),
+                               container_pointer(),
+                               hash          ? "line comment `#`"
+                               : next == '*' ? "block comment `/* */`"
+                                             : "line comment `//`");
         if (const std::optional<Span> gap = comment_run(slash)) {
             fix::attach(d, fix::one_edit(Applicability::safe, Edit::replace(*gap, "")));
         }
@@ -133,18 +137,48 @@ void WalkerCore::check_trailing_comma(std::size_t close_offset) {
         }
     }
     if (comma == SIZE_MAX) return;
+    // The fix takes the blanks around the comma on its line too (`[0.5, ]` becomes `[0.5]`),
+    // unless the gap holds comments.
+    std::size_t delete_begin = comma, delete_end = comma + 1;
+    if (comment_gap_ != last_token_end_) {
+        while (delete_begin > last_token_end_ && stream_.byte_at(delete_begin - 1, c) &&
+               (c == ' ' || c == '\t')) {
+            --delete_begin;
+        }
+        while (delete_end < close_offset && stream_.byte_at(delete_end, c) &&
+               (c == ' ' || c == '\t')) {
+            ++delete_end;
+        }
+        if (delete_end != close_offset) delete_end = comma + 1;
+    }
     stream_.byte_at(close_offset, c);
     const bool in_array = c == ']';
     Diagnostic* d =
         report(RuleId::trailing_comma, Span::exact_range(comma, comma + 1), container_pointer(),
                fmt::format("trailing comma before `{}`", in_array ? ']' : '}'));
     fix::attach(d, fix::one_edit(Applicability::safe,
-                                 Edit::replace(Span::exact_range(comma, comma + 1), "")));
+                                 Edit::replace(Span::exact_range(delete_begin, delete_end), "")));
     if (d != nullptr) {
-        d->note = in_array ? "Lenient Gson reads an extra null element here; Forge cannot bind it "
-                             "and the model fails to load."
-                           : "Gson rejects it (\"Expected name\"): the animation is skipped.";
+        d->note = in_array
+                      ? fmt::format("Lenient Gson reads an extra null element here. {}",
+                                    null_element_note())
+                      : fmt::format(R"(Gson rejects it ("Expected name"): {})", rejected_at_load());
     }
+}
+
+// What Forge does with the null element a trailing comma adds to the innermost array.
+std::string WalkerCore::null_element_note() const {
+    if (!frames_.empty()) {
+        const Frame& frame = frames_.back();
+        if (frame.mode == FrameMode::skip) {
+            return "Under a key Forge does not read, it is skipped with the rest of the value.";
+        }
+        const NodeSpec& list = spec(frame.node);
+        if (frame.mode == FrameMode::list && !spec(list.element).null_note.empty()) {
+            return std::string(spec(list.element).null_note);
+        }
+    }
+    return std::string(grammar_.null_note);
 }
 
 void WalkerCore::check_utf8(std::string_view text, std::size_t end) {
@@ -239,7 +273,10 @@ void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
         }
     }
     Diagnostic* d = report(RuleId::not_json, span, container_pointer(), message);
-    if (d == nullptr) return;
+    if (d == nullptr) {
+        if (have_char) read_to_end_ = false;
+        return;
+    }
     if (related) d->related.push_back(*related);
     char second = 0;
     stream_.byte_at(1, second);
@@ -259,6 +296,15 @@ void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
     if (code == kParseErrorNumberTooBig) {
         d->note = "Gson reads such a number as Infinity, which makes the transform NaN.";
     }
+    if (have_char) stop_reading(*d);
+}
+
+// RapidJSON stops at `d` with bytes left: nothing after it is checked, and every format says so.
+void WalkerCore::stop_reading(Diagnostic& d) {
+    read_to_end_ = false;
+    d.stops_reading = true;
+    if (!d.note.empty()) d.note += ' ';
+    d.note += kStopsReadingNote;
 }
 
 // A number too big for a double is valid JSON that RapidJSON cannot hold; Gson reads it as
@@ -271,7 +317,9 @@ bool WalkerCore::report_huge_number(Span span) {
     Diagnostic* d = report(element.too_big, span, value_pointer(),
                            fmt::format("the {} is too big even for a double", element.label));
     if (d != nullptr) {
-        d->note += " armlint cannot read past such a number: the rest of the file is not checked.";
+        stop_reading(*d);
+    } else {
+        read_to_end_ = false;
     }
     return true;
 }
@@ -293,6 +341,70 @@ Edit WalkerCore::trailing_comment_deletion(std::size_t slash) const {
     return Edit::replace(Span::exact_range(begin, end), ending);
 }
 
+bool WalkerCore::is_hash_comment(std::size_t slash) const {
+    return lenient_ != nullptr && std::binary_search(lenient_->hash_comments.begin(),
+                                                     lenient_->hash_comments.end(), slash);
+}
+
+const LenientToken* WalkerCore::lenient_token_at(std::size_t end) {
+    const std::vector<LenientToken>& tokens = lenient_->tokens;
+    while (next_lenient_token_ < tokens.size() && tokens[next_lenient_token_].end < end)
+        ++next_lenient_token_;
+    if (next_lenient_token_ < tokens.size() && tokens[next_lenient_token_].end == end) {
+        return &tokens[next_lenient_token_++];
+    }
+    return nullptr;
+}
+
+namespace {
+std::string lenient_message(const LenientForm& form, std::string_view original) {
+    using What = LenientForm::What;
+    switch (form.what) {
+        case What::single_quotes:
+            return form.name ? "a name in single quotes" : "a string in single quotes";
+        case What::unquoted:
+            return fmt::format("the {} `{}` is not in double quotes", form.name ? "name" : "string",
+                               shown(original));
+        case What::equals:
+            return "`=` between a name and its value";
+        case What::arrow:
+            return "`=>` between a name and its value";
+        case What::semicolon:
+            return "`;` as a separator";
+        case What::keyword_case:
+            return fmt::format("`{}` is not written in lower case", shown(original));
+        case What::bare_hash:
+            break;
+    }
+    return "line comment `#`";
+}
+}  // namespace
+
+// The forms of the lenient reading that begin before `upto`, reported where the walker is.
+void WalkerCore::report_lenient_forms(std::size_t upto) {
+    const std::vector<LenientForm>& forms = lenient_->forms;
+    for (; next_form_ < forms.size() && forms[next_form_].begin < upto; ++next_form_) {
+        const LenientForm& form = forms[next_form_];
+        const Span span = Span::exact_range(form.begin, form.end);
+        if (form.what == LenientForm::What::bare_hash) {
+            Diagnostic* d = report(RuleId::comment, span, container_pointer(), "line comment `#`");
+            fix::attach(
+                d, fix::one_edit(
+                       Applicability::safe,
+                       Edit::replace(Span::exact_range(form.delete_begin, form.delete_end), "")));
+            continue;
+        }
+        Diagnostic* d = report(RuleId::lenient_syntax, span, container_pointer(),
+                               lenient_message(form, form.original));
+        if (d != nullptr && form.strict.size() <= 60) {
+            d->help = fmt::format("write `{}`", printable(form.strict));
+        }
+        fix::attach(d, fix::one_edit(Applicability::safe,
+                                     Edit::replace(Span::exact_range(form.fix_begin, form.end),
+                                                   form.strict)));
+    }
+}
+
 bool WalkerCore::finish(bool parse_ok, int error_code, std::size_t error_offset) {
     if (stream_.starts_with_bom()) {
         Diagnostic* d = report(RuleId::byte_order_mark, Span::exact_range(0, 3), "",
@@ -301,9 +413,12 @@ bool WalkerCore::finish(bool parse_ok, int error_code, std::size_t error_offset)
                     fix::one_edit(Applicability::safe, Edit::replace(Span::exact_range(0, 3), "")));
     }
     if (!parse_ok) {
+        // The lenient forms before the place RapidJSON stopped at; none after it is read.
+        if (lenient_ != nullptr) report_lenient_forms(error_offset);
         report_parse_error(error_code, error_offset);
         return false;
     }
+    if (lenient_ != nullptr) report_lenient_forms(SIZE_MAX);
     if (!stream_.at_end()) {
         report(RuleId::not_json, Span::exact_range(stream_.Tell(), stream_.Tell() + 1), "",
                "unexpected NUL byte after the top-level value");

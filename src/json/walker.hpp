@@ -78,7 +78,14 @@ class Walker : public WalkerCore {
     // kReaderFlags asks for every number as its text (NaN and Infinity too): armlint converts it
     // the way Gson does, and the text is at hand for any message that quotes it, however long.
     bool RawNumber(const char* str, unsigned length, bool) {
-        const std::string_view text(str, length);
+        std::string_view text(str, length);
+        if (const LenientToken* token = lenient_token()) [[unlikely]] {
+            // A one-byte unquoted string, or a number too big for RapidJSON (Gson: Infinity).
+            if (token->is_string) return string_value(token->text);
+            // Its span is exact: such a number may be longer than the locator looks back.
+            return number_slow(gson_number_value(token->text), token->text,
+                               Span::exact_range(token->begin, token->end));
+        }
         return number(gson_number_value(text), text);
     }
     // RapidJSON's number parser names these too; with kReaderFlags it never calls them.
@@ -88,8 +95,14 @@ class Walker : public WalkerCore {
     bool Uint64(std::uint64_t) { return false; }
     bool Double(double) { return false; }
     bool String(const char* str, unsigned length, bool) {
+        std::string_view text(str, length);
+        if (const LenientToken* token = lenient_token()) [[unlikely]] {
+            text = token->text;
+        }
+        return string_value(text);
+    }
+    bool string_value(std::string_view text) {
         begin_token(true);
-        const std::string_view text(str, length);
         const Span span = Span::string_token(offset());
         take_scalar(JsonKind::string, text, 0, span);
         check_utf8(text, span.end);
@@ -103,8 +116,11 @@ class Walker : public WalkerCore {
     bool EndObject(unsigned) { return end(); }
     bool EndArray(unsigned) { return end(); }
     bool Key(const char* str, unsigned length, bool) {
+        std::string_view key(str, length);
+        if (const LenientToken* token = lenient_token()) [[unlikely]] {
+            key = token->text;
+        }
         begin_token(true);
-        const std::string_view key(str, length);
         if (!frames().empty()) {
             Frame& frame = top();
             if (frame.mode == FrameMode::object) {
@@ -137,12 +153,11 @@ class Walker : public WalkerCore {
                 return true;
             }
         }
-        return number_slow(value, text);
+        return number_slow(value, text, Span::scalar_token(offset()));
     }
 
-    [[gnu::noinline]] bool number_slow(double value, std::string_view text) {
+    [[gnu::noinline]] bool number_slow(double value, std::string_view text, Span span) {
         begin_token();
-        const Span span = Span::scalar_token(offset());
         if (is_non_finite_literal(text)) {
             const Slot slot = next_slot(JsonKind::number, span);
             check_too_many(span);

@@ -14,6 +14,7 @@
 #include "json/chunked_stream.hpp"
 #include "json/frame.hpp"
 #include "json/key_set.hpp"
+#include "json/lenient.hpp"
 
 namespace armlint::json {
 
@@ -77,15 +78,30 @@ class WalkerCore {
     }
     KeySet& key_set_of(const Frame& map_frame) { return key_sets_[map_frame.key_set]; }
     bool syntax_ok() const { return syntax_ok_; }
+    // False when RapidJSON stopped with bytes left: the rest of the file is not checked.
+    bool read_to_end() const { return read_to_end_; }
     // The deepest nesting below the root that rule S008 accepts (--max-depth).
     void set_max_depth(std::size_t depth) { max_depth_ = depth; }
     std::size_t root_begin() const { return root_begin_; }
+    // The file is read through the patches of this lenient reading (json/lenient.hpp): the
+    // walker reports its forms and takes the texts of its tokens.
+    void set_lenient(const LenientReading* reading) { lenient_ = reading; }
     bool root_is_object() const { return root_is_object_; }
 
   protected:
     // ---- structure, for Walker<Handler> (walker_core.cpp) ----------------------------------
     void begin_token(bool is_string = false) {
+        if (lenient_ != nullptr) [[unlikely]] {
+            report_lenient_forms(stream_.Tell());
+        }
         if (stream_.has_pending_slashes()) scan_comments(stream_.Tell(), is_string);
+    }
+    // The token of the lenient reading that ends where the current event's token ends.
+    const LenientToken* lenient_token() {
+        if (lenient_ == nullptr) [[likely]] {
+            return nullptr;
+        }
+        return lenient_token_at(stream_.Tell());
     }
     void end_token() { last_token_end_ = stream_.Tell(); }
     bool slashes_pending() const { return stream_.has_pending_slashes(); }
@@ -133,6 +149,16 @@ class WalkerCore {
     Edit trailing_comment_deletion(std::size_t slash) const;
     void report_parse_error(int error_code, std::size_t offset);
     bool report_huge_number(Span span);
+    void stop_reading(Diagnostic& d);
+    // walker_report.cpp: the syntax rules' words for the kind of file being read.
+    std::string_view rejected_at_load() const;
+    void word_for_kind(Diagnostic& d) const;
+    std::string null_element_note() const;
+    std::string member_separator(const Frame& frame) const;
+    // lenient reading (syntax.cpp)
+    void report_lenient_forms(std::size_t upto);
+    const LenientToken* lenient_token_at(std::size_t end);
+    bool is_hash_comment(std::size_t slash) const;
 
     // pair_rewrite.cpp: the object form of each open map written as pairs, built as its pairs
     // arrive and attached to its K106 diagnostic when it closes.
@@ -168,7 +194,11 @@ class WalkerCore {
     bool nesting_reported_ = false;
     bool root_is_object_ = false;
     bool syntax_ok_ = false;
+    bool read_to_end_ = true;
     std::size_t root_begin_ = 0;
+    const LenientReading* lenient_ = nullptr;
+    std::size_t next_form_ = 0;
+    std::size_t next_lenient_token_ = 0;
 };
 
 }  // namespace armlint::json

@@ -9,13 +9,95 @@
 #include "armlint/utf8.hpp"
 #include "fix/make_fix.hpp"
 #include "json/pointer.hpp"
+#include "json/token_start.hpp"
 #include "json/walker_core.hpp"
 
 namespace armlint::json {
 
+namespace {
+
+enum class Kind : std::uint8_t { armature, state_machine, model };
+
+Kind kind_of(const Grammar& grammar) {
+    if (grammar.kind == "animation state machine") return Kind::state_machine;
+    if (grammar.kind == "block model") return Kind::model;
+    return Kind::armature;
+}
+
+}  // namespace
+
+// What Forge does when the file of this kind is rejected at load.
+std::string_view WalkerCore::rejected_at_load() const {
+    switch (kind_of(grammar_)) {
+        case Kind::state_machine:
+            return "AnimationStateMachine.load logs it (\"Exception loading Animation State "
+                   "Machine\") and returns the fallback machine: the block is not animated.";
+        case Kind::model:
+            return "Minecraft cannot read the model, and Forge draws the missing model instead.";
+        case Kind::armature:
+            break;
+    }
+    return "Forge logs it and the model loads with no animation.";
+}
+
+// The rule table words the syntax rules for an armature; an ASM or a model is told what holds
+// for it.
+void WalkerCore::word_for_kind(Diagnostic& d) const {
+    const Kind kind = kind_of(grammar_);
+    if (kind == Kind::armature) return;
+    const bool machine = kind == Kind::state_machine;
+    const std::string rejected(rejected_at_load());
+    switch (d.rule) {
+        case RuleId::not_json:
+            d.note =
+                "Gson throws JsonSyntaxException for real syntax errors and for anything "
+                "after the top-level value: " +
+                rejected;
+            break;
+        case RuleId::empty_document:
+            d.help = machine ? "Write the state machine object (`parameters`, `clips`, `states`, "
+                               "`transitions`, `start_state`), or delete the file."
+                             : "Write the model object, or delete the file.";
+            d.note = machine ? "Gson returns null: AnimationStateMachine.load throws "
+                               "NullPointerException, which reaches the mod's code (nothing "
+                               "catches it)."
+                             : rejected;
+            break;
+        case RuleId::comment_after_value:
+            d.note = R"(JsonIOException/JsonSyntaxException ("document not fully consumed"): )" +
+                     rejected;
+            break;
+        case RuleId::top_level_not_object:
+            d.help = machine ? R"(Wrap the content in `{"parameters": {...}, "clips": {...}, )"
+                               R"("states": [...], "transitions": {...}, "start_state": "..."}`.)"
+                             : R"(Write the model as one object: `{"parent": "...", ...}`.)";
+            d.note = machine ? "An array or string is rejected at load: " + rejected +
+                                   " A literal null: NullPointerException out of the load, to "
+                                   "the mod's code."
+                             : rejected;
+            break;
+        case RuleId::non_standard_literal:
+            d.note = machine ? "Lenient Gson reads the literal as a double; in a time value "
+                               "Forge's reader rejects it: " +
+                                   rejected
+                             : "Lenient Gson reads the literal as a double; a NaN or infinite "
+                               "number breaks the model's geometry.";
+            break;
+        case RuleId::deep_nesting:
+            d.note =
+                "StackOverflowError while Gson builds the value, which is not an Exception: "
+                "nothing in Forge catches it.";
+            break;
+        default:
+            break;
+    }
+}
+
 Diagnostic WalkerCore::make_diagnostic(RuleId rule, Span span, std::string pointer,
                                        std::string message) const {
-    return rule_diagnostic(rule, span, std::move(message), std::move(pointer));
+    Diagnostic d = rule_diagnostic(rule, span, std::move(message), std::move(pointer));
+    if (rule_info(rule).kind == RuleKind::syntax) word_for_kind(d);
+    return d;
 }
 
 // The sink decides before the message is formatted, so diagnostics the policy turns off or the
@@ -114,6 +196,28 @@ void WalkerCore::report_duplicate_key(const NodeSpec& s, std::string_view key, S
     }
 }
 
+// What goes between the last member of `frame` and a member added after it: `,` and the line
+// break and indentation of the last key when that key starts its own line, else `, `.
+std::string WalkerCore::member_separator(const Frame& frame) const {
+    auto byte_at = [this](std::size_t at, char& c) { return stream_.byte_at(at, c); };
+    const std::size_t key_end = frame.key_end;
+    const std::optional<std::size_t> key_begin =
+        key_end > frame.begin ? string_token_start(key_end - 1, frame.begin, byte_at)
+                              : std::nullopt;
+    if (!key_begin) return ", ";
+    std::size_t line_start = *key_begin;
+    char c = 0;
+    while (line_start > frame.begin && byte_at(line_start - 1, c) && (c == ' ' || c == '\t'))
+        --line_start;
+    if (line_start == frame.begin || !byte_at(line_start - 1, c) || c != '\n') return ", ";
+    std::string out = ",";
+    if (line_start >= 2 && byte_at(line_start - 2, c) && c == '\r') out += '\r';
+    out += '\n';
+    for (std::size_t i = line_start; i < *key_begin && byte_at(i, c); ++i)
+        out += c;
+    return out;
+}
+
 void WalkerCore::report_missing_fields(const Frame& frame, std::string_view name) {
     const NodeSpec& s = spec(frame.node);
     const Span span = Span::exact_range(frame.begin, frame.begin + 1);
@@ -123,12 +227,13 @@ void WalkerCore::report_missing_fields(const Frame& frame, std::string_view name
         Diagnostic* d = report(field.when_missing, span, container_pointer(),
                                fmt::format("the {} has no `{}`", name, field.key));
         if (d != nullptr && !field.added_when_missing.empty()) {
-            // After the last member, so that the new one joins its line.
+            // After the last member: on a line of its own, indented like it, when the members
+            // are one per line; else on the same line.
             const std::string member =
                 fmt::format("\"{}\": {}", field.key, field.added_when_missing);
-            d->fix = fix::one_edit(
-                Applicability::safe,
-                Edit::insert(last_token_end_, frame.has_key ? ", " + member : member));
+            const std::string before = frame.has_key ? member_separator(frame) : "";
+            d->fix =
+                fix::one_edit(Applicability::safe, Edit::insert(last_token_end_, before + member));
         }
         if (d == nullptr || field.presence != Presence::required) continue;
         const NodeSpec& value = spec(field.value);

@@ -6,6 +6,7 @@
 #include "armlint/model_grammar.hpp"
 #include "armlint/state_machine_grammar.hpp"
 #include "json/chunked_stream.hpp"
+#include "json/lenient.hpp"
 #include "json/walker.hpp"
 #include "kinds/armature/handler.hpp"
 #include "kinds/model/handler.hpp"
@@ -17,8 +18,9 @@ namespace {
 
 // `found_in_armatures`: the file was checked as an armature first and turned out to be an ASM
 // (rule S011 says so, as an info, at its first byte).
-FileCheck check_state_machine(Source& source, const CheckOptions& options,
-                              std::optional<Span> found_in_armatures) {
+// `lenient`: the file is read through the patches of this lenient reading (json/lenient.hpp).
+FileCheck check_state_machine(Source& source, const json::LenientReading* lenient,
+                              const CheckOptions& options, std::optional<Span> found_in_armatures) {
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     if (found_in_armatures) {
         out.sink.add(rule_diagnostic(
@@ -30,6 +32,7 @@ FileCheck check_state_machine(Source& source, const CheckOptions& options,
                                             &options.asm_parameters};
     json::Walker<machine::Handler> walker(stream, machine::grammar(), out.sink, handler_options);
     walker.set_max_depth(options.max_depth);
+    walker.set_lenient(lenient);
     walker.run(stream);
     if (options.kept_in_other_folder && !found_in_armatures && walker.syntax_ok()) {
         const std::size_t begin = walker.root_begin();
@@ -39,6 +42,7 @@ FileCheck check_state_machine(Source& source, const CheckOptions& options,
     }
     out.facts.kind = FileKind::state_machine;
     out.facts.syntax_ok = walker.syntax_ok();
+    out.facts.read_to_end = walker.read_to_end();
     out.facts.state_machine = walker.handler().take_facts();
     if (options.build_state_machine && walker.syntax_ok() && !out.sink.has_errors()) {
         out.state_machine = walker.handler().take_machine();
@@ -46,20 +50,23 @@ FileCheck check_state_machine(Source& source, const CheckOptions& options,
     return out;
 }
 
-FileCheck check_armature(Source& source, const CheckOptions& options) {
+FileCheck check_armature(Source& source, const json::LenientReading* lenient,
+                         const CheckOptions& options) {
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<armature::Handler> walker(stream, armature::grammar(), out.sink,
                                            options.build_armature, options.forge);
     walker.set_max_depth(options.max_depth);
+    walker.set_lenient(lenient);
     walker.run(stream);
     if (walker.handler().is_state_machine()) {
         // Read it again as what it is; its findings as an armature mean nothing.
         const std::size_t begin = walker.root_begin();
-        return check_state_machine(source, options, Span::exact_range(begin, begin + 1));
+        return check_state_machine(source, lenient, options, Span::exact_range(begin, begin + 1));
     }
     out.facts.kind = FileKind::armature;
     out.facts.syntax_ok = walker.syntax_ok();
+    out.facts.read_to_end = walker.read_to_end();
     out.facts.armature = walker.handler().take_facts();
     if (options.kept_in_other_folder && walker.syntax_ok()) {
         const std::size_t begin = walker.root_begin();
@@ -99,16 +106,19 @@ FileRules model_errors(const FileRules* policy = nullptr) {
     return rules;
 }
 
-FileCheck check_model(Source& source, const CheckOptions& options) {
+FileCheck check_model(Source& source, const json::LenientReading* lenient,
+                      const CheckOptions& options) {
     DiagnosticSink errors(model_errors(), 1);
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<model::Handler> walker(stream, model::grammar(), errors);
     walker.set_max_depth(options.max_depth);
+    walker.set_lenient(lenient);
     walker.run(stream);
     FileCheck out{
         DiagnosticSink(model_errors(&options.rules), options.max_diagnostics), {}, {}, {}};
     out.facts.kind = FileKind::block_model;
     out.facts.syntax_ok = walker.syntax_ok();
+    out.facts.read_to_end = walker.read_to_end();
     out.facts.model = walker.handler().take_facts();
     Tally tally;
     std::vector<Diagnostic> found = take_in_file_order(errors, tally);
@@ -127,18 +137,32 @@ FileCheck check_model(Source& source, const CheckOptions& options) {
     return out;
 }
 
-}  // namespace
-
-FileCheck check_file(Source& source, FileKind kind, const CheckOptions& options) {
+FileCheck check_kind(Source& source, const json::LenientReading* lenient, FileKind kind,
+                     const CheckOptions& options) {
     switch (kind) {
         case FileKind::block_model:
-            return check_model(source, options);
+            return check_model(source, lenient, options);
         case FileKind::state_machine:
-            return check_state_machine(source, options, std::nullopt);
+            return check_state_machine(source, lenient, options, std::nullopt);
         case FileKind::armature:
         default:
-            return check_armature(source, options);
+            return check_armature(source, lenient, options);
     }
+}
+
+}  // namespace
+
+// An armature or ASM that does not read as JSON may be in the lenient syntax Forge's Gson
+// accepts (forge-behaviour.md, asm-behaviour.md): it is read again as Gson reads it, and checked
+// to its end (or to the first thing Gson rejects too). A model keeps its strict reading: what
+// Minecraft's model loader accepts is not measured.
+FileCheck check_file(Source& source, FileKind kind, const CheckOptions& options) {
+    FileCheck strict = check_kind(source, nullptr, kind, options);
+    if (strict.facts.syntax_ok || kind == FileKind::block_model) return strict;
+    const json::LenientReading lenient = json::read_lenient(source);
+    if (!lenient.changes_anything()) return strict;
+    json::PatchedSource patched(source, lenient);
+    return check_kind(patched, &lenient, kind, options);
 }
 
 std::vector<Diagnostic> take_in_file_order(DiagnosticSink& sink, Tally& tally) {

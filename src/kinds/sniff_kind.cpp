@@ -2,10 +2,12 @@
 
 #include <rapidjson/reader.h>
 
+#include <algorithm>
 #include <optional>
 #include <string_view>
 
 #include "json/chunked_stream.hpp"
+#include "json/lenient.hpp"
 #include "json/reader_flags.hpp"
 
 namespace armlint {
@@ -56,8 +58,20 @@ class Sniffer : public rapidjson::BaseReaderHandler<rapidjson::UTF8<>, Sniffer> 
         --depth_;
         return true;
     }
+    // The file is read through a lenient reading's patches: its tokens hold the real names.
+    const json::LenientReading* lenient = nullptr;
+    const json::ChunkedStream* stream = nullptr;
+
     bool Key(const char* text, rapidjson::SizeType length, bool) {
-        const std::string_view key(text, length);
+        std::string_view key(text, length);
+        if (lenient != nullptr) {
+            const auto& tokens = lenient->tokens;
+            const std::size_t end = stream->Tell();
+            auto it = std::lower_bound(
+                tokens.begin(), tokens.end(), end,
+                [](const json::LenientToken& t, std::size_t at) { return t.end < at; });
+            if (it != tokens.end() && it->end == end) key = it->text;
+        }
         if (depth_ == 1) {
             in_clips_ = key == "clips";
             if (among(key, kArmatureKeys)) return decide(ContentKind::armature);
@@ -94,8 +108,23 @@ class Sniffer : public rapidjson::BaseReaderHandler<rapidjson::UTF8<>, Sniffer> 
 }  // namespace
 
 ContentKind sniff_content(Source& source) {
-    json::ChunkedStream stream(source, 16 * 1024);
+    std::optional<ContentKind> kind;
+    {
+        json::ChunkedStream stream(source, 16 * 1024);
+        Sniffer sniffer;
+        rapidjson::Reader reader;
+        reader.Parse<json::kReaderFlags>(stream, sniffer);
+        kind = sniffer.kind;
+    }
+    if (kind) return *kind;
+    // Not JSON before its kind showed: maybe the lenient syntax Forge reads (json/lenient.hpp).
+    const json::LenientReading lenient = json::read_lenient(source);
+    if (!lenient.changes_anything()) return ContentKind::unknown;
+    json::PatchedSource patched(source, lenient);
+    json::ChunkedStream stream(patched, 16 * 1024);
     Sniffer sniffer;
+    sniffer.lenient = &lenient;
+    sniffer.stream = &stream;
     rapidjson::Reader reader;
     reader.Parse<json::kReaderFlags>(stream, sniffer);
     return sniffer.kind.value_or(ContentKind::unknown);

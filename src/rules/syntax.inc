@@ -1,16 +1,17 @@
 // Rows of THE rule table (src/rules.cpp, which includes this file inside kRules): S: syntax and encoding.
 // In RuleId order; a test checks it.
 {not_json, "S001", "not-json", E, SYN, "The file is not valid JSON.",
- "armlint reads armature files as standard JSON. Anything RapidJSON rejects is reported with "
- "its position: a missing comma or quote, a truncated file, anything after the top-level "
- "object, or the lenient forms Gson tolerates (single quotes, unquoted names, `=` or `;`).",
+ "armlint reads files as JSON, with the lenient forms Forge's Gson accepts (rule S013). "
+ "Anything else that is not JSON is reported with its position: a missing comma or quote, a "
+ "truncated file, anything after the top-level object. armlint cannot read past it: the rest "
+ "of the file is not checked. (An unquoted number Gson reads as a string, such as `.5` or `01`, "
+ "and a one-letter unquoted name are reported here too.)",
  "Gson throws JsonSyntaxException for real syntax errors and for anything after the top-level "
- "value; Forge logs it and the model loads with no animation. Lenient forms load in Forge but "
- "break every other JSON tool.",
+ "value; Forge logs it and the model loads with no animation.",
  "Fix the syntax at the reported position.", R"({"joints": {} "clips": {}})",
  R"({"joints": {}, "clips": {}})", ""},
 {comment, "S002", "comment", W, SYN, "The file contains a comment.",
- "JSON has no comments. Forge's lenient reader skips `//` and `/* */` comments before or "
+ "JSON has no comments. Forge's lenient reader skips `//`, `/* */` and `#` comments before or "
  "inside the top-level value, but editors, schema validators and other tools reject them.",
  "Gson in lenient mode skips the comment; the file loads.",
  R"(Remove the comment, or move the explanation into an unused key such as `"_comment"`.)",
@@ -97,3 +98,12 @@
  "ASM that loads it fails on its first token.",
  "Move the file to `armatures/`, under the path of its model.",
  R"({"joints": {}, "clips": {}})", R"({"joints": {}, "clips": {}})", ""},
+{lenient_syntax, "S013", "lenient-syntax", W, SYN, "Syntax only Gson's lenient mode accepts.",
+ "Forge reads files with Gson in lenient mode, which accepts names and strings in single quotes "
+ "or without quotes, `=` or `=>` between a name and its value, `;` between members, and "
+ "`True` or `NULL` in any case. armlint reads them as Forge does and checks the rest of the "
+ "file, but editors, schema validators and other JSON tools reject them.",
+ "Gson in lenient mode reads them as the JSON they stand for; the file loads.",
+ "Write the JSON form: double quotes, `:` and `,`.", R"({'joints': {}, clips = {}})",
+ R"({"joints": {}, "clips": {}})", "", FixKind::safe,
+ "Writes the JSON form: double quotes (with `\\\"` and `'` inside as needed), `:` and `,`."},
