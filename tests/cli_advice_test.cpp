@@ -104,6 +104,16 @@ TEST(Advice, ASuggestedLocationWhoseArmatureLacksTheClipSaysSo) {
     EXPECT_TRUE(has(run.out, "is the armature meant, but it has no clip `shut`")) << run.out;
 }
 
+TEST(Advice, AClipTheArmatureLacksListsItsClipsWithSpaces) {
+    testing::TempDir dir("advice-clip-list");
+    dir.write("assets/mod/models/block/box.json", kOneElementModel);
+    dir.write("assets/mod/armatures/block/box.json", kArmature);
+    dir.write("assets/mod/asms/block/box.json", machine(R"("x": "mod:block/box@zzzz")"));
+    const auto run = run_armlint({"check", dir.str() + "/assets/mod/asms"});
+    EXPECT_TRUE(has(run.out, "has no clip `zzzz`")) << run.out;
+    EXPECT_TRUE(has(run.out, "help: its clips are `open`\n")) << run.out;
+}
+
 TEST(Advice, M601NeverSuggestsMovingOntoAnArmatureThatExists) {
     // Botania: armatures/block/x.json has no model; models/item/x.json has its own armature.
     testing::TempDir dir("advice-m601");
