@@ -88,12 +88,13 @@ if(ARMLINT_FUZZ)
   list(FILTER ARMLINT_LIBRARY_SOURCES EXCLUDE REGEX "/src/render/")
 endif()
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
-# The file that instantiates RapidJSON's reader with each kind's walker: GCC's default budget for
-# inlining into one translation unit stops short of RapidJSON's own whitespace skipper once the
-# walker's callbacks are inlined into its parse loop, which costs the checker about 7 % of its
-# instructions on a big file (callgrind, bench/README.md).
+# The files that instantiate RapidJSON's reader with a kind's walker (each kind's check.cpp):
+# GCC's default budget for inlining into one translation unit stops short of RapidJSON's own
+# whitespace skipper once the walker's callbacks are inlined into its parse loop, which costs the
+# checker about 7 % of its instructions on a big file (callgrind, bench/README.md).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/check_file.cpp
+  file(GLOB ARMLINT_KIND_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*/check.cpp)
+  set_source_files_properties(${ARMLINT_KIND_CHECKS}
     PROPERTIES COMPILE_OPTIONS "--param=inline-unit-growth=80")
 endif()
 target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

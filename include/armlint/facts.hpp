@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "armlint/diagnostic.hpp"
@@ -17,6 +18,7 @@ enum class FileKind : std::uint8_t {
     block_model,    // assets/<ns>/models/**.json
     state_machine,  // an animation state machine (ASM), conventionally assets/<ns>/asms/**.json
 };
+inline constexpr std::size_t kFileKinds = 3;
 std::string_view file_kind_name(FileKind kind);
 
 // Where a file sits, which says how far its folder decides its kind (sniff_kind.hpp).
@@ -93,13 +95,27 @@ struct StateMachineFacts {
     std::vector<std::pair<std::string, std::string>> transitions;  // every from -> to edge
 };
 
+// One file's facts: those of its kind (one alternative per kind of the registry,
+// src/kinds/registry.hpp), and whether it was read at all.
 struct FileFacts {
     FileKind kind = FileKind::armature;
-    bool syntax_ok = false;           // the whole file was read as JSON
-    bool read_to_end = true;          // false: a syntax error armlint cannot read past
-    ArmatureFacts armature;           // when kind == armature
-    ModelFacts model;                 // when kind == block_model
-    StateMachineFacts state_machine;  // when kind == state_machine
+    bool syntax_ok = false;   // the whole file was read as JSON
+    bool read_to_end = true;  // false: a syntax error armlint cannot read past
+    std::variant<ArmatureFacts, ModelFacts, StateMachineFacts> of;  // the kind's facts
+
+    // The facts of one kind. A file of another kind declares none of them: it reads as the
+    // empty facts (a file under models/ that is an armature has no elements to count).
+    const ArmatureFacts& armature() const { return get<ArmatureFacts>(); }
+    const ModelFacts& model() const { return get<ModelFacts>(); }
+    const StateMachineFacts& state_machine() const { return get<StateMachineFacts>(); }
+
+  private:
+    template <typename Facts>
+    const Facts& get() const {
+        static const Facts none;
+        const Facts* facts = std::get_if<Facts>(&of);
+        return facts != nullptr ? *facts : none;
+    }
 };
 
 }  // namespace armlint

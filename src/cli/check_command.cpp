@@ -17,6 +17,7 @@
 #include "cli/progress.hpp"
 #include "cli/terminal.hpp"
 #include "cli/usage.hpp"
+#include "kinds/registry.hpp"
 #include "pack/pipeline.hpp"
 
 namespace armlint::cli {
@@ -66,13 +67,19 @@ void warn_if_nothing_found(const RunSettings& run, const RunResult& result) {
 
 // After the summary, what the run read of the packs, when it read more than armatures.
 std::string pack_line(const PackSummary& pack) {
-    if (pack.models_read == 0 && pack.archives == 0 && pack.matched == 0) return {};
-    auto count = [](std::size_t n, const char* word) { return counted(n, word); };
-    std::string line = "pack: " + count(pack.armatures - pack.state_machines, "armature");
-    if (pack.state_machines > 0) line += ", " + count(pack.state_machines, "state machine");
-    line += ", " + count(pack.models_read, "model") + " read; " + std::to_string(pack.matched) +
-            " checked against their model";
-    if (pack.archives > 0) line += "; " + count(pack.archives, "archive") + " read in place";
+    if (pack.read_of(FileKind::block_model) == 0 && pack.archives == 0 && pack.matched == 0) {
+        return {};
+    }
+    // Every kind the registry knows, in its order.
+    std::string counts;
+    for (const kinds::Kind& kind : kinds::all_kinds()) {
+        const std::size_t n = pack.read_of(kind.id);
+        if (n == 0 && !kind.counted_when_none) continue;
+        counts += (counts.empty() ? "" : ", ") + counted(n, kind.noun);
+    }
+    std::string line = "pack: " + counts + " read; " + std::to_string(pack.matched) +
+                       " checked against their model";
+    if (pack.archives > 0) line += "; " + counted(pack.archives, "archive") + " read in place";
     return line + "\n";
 }
 

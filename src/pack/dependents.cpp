@@ -34,7 +34,7 @@ bool chain_reaches(PackIndex& index, PackEntry* model, const std::set<const Pack
     for (PackEntry* current = model; current != nullptr && seen.insert(current).second;) {
         if (wanted.count(current)) return true;
         const FileFacts* facts = read(*current);
-        if (facts == nullptr || !facts->model.problem.empty()) return false;
+        if (facts == nullptr || !facts->model().problem.empty()) return false;
         current = parent_of(index, *current, *facts);
     }
     return false;
@@ -77,7 +77,7 @@ std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEn
             if (is_model(*s) || taken.count(s)) continue;
             const FileFacts* facts = read_quietly(*s);
             if (facts == nullptr || facts->kind != FileKind::state_machine) continue;
-            for (const StateMachineFacts::ModelClip& clip : facts->state_machine.model_clips) {
+            for (const StateMachineFacts::ModelClip& clip : facts->state_machine().model_clips) {
                 if (targets.count({tree, parse_resource_location(clip.location)})) {
                     take(s);
                     break;

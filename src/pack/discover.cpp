@@ -11,6 +11,7 @@
 
 #include "armlint/glob.hpp"
 #include "armlint/utf8.hpp"
+#include "kinds/registry.hpp"
 #include "pack/archive.hpp"
 #include "pack/git_ignore.hpp"
 #include "pack/input_path.hpp"
@@ -63,9 +64,7 @@ bool kind_by_folder(std::string_view folders, FileKind& kind) {
             slash == std::string_view::npos
                 ? std::string_view()
                 : rest.substr(slash + 1, rest.find('/', slash + 1) - slash - 1);
-        if (folder == "armatures") return kind = FileKind::armature, true;
-        if (folder == "models") return kind = FileKind::block_model, true;
-        if (folder == "asms") return kind = FileKind::state_machine, true;
+        if (const kinds::Kind* k = kinds::kind_of_folder(folder)) return kind = k->id, true;
     }
     if (folders.find("/armatures/") != std::string_view::npos) {
         return kind = FileKind::armature, true;

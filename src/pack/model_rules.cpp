@@ -77,7 +77,7 @@ std::string suggest_model(PackIndex& index, const PackEntry& armature) {
 void report_counted(const PackEntry& armature, const FileFacts& facts, const ElementCount& count,
                     DiagnosticSink& sink) {
     const PackEntry& model = *count.chain.front();
-    for (const ArmatureFacts::Joint& joint : facts.armature.joints) {
+    for (const ArmatureFacts::Joint& joint : facts.armature().joints) {
         for (const ArmatureFacts::ElementIndex& e : joint.elements) {
             if (e.element < 0 || static_cast<std::size_t>(e.element) < count.count) continue;
             if (!sink.admit(RuleId::element_index_past_end)) continue;
@@ -90,9 +90,9 @@ void report_counted(const PackEntry& armature, const FileFacts& facts, const Ele
             const FileFacts& owner_facts = *owner.facts;
             const bool own = &owner == &model;
             const std::string where = own ? "the model" : "its parent " + model_name(owner);
-            if (owner_facts.model.has_elements) {
+            if (owner_facts.model().has_elements) {
                 d.related.push_back(related_in(
-                    owner, owner_facts.model.elements_span,
+                    owner, owner_facts.model().elements_span,
                     fmt::format("{} has {} here", where, counted(count.count, "element"))));
             } else {
                 d.related.push_back(
@@ -108,7 +108,7 @@ void report_counted(const PackEntry& armature, const FileFacts& facts, const Ele
 }
 
 const ArmatureFacts::ElementIndex* first_index(const FileFacts& facts) {
-    for (const ArmatureFacts::Joint& joint : facts.armature.joints) {
+    for (const ArmatureFacts::Joint& joint : facts.armature().joints) {
         if (!joint.elements.empty()) return &joint.elements.front();
     }
     return nullptr;
@@ -117,8 +117,8 @@ const ArmatureFacts::ElementIndex* first_index(const FileFacts& facts) {
 }  // namespace
 
 PackEntry* parent_of(PackIndex& index, const PackEntry& model, const FileFacts& facts) {
-    if (!facts.model.parent) return nullptr;
-    const ResourceLocation location = parse_resource_location(*facts.model.parent);
+    if (!facts.model().parent) return nullptr;
+    const ResourceLocation location = parse_resource_location(*facts.model().parent);
     // builtin/ models are code (item layers, entity renderers), not files.
     if (location.path.starts_with("builtin/")) return nullptr;
     if (PackEntry* p = index.find(model.tree, "models", location)) return p;
@@ -139,11 +139,11 @@ ElementCount count_elements(PackIndex& index, PackEntry& model, const ReadModel&
             return out;
         }
         const FileFacts* facts = read(*current);
-        if (facts == nullptr || !facts->model.problem.empty()) {
+        if (facts == nullptr || !facts->model().problem.empty()) {
             out.outcome = ElementCount::Outcome::unreadable;
             return out;
         }
-        const ModelFacts& m = facts->model;
+        const ModelFacts& m = facts->model();
         // Vanilla takes a model's own elements only when the list is not empty.
         if ((m.has_elements && m.element_count > 0) || !m.parent) {
             out.outcome = ElementCount::Outcome::known;
@@ -218,7 +218,7 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                             "draws";
                     }
                     const PackEntry& last = *count.chain.back();
-                    d.related.push_back(related_in(last, last.facts->model.parent_span,
+                    d.related.push_back(related_in(last, last.facts->model().parent_span,
                                                    "the parent outside the pack"));
                     d.pointer = first->pointer;
                     sink.keep(std::move(d));
@@ -235,11 +235,11 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                     if (!model_sink.admit(RuleId::parent_cycle)) continue;
                     const PackEntry& next = **(it + 1);
                     Diagnostic d = rule_diagnostic(
-                        RuleId::parent_cycle, looped.facts->model.parent_span,
+                        RuleId::parent_cycle, looped.facts->model().parent_span,
                         fmt::format("the parents of `{}` lead back to it", model_name(looped)));
                     d.pointer = "/parent";
                     d.related.push_back(
-                        related_in(next, next.facts->model.parent_span,
+                        related_in(next, next.facts->model().parent_span,
                                    fmt::format("{} names its parent here", model_name(next))));
                     model_sink.keep(std::move(d));
                 }
@@ -248,16 +248,17 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                 const PackEntry& bad = *count.stuck;
                 // The model's own finding says it, at its place (a syntax error belongs to
                 // the model, not to the armature that needs it).
-                if (bad.facts && bad.facts->model.problem_reported && !bad.quiet) break;
+                if (bad.facts && bad.facts->model().problem_reported && !bad.quiet) break;
                 if (!sink.admit(RuleId::unreadable_model)) break;
                 const bool own = &bad == model;
-                const std::string problem = bad.facts ? bad.facts->model.problem : "cannot be read";
+                const std::string problem =
+                    bad.facts ? bad.facts->model().problem : "cannot be read";
                 Diagnostic d = rule_diagnostic(
                     RuleId::unreadable_model, kFileStart,
                     fmt::format("the model `{}`{} cannot be used: {}", model_name(bad),
                                 own ? "" : " (a parent)", problem));
                 if (bad.facts) {
-                    d.related.push_back(related_in(bad, bad.facts->model.problem_span,
+                    d.related.push_back(related_in(bad, bad.facts->model().problem_span,
                                                    "the model cannot be read from here"));
                 }
                 sink.keep(std::move(d));

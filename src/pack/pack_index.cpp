@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "armlint/utf8.hpp"
+#include "kinds/registry.hpp"
 
 namespace armlint::pack {
 
@@ -14,9 +15,8 @@ namespace {
 // The kind a pack folder holds, for files listed from disk (a file's content may still say
 // otherwise: it is judged when it is read).
 FileKind kind_of_folder(std::string_view folder) {
-    if (folder == "models") return FileKind::block_model;
-    if (folder == "asms") return FileKind::state_machine;
-    return FileKind::armature;
+    const kinds::Kind* kind = kinds::kind_of_folder(folder);
+    return kind != nullptr ? kind->id : FileKind::armature;
 }
 
 std::string key(std::string_view tree, std::string_view folder, std::string_view domain,
@@ -136,8 +136,8 @@ void PackIndex::list_tree(const std::string& tree) {
         std::error_code type_ec;
         if (!it->is_directory(type_ec)) continue;
         const std::string domain = it->path().filename().string();
-        for (std::string_view folder : {"armatures", "asms", "models"})
-            list_disk_folder(tree, folder, domain);
+        for (const kinds::Kind& kind : kinds::all_kinds())
+            list_disk_folder(tree, kind.folder, domain);
     }
 }
 

@@ -237,14 +237,7 @@ class Run {
         }
     }
 
-    void count(FileKind kind) {
-        if (kind == FileKind::block_model) {
-            ++summary_.models_read;
-            return;
-        }
-        ++summary_.armatures;  // ASMs are counted with the armatures' files, then on their own
-        if (kind == FileKind::state_machine) ++summary_.state_machines;
-    }
+    void count(FileKind kind) { ++summary_.read[static_cast<std::size_t>(kind)]; }
 
     // A named file brings its pack: the files whose verdict depends on it are checked and
     // reported with it (pack/dependents.hpp), the rest of the pack is read quietly, as needed.
@@ -323,7 +316,7 @@ class Run {
                 index_facts(*c);
                 pack::PackEntry* m = index_.entry(c->input.id);
                 if (!c->check || m == nullptr) continue;
-                const ModelFacts& facts = c->check->facts.model;
+                const ModelFacts& facts = c->check->facts.model();
                 if (!facts.problem.empty() || (facts.has_elements && facts.element_count > 0)) {
                     continue;
                 }

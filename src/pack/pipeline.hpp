@@ -6,6 +6,8 @@
 // No printing and no exit statuses: the CLI renders the result.
 #pragma once
 
+#include <array>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -41,10 +43,10 @@ struct RunOptions {
 };
 
 struct PackSummary {
-    std::size_t armatures = 0;       // files checked as armatures (ASMs among them included)
-    std::size_t state_machines = 0;  // of the checked files, those that are ASMs (anywhere)
-    std::size_t models_read = 0;     // models read for the cross-file rules
-    std::size_t matched = 0;         // armatures checked against their model
+    // Files read, by the kind their content has (models: read for the cross-file rules).
+    std::array<std::size_t, kFileKinds> read{};
+    std::size_t read_of(FileKind kind) const { return read[static_cast<std::size_t>(kind)]; }
+    std::size_t matched = 0;  // armatures checked against their model
     std::size_t archives = 0;
     std::size_t skipped = 0;  // named files that are no armature, ASM or model
 };

@@ -33,7 +33,7 @@ Reach reach_of(PackIndex& index, const ReadFile& read, const std::string& tree,
     PackEntry* armature = index.find(tree, "armatures", loc);
     const FileFacts* facts = armature != nullptr ? read(*armature) : nullptr;
     if (facts != nullptr && facts->syntax_ok && facts->kind == FileKind::armature) {
-        const auto& clips = facts->armature.clips;
+        const auto& clips = facts->armature().clips;
         if (std::none_of(clips.begin(), clips.end(),
                          [&](const ArmatureFacts::Clip& c) { return c.name == clip; })) {
             return Reach::no_clip;
@@ -130,7 +130,7 @@ class StateMachineRules {
         : index_(index), read_(read), sink_of_(sink_of) {}
 
     void check(const PackEntry& machine) {
-        const StateMachineFacts& facts = machine.facts->state_machine;
+        const StateMachineFacts& facts = machine.facts->state_machine();
         for (const StateMachineFacts::ModelClip& ref : facts.model_clips)
             check_reference(machine, facts, ref);
         check_trigger_events(machine, facts);
@@ -212,7 +212,7 @@ class StateMachineRules {
             add(machine, std::move(d));
             return;
         }
-        const ArmatureFacts& a = read->armature;
+        const ArmatureFacts& a = read->armature();
         if (!a.has_clips) {
             Diagnostic d = make(RuleId::armature_without_clips, ref,
                                 fmt::format("the armature `{}` has no `clips`", shown_armature));
