@@ -1,6 +1,6 @@
-// THE rule table, kRules below: one entry per rule, in RuleId order (a test checks the order).
-// Its rows are written one family to a file, src/rules/<family>.inc, included into this one
-// array. Facts about what Forge does come from ../shared/forge-behaviour.md, measured on Forge
+// THE rule table, kRules below: one entry per rule, in RuleId order (checked at compile time).
+// Its rows are written one family to a file beside the code that emits them
+// (src/<module>/rules_<family>.inc, designated initialisers), included into this one array. Facts about what Forge does come from ../shared/forge-behaviour.md, measured on Forge
 // 1.12.2 and Gson 2.8.0.
 #include "armlint/rules.hpp"
 
@@ -22,18 +22,47 @@ constexpr RuleKind PACK = RuleKind::pack;
 constexpr Rule kRules[] = {
 // The families in RuleId's order, not the alphabet's (so clang-format must not sort them).
 // clang-format off
-#include "rules/syntax.inc"          // S: syntax and encoding
-#include "rules/keys.inc"            // K: keys and kinds
-#include "rules/joints.inc"          // J: joints
-#include "rules/clips.inc"           // C: clips
-#include "rules/variable_clips.inc"  // V: variable clips
-#include "rules/events.inc"          // E: events
-#include "rules/models.inc"          // M: models, across the pack
-#include "rules/state_machines.inc"  // A: animation state machines
+#include "json/rules_syntax.inc"                      // S: syntax and encoding
+#include "json/rules_keys.inc"                        // K: keys and kinds
+#include "kinds/armature/rules_joints.inc"            // J: joints
+#include "kinds/armature/rules_clips.inc"             // C: clips
+#include "kinds/armature/rules_variable_clips.inc"    // V: variable clips
+#include "kinds/armature/rules_events.inc"            // E: events
+#include "pack/rules_models.inc"                      // M: models, across the pack
+#include "kinds/state_machine/rules.inc"              // A: animation state machines
     // clang-format on
 };
 
 static_assert(std::size(kRules) == kRuleCount, "every RuleId needs exactly one table entry");
+
+// Row i is RuleId i, so rule_info() is an index.
+constexpr bool in_rule_id_order() {
+    for (std::size_t i = 0; i < std::size(kRules); ++i) {
+        if (static_cast<std::size_t>(kRules[i].id) != i) return false;
+    }
+    return true;
+}
+static_assert(in_rule_id_order(), "the rows must be in RuleId order");
+
+// A code is a capital letter and three digits; within a family (one letter) the codes rise, and
+// no code or name is used twice (codes and names are what users' configurations say).
+constexpr bool well_formed(std::string_view code) {
+    return code.size() == 4 && code[0] >= 'A' && code[0] <= 'Z' && code[1] >= '0' &&
+           code[1] <= '9' && code[2] >= '0' && code[2] <= '9' && code[3] >= '0' && code[3] <= '9';
+}
+constexpr bool codes_and_names_are_unique() {
+    for (std::size_t i = 0; i < std::size(kRules); ++i) {
+        if (!well_formed(kRules[i].code) || kRules[i].name.empty()) return false;
+        for (std::size_t j = 0; j < i; ++j) {
+            if (kRules[j].code == kRules[i].code || kRules[j].name == kRules[i].name) return false;
+            if (kRules[j].code[0] == kRules[i].code[0] && kRules[j].code > kRules[i].code) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+static_assert(codes_and_names_are_unique(), "rule codes must be unique and rise in each family");
 
 bool iequals(std::string_view a, std::string_view b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
