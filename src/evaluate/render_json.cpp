@@ -12,7 +12,7 @@
 
 #include "armlint/float_format.hpp"
 #include "armlint/sample_report.hpp"
-#include "output_escape.hpp"
+#include "report/escape.hpp"
 
 namespace armlint {
 

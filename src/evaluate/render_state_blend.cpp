@@ -4,7 +4,7 @@
 
 #include "armlint/float_format.hpp"
 #include "armlint/utf8.hpp"
-#include "output_escape.hpp"
+#include "report/escape.hpp"
 #include "text_table.hpp"
 
 namespace armlint {

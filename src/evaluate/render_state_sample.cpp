@@ -14,8 +14,8 @@
 #include "armlint/float_format.hpp"
 #include "armlint/state_sample_report.hpp"
 #include "armlint/utf8.hpp"
-#include "output_escape.hpp"
 #include "render_state_blend.hpp"
+#include "report/escape.hpp"
 #include "text_table.hpp"
 
 namespace armlint {

@@ -66,22 +66,6 @@ void attach(Diagnostic* d, Fix fix) {
     if (d != nullptr) d->fix = std::move(fix);
 }
 
-std::string json_string(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        const auto u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (u < 0x20) {
-            out += fmt::format("\\u{:04x}", u);
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
 std::optional<std::string> json_number_literal(std::string_view written, double value) {
     if (!std::isfinite(value)) return std::nullopt;
     const std::string_view trimmed = java_trim(written);

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "armlint/diagnostic.hpp"
+#include "report/escape.hpp"
 
 namespace armlint::fix {
 
@@ -16,8 +17,9 @@ Fix one_edit(Applicability applicability, Edit edit);
 // counts).
 void attach(Diagnostic* d, Fix fix);
 
-// `text` as a JSON string literal, quotes included.
-std::string json_string(std::string_view text);
+// `text` as a JSON string literal, quotes included: the one JSON string escaper
+// (report/escape.hpp), named here too because check sites spell it `fix::json_string`.
+using armlint::json_string;
 
 // A JSON number literal that Gson reads as `value` where a float is expected: `written` itself
 // (trimmed) when it already is one, else the shortest form of the double. None for NaN and the

@@ -6,33 +6,12 @@
 #include <cstdint>
 
 #include "armlint/utf8.hpp"
+#include "report/escape.hpp"
 
 namespace armlint::render {
 
 std::string escape_markup(std::string_view text) {
-    std::string out;
-    for (char c : printable(text)) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&#39;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
+    return escape_xml(printable(text));
 }
 
 std::string number(double value, int decimals) {

@@ -7,8 +7,8 @@
 
 namespace armlint::render {
 
-// armlint::printable() (utf8.hpp: names and event texts may hold anything), then `&`, `<`, `>`, `"`
-// and `'` as entities: safe in XML and HTML text and in quoted attribute values.
+// Input text in a picture: armlint::printable() (utf8.hpp: names and event texts may hold
+// anything), then the one markup escaper, escape_xml (report/escape.hpp).
 std::string escape_markup(std::string_view text);
 
 // A coordinate with at most `decimals` decimals, trailing zeros dropped, never "-0".

@@ -4,41 +4,11 @@
 #include <algorithm>
 
 #include "armlint/report.hpp"
+#include "report/escape.hpp"
 
 namespace armlint {
 
 namespace {
-
-// XML text and attribute escaping; characters XML 1.0 cannot hold become U+FFFD.
-std::string xml(std::string_view text) {
-    std::string out;
-    for (char c : valid_utf8(text)) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&apos;";
-                break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-                    out += "\xEF\xBF\xBD";
-                } else {
-                    out += c;
-                }
-        }
-    }
-    return out;
-}
 
 std::string headline(const std::string& path, const Diagnostic& d) {
     return fmt::format("{}:{}:{}: {}[{}]: {}", path, d.location.start.line, d.location.start.column,
@@ -56,14 +26,15 @@ std::string testcase(const FileReport& report, Severity fail_on, std::size_t& fa
     std::string body;
     std::string other;
     if (report.unreadable) {
-        body += fmt::format("      <error message=\"{}\"/>\n", xml(unreadable_message(report)));
+        body +=
+            fmt::format("      <error message=\"{}\"/>\n", escape_xml(unreadable_message(report)));
     }
     for (const Diagnostic& d : report.diagnostics) {
         if (d.severity >= fail_on) {
             ++failures;
             body += fmt::format("      <failure type=\"{}\" message=\"{}\">{}</failure>\n",
-                                rule_info(d.rule).code, xml(headline(report.path, d)),
-                                xml(details(report.path, d)));
+                                rule_info(d.rule).code, escape_xml(headline(report.path, d)),
+                                escape_xml(details(report.path, d)));
         } else {
             other += details(report.path, d) + "\n";
         }
@@ -82,14 +53,15 @@ std::string testcase(const FileReport& report, Severity fail_on, std::size_t& fa
         if (failing_hidden > 0) {
             ++failures;
             body += fmt::format("      <failure type=\"armlint\" message=\"{}\"/>\n",
-                                xml(report.path + ": " + line));
+                                escape_xml(report.path + ": " + line));
         } else {
             other += report.path + ": " + line + "\n";
         }
     }
-    if (!other.empty()) body += fmt::format("      <system-out>{}</system-out>\n", xml(other));
+    if (!other.empty())
+        body += fmt::format("      <system-out>{}</system-out>\n", escape_xml(other));
     std::string open = fmt::format("    <testcase classname=\"armlint\" name=\"{}\" file=\"{}\"",
-                                   xml(report.path), xml(report.path));
+                                   escape_xml(report.path), escape_xml(report.path));
     if (body.empty()) return open + "/>\n";
     return open + ">\n" + body + "    </testcase>\n";
 }
