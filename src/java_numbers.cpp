@@ -10,9 +10,6 @@ namespace armlint {
 
 namespace {
 
-bool is_digit(char c) {
-    return c >= '0' && c <= '9';
-}
 bool is_hex_digit(char c) {
     return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
 }
@@ -71,6 +68,36 @@ std::optional<std::string> java_literal(std::string_view text) {
 }
 
 }  // namespace
+
+bool is_json_number(std::string_view s, bool* integer) {
+    std::size_t i = 0;
+    bool whole = true;
+    if (i < s.size() && s[i] == '-') ++i;
+    if (i >= s.size() || !is_digit(s[i])) return false;
+    if (s[i] == '0') {
+        ++i;
+    } else {
+        while (i < s.size() && is_digit(s[i]))
+            ++i;
+    }
+    if (i < s.size() && s[i] == '.') {
+        whole = false;
+        ++i;
+        if (i >= s.size() || !is_digit(s[i])) return false;
+        while (i < s.size() && is_digit(s[i]))
+            ++i;
+    }
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        whole = false;
+        ++i;
+        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+        if (i >= s.size() || !is_digit(s[i])) return false;
+        while (i < s.size() && is_digit(s[i]))
+            ++i;
+    }
+    if (integer != nullptr) *integer = whole;
+    return i == s.size();
+}
 
 std::string_view java_trim(std::string_view s) {
     while (!s.empty() && static_cast<unsigned char>(s.front()) <= ' ')

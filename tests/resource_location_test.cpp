@@ -79,5 +79,21 @@ TEST(ResourceLocation, AssetsFolderRoots) {
               "v/assets/minecraft/models/block/cube_all.json");
 }
 
+// A walk's folders: the namespace and folder after the last `/assets/`.
+TEST(ResourceLocation, AssetFolderOfAWalkedFolder) {
+    const auto models = asset_folder_of("/pack/assets/mod/models/block/");
+    ASSERT_TRUE(models.has_value());
+    EXPECT_EQ(models->domain, "mod");
+    EXPECT_EQ(models->folder, "models");
+    const auto in_namespace = asset_folder_of("/assets/mod/");
+    ASSERT_TRUE(in_namespace.has_value());
+    EXPECT_EQ(in_namespace->folder, "");
+    EXPECT_FALSE(asset_folder_of("/pack/assets/").has_value());
+    EXPECT_FALSE(asset_folder_of("/pack/my_assets/mod/models/").has_value());
+    EXPECT_EQ(asset_folder_path("p/", "mod", "armatures"), "p/assets/mod/armatures");
+    EXPECT_TRUE(is_builtin(parse_resource_location("Builtin/generated")));
+    EXPECT_FALSE(is_builtin(parse_resource_location("builtin:x")));
+}
+
 }  // namespace
 }  // namespace armlint::pack

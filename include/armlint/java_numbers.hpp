@@ -10,6 +10,17 @@
 
 namespace armlint {
 
+// '0' to '9', the digits of JSON's and Java's number literals (Character.isDigit would also take
+// other scripts' digits, which no literal Forge reads holds).
+constexpr bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
+
+// JSON's number grammar, -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?, the tokens Gson's
+// reader reads as numbers; `integer` (when given) is set to whether it has no fraction and no
+// exponent.
+bool is_json_number(std::string_view text, bool* integer = nullptr);
+
 // String.trim, as Double.parseDouble applies it: every character up to ' ' off both ends.
 std::string_view java_trim(std::string_view text);
 

@@ -136,10 +136,11 @@ bool joints_exist(const Armature& armature, const std::vector<std::string>& want
 
 void print_notes(const StateSampleReport& report, const ModelArmatures& armatures) {
     if (!report.model_missing) return;
-    const auto at = report.reference.rfind('@');
-    const std::string location = report.reference.substr(0, at);
-    const std::string clip = report.reference.substr(at + 1);
-    std::fprintf(stderr, "note: %s\n", armatures.missing_note(location, clip).c_str());
+    // The reference is `<location>@<clip>` (state_sample_report.cpp writes it so).
+    const auto reference = pack::split_model_clip(report.reference);
+    if (!reference) return;
+    std::fprintf(stderr, "note: %s\n",
+                 armatures.missing_note(reference->location, reference->clip).c_str());
 }
 
 }  // namespace
@@ -169,7 +170,7 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     StateSampleReport report = sample_state(context, s.name, request);
     report.table_width = terminal_width(STDOUT_FILENO);
     if (report.armature) {
-        const std::string location = report.reference.substr(0, report.reference.rfind('@'));
+        const std::string location = pack::split_model_clip(report.reference)->location;
         report.armature->file = printable(armatures.armature_file(location));
         report.armature->table_width = report.table_width;
         if (!joints_exist(*armatures.find(location), s.request.joints, report.armature->file)) {

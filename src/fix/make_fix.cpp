@@ -17,43 +17,7 @@ std::string_view applicability_name(Applicability a) {
 
 namespace armlint::fix {
 
-namespace {
-
-bool is_digit(char c) {
-    return c >= '0' && c <= '9';
-}
-
-// JSON's number grammar: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
-bool is_json_number(std::string_view s, bool& integer) {
-    std::size_t i = 0;
-    integer = true;
-    if (i < s.size() && s[i] == '-') ++i;
-    if (i >= s.size() || !is_digit(s[i])) return false;
-    if (s[i] == '0') {
-        ++i;
-    } else {
-        while (i < s.size() && is_digit(s[i]))
-            ++i;
-    }
-    if (i < s.size() && s[i] == '.') {
-        integer = false;
-        ++i;
-        if (i >= s.size() || !is_digit(s[i])) return false;
-        while (i < s.size() && is_digit(s[i]))
-            ++i;
-    }
-    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        integer = false;
-        ++i;
-        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-        if (i >= s.size() || !is_digit(s[i])) return false;
-        while (i < s.size() && is_digit(s[i]))
-            ++i;
-    }
-    return i == s.size();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Fix one_edit(Applicability applicability, Edit edit) {
     Fix fix;
@@ -72,7 +36,7 @@ std::optional<std::string> json_number_literal(std::string_view written, double 
     bool integer = false;
     // Gson reads an integer literal as a long, so `-0` would lose its sign.
     const bool negative_zero = value == 0 && std::signbit(value);
-    if (is_json_number(trimmed, integer) && !(integer && negative_zero)) {
+    if (is_json_number(trimmed, &integer) && !(integer && negative_zero)) {
         return std::string(trimmed);
     }
     if (negative_zero) return "-0.0";

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "armlint/java_numbers.hpp"
 #include "json/reader_flags.hpp"
 
 namespace armlint::json {
@@ -63,33 +64,6 @@ bool ends_literal(char c) {
         default:
             return false;
     }
-}
-
-// -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
-bool is_json_number(std::string_view s) {
-    std::size_t i = 0;
-    auto digits = [&] {
-        const std::size_t from = i;
-        while (i < s.size() && s[i] >= '0' && s[i] <= '9')
-            ++i;
-        return i > from;
-    };
-    if (i < s.size() && s[i] == '-') ++i;
-    if (i < s.size() && s[i] == '0') {
-        ++i;
-    } else if (!digits()) {
-        return false;
-    }
-    if (i < s.size() && s[i] == '.') {
-        ++i;
-        if (!digits()) return false;
-    }
-    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        ++i;
-        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-        if (!digits()) return false;
-    }
-    return i == s.size();
 }
 
 struct StringCatcher : rapidjson::BaseReaderHandler<rapidjson::UTF8<>, StringCatcher> {
@@ -401,7 +375,7 @@ class Lexer {
                 return true;
             }
             const char first = text[0];
-            if ((first >= '0' && first <= '9') || first == '-' || first == '+' || first == '.') {
+            if (is_digit(first) || first == '-' || first == '+' || first == '.') {
                 return false;  // a number Gson reads as a string: not (yet) read here
             }
         }

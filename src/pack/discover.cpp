@@ -14,6 +14,7 @@
 #include "pack/archive.hpp"
 #include "pack/git_ignore.hpp"
 #include "pack/input_path.hpp"
+#include "pack/resource_location.hpp"
 
 namespace armlint {
 
@@ -55,17 +56,10 @@ bool matches_any(const std::vector<std::string>& globs, const std::string& relat
 // (an animation state machine kept under armatures/).
 bool kind_by_folder(std::string_view folders, FileKind& kind) {
     // Inside a pack, the folder after assets/<ns>/ says it; elsewhere, any armatures/ folder.
-    const std::size_t assets = folders.rfind("/assets/");
-    if (assets != std::string_view::npos) {
-        const std::string_view rest = folders.substr(assets + 8);
-        const std::size_t slash = rest.find('/');
-        const std::string_view folder =
-            slash == std::string_view::npos
-                ? std::string_view()
-                : rest.substr(slash + 1, rest.find('/', slash + 1) - slash - 1);
-        if (folder == "armatures") return kind = FileKind::armature, true;
-        if (folder == "models") return kind = FileKind::block_model, true;
-        if (folder == "asms") return kind = FileKind::state_machine, true;
+    if (const std::optional<pack::AssetFolder> at = pack::asset_folder_of(folders)) {
+        if (at->folder == "armatures") return kind = FileKind::armature, true;
+        if (at->folder == "models") return kind = FileKind::block_model, true;
+        if (at->folder == "asms") return kind = FileKind::state_machine, true;
     }
     if (folders.find("/armatures/") != std::string_view::npos) {
         return kind = FileKind::armature, true;
@@ -80,11 +74,7 @@ bool kind_by_folder(std::string_view folders, FileKind& kind) {
 Placement placement_of(std::string_view folders, FileKind& kind) {
     if (kind_by_folder(folders, kind)) return Placement::kind_folder;
     kind = FileKind::armature;
-    const std::size_t assets = folders.rfind("/assets/");
-    if (assets != std::string_view::npos &&
-        folders.find('/', assets + 8) != std::string_view::npos) {
-        return Placement::other_folder;
-    }
+    if (pack::asset_folder_of(folders)) return Placement::other_folder;
     return Placement::loose;
 }
 
@@ -222,9 +212,8 @@ class Collector {
 
   private:
     static bool is_blockstate_folder(std::string_view folders) {
-        const std::size_t assets = folders.rfind("/assets/");
-        const std::size_t slash = folders.find('/', assets + 8);
-        return folders.substr(slash + 1).starts_with("blockstates/");
+        const std::optional<pack::AssetFolder> at = pack::asset_folder_of(folders);
+        return at && at->folder == "blockstates";
     }
 
     const DiscoveryOptions& options_;

@@ -83,8 +83,7 @@ PackEntry* PackIndex::find(const std::string& tree, std::string_view folder,
     if (auto it = by_location_.find(k); it != by_location_.end()) return it->second;
     if (tree.find("!/") == std::string::npos) {
         // A file a walk did not list (an explicit-file run): ask the disk once.
-        const std::string path = tree + "assets/" + location.domain + "/" + std::string(folder) +
-                                 "/" + location.path + ".json";
+        const std::string path = asset_path({tree, std::string(folder), location}, ".json");
         std::error_code ec;
         if (listed_.count(tree + std::string(folder) + "/" + location.domain) == 0 &&
             fs::is_regular_file(path, ec)) {
@@ -111,7 +110,7 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
     const std::string id = tree + std::string(folder) + "/" + std::string(domain);
     if (listed_[id]) return;
     listed_[id] = true;
-    const fs::path root = tree + "assets/" + std::string(domain) + "/" + std::string(folder);
+    const fs::path root = asset_folder_path(tree, domain, folder);
     std::error_code ec;
     const auto options = fs::directory_options::skip_permission_denied;
     const FileKind kind = kind_of_folder(folder);

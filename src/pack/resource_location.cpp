@@ -82,8 +82,28 @@ std::optional<AssetFile> split_asset_path(std::string_view file_path, std::strin
 }
 
 std::string asset_path(const AssetFile& file, std::string_view extension) {
-    return file.pack_root + "assets/" + file.location.domain + "/" + file.folder + "/" +
+    return asset_folder_path(file.pack_root, file.location.domain, file.folder) + "/" +
            file.location.path + std::string(extension);
+}
+
+std::string asset_folder_path(std::string_view pack_root, std::string_view domain,
+                              std::string_view folder) {
+    return std::string(pack_root) + std::string(kAssets) + std::string(domain) + "/" +
+           std::string(folder);
+}
+
+std::optional<AssetFolder> asset_folder_of(std::string_view folders) {
+    const std::size_t assets = folders.rfind("/" + std::string(kAssets));
+    if (assets == std::string_view::npos) return std::nullopt;
+    const std::string_view rest = folders.substr(assets + 1 + kAssets.size());
+    const std::size_t slash = rest.find('/');
+    if (slash == std::string_view::npos) return std::nullopt;
+    const std::string_view after_domain = rest.substr(slash + 1);
+    return AssetFolder{rest.substr(0, slash), after_domain.substr(0, after_domain.find('/'))};
+}
+
+bool is_builtin(const ResourceLocation& location) {
+    return location.path.starts_with("builtin/");
 }
 
 std::optional<std::string> model_path_for_armature(std::string_view armature_path) {
@@ -95,8 +115,7 @@ std::optional<std::string> model_path_for_armature(std::string_view armature_pat
 
 std::optional<std::string> parent_model_path(std::string_view pack_root, std::string_view parent) {
     const ResourceLocation location = parse_resource_location(parent);
-    // ModelLoaderRegistry.getActualLocation leaves builtin/ models alone: they are code.
-    if (location.path.rfind("builtin/", 0) == 0) return std::nullopt;
+    if (is_builtin(location)) return std::nullopt;
     return asset_path({std::string(pack_root), "models", location}, ".json");
 }
 
@@ -116,7 +135,7 @@ std::optional<ModelClipFiles> model_clip_files(std::string_view pack_root,
     if (location.find('#') != std::string_view::npos) return std::nullopt;
     ModelClipFiles files;
     files.location = parse_resource_location(location);
-    if (files.location.path.rfind("builtin/", 0) == 0) return std::nullopt;
+    if (is_builtin(files.location)) return std::nullopt;
     files.model = asset_path({std::string(pack_root), "models", files.location}, ".json");
     files.armature = asset_path({std::string(pack_root), "armatures", files.location}, ".json");
     return files;

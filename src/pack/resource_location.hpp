@@ -42,6 +42,25 @@ std::optional<AssetFile> split_asset_path(std::string_view file_path, std::strin
 
 std::string asset_path(const AssetFile& file, std::string_view extension);
 
+// The folder `<pack_root>assets/<domain>/<folder>` (no trailing '/'), where a pack keeps the files
+// of one kind of one namespace.
+std::string asset_folder_path(std::string_view pack_root, std::string_view domain,
+                              std::string_view folder);
+
+// Where a folder is in a pack, for a walk that sees folders before files: `folders` is
+// '/'-separated, starts and ends with '/'. From the last `/assets/` part: the namespace after it
+// and the folder after that (`models`; empty for a file in `assets/<ns>/` itself). Nothing when
+// there is no `/assets/<ns>/` part.
+struct AssetFolder {
+    std::string_view domain;
+    std::string_view folder;
+};
+std::optional<AssetFolder> asset_folder_of(std::string_view folders);
+
+// `builtin/` models (item layers, entity renderers) are code, not files:
+// ModelLoaderRegistry.getActualLocation leaves them alone.
+bool is_builtin(const ResourceLocation& location);
+
 // VanillaLoader reads the armature `armatures/<P>.json` for the model `models/<P>.json` (same
 // domain and sub-path). The model file an armature file belongs to, or nothing when the path is
 // not `.../assets/<ns>/armatures/<P>.json`.

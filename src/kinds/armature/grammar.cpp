@@ -77,10 +77,6 @@ constexpr Field kTrackFields[] = {
      "NullPointerException."},
 };
 
-bool is_digit(char c) {
-    return c >= '0' && c <= '9';
-}
-
 // ^(0|[1-9][0-9]*)$
 bool plain_element_index(std::string_view s) {
     if (s.empty() || !std::all_of(s.begin(), s.end(), is_digit)) return false;
