@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "pack/model_rules.hpp"
+#include "pack/parent_chain.hpp"
 
 namespace armlint::pack {
 
@@ -28,16 +29,32 @@ bool is_armature_file(const PackEntry& e) {
 }
 
 // Whether the model chain that starts at `model` reaches one of `wanted`.
+struct ReachWalk {
+    PackIndex& index;
+    const std::set<const PackEntry*>& wanted;
+    const ReadFile& read_facts;
+    const FileFacts* facts = nullptr;  // of the model read last
+    bool reached = false;
+
+    bool read(PackEntry* model) {
+        if (wanted.count(model)) return reached = true;
+        facts = read_facts(*model);
+        return facts != nullptr && facts->model.problem.empty();
+    }
+    bool done(PackEntry*) const { return reached || !facts->model.parent; }
+    std::string parent(PackEntry*) const { return *facts->model.parent; }
+    std::optional<PackEntry*> find(PackEntry* model, const std::string&) const {
+        if (PackEntry* p = parent_of(index, *model, *facts)) return p;
+        return std::nullopt;
+    }
+};
+
 bool chain_reaches(PackIndex& index, PackEntry* model, const std::set<const PackEntry*>& wanted,
                    const ReadFile& read) {
-    std::set<const PackEntry*> seen;
-    for (PackEntry* current = model; current != nullptr && seen.insert(current).second;) {
-        if (wanted.count(current)) return true;
-        const FileFacts* facts = read(*current);
-        if (facts == nullptr || !facts->model.problem.empty()) return false;
-        current = parent_of(index, *current, *facts);
-    }
-    return false;
+    ReachWalk walk{.index = index, .wanted = wanted, .read_facts = read};
+    PackEntry* last = nullptr;
+    follow_parent_chain(model, walk, last);
+    return walk.reached;
 }
 
 }  // namespace

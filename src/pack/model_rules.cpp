@@ -1,5 +1,6 @@
 #include "pack/model_rules.hpp"
 
+#include "pack/parent_chain.hpp"
 #include "pack/resource_location.hpp"
 
 #include <fmt/format.h>
@@ -119,8 +120,7 @@ const ArmatureFacts::ElementIndex* first_index(const FileFacts& facts) {
 PackEntry* parent_of(PackIndex& index, const PackEntry& model, const FileFacts& facts) {
     if (!facts.model.parent) return nullptr;
     const ResourceLocation location = parse_resource_location(*facts.model.parent);
-    // builtin/ models are code (item layers, entity renderers), not files.
-    if (location.path.starts_with("builtin/")) return nullptr;
+    if (is_builtin(location)) return nullptr;
     if (PackEntry* p = index.find(model.tree, "models", location)) return p;
     for (const std::string& tree : index.extra_trees()) {
         if (PackEntry* p = index.find(tree, "models", location)) return p;
@@ -128,36 +128,61 @@ PackEntry* parent_of(PackIndex& index, const PackEntry& model, const FileFacts& 
     return nullptr;
 }
 
+namespace {
+
+// The element count through the parents: a model's own `elements` count when the list is not
+// empty (vanilla takes an empty list as none), else its parent's.
+struct ElementCountWalk {
+    PackIndex& index;
+    const ReadModel& read_facts;
+    ElementCount& out;
+    const FileFacts* facts = nullptr;  // of the model read last
+
+    bool read(PackEntry* model) {
+        out.chain.push_back(model);
+        out.stuck = model;
+        facts = read_facts(*model);
+        return facts != nullptr && facts->model.problem.empty();
+    }
+    bool done(PackEntry* model) {
+        const ModelFacts& m = facts->model;
+        if ((m.has_elements && m.element_count > 0) || !m.parent) {
+            out.count = m.element_count;
+            out.defined_by = model;
+            return true;
+        }
+        return false;
+    }
+    std::string parent(PackEntry*) const { return *facts->model.parent; }
+    std::optional<PackEntry*> find(PackEntry* model, const std::string&) {
+        if (PackEntry* p = parent_of(index, *model, *facts)) return p;
+        return std::nullopt;
+    }
+};
+
+}  // namespace
+
 ElementCount count_elements(PackIndex& index, PackEntry& model, const ReadModel& read) {
     ElementCount out;
-    std::set<const PackEntry*> seen;
-    for (PackEntry* current = &model; current != nullptr;) {
-        out.chain.push_back(current);
-        out.stuck = current;
-        if (!seen.insert(current).second) {
-            out.outcome = ElementCount::Outcome::cycle;
-            return out;
-        }
-        const FileFacts* facts = read(*current);
-        if (facts == nullptr || !facts->model.problem.empty()) {
-            out.outcome = ElementCount::Outcome::unreadable;
-            return out;
-        }
-        const ModelFacts& m = facts->model;
-        // Vanilla takes a model's own elements only when the list is not empty.
-        if ((m.has_elements && m.element_count > 0) || !m.parent) {
+    ElementCountWalk walk{.index = index, .read_facts = read, .out = out};
+    PackEntry* last = nullptr;
+    switch (follow_parent_chain(&model, walk, last)) {
+        case ChainEnd::done:
             out.outcome = ElementCount::Outcome::known;
-            out.count = m.element_count;
-            out.defined_by = current;
-            return out;
-        }
-        PackEntry* parent = parent_of(index, *current, *facts);
-        if (parent == nullptr) {
+            break;
+        case ChainEnd::builtin:  // code, not a file: as unknown here as a parent outside the packs
+        case ChainEnd::outside:
             out.outcome = ElementCount::Outcome::outside;
-            out.outside = *m.parent;
-            return out;
-        }
-        current = parent;
+            out.outside = walk.parent(last);
+            break;
+        case ChainEnd::cycle:
+            out.chain.push_back(last);
+            out.stuck = last;
+            out.outcome = ElementCount::Outcome::cycle;
+            break;
+        case ChainEnd::unreadable:
+            out.outcome = ElementCount::Outcome::unreadable;
+            break;
     }
     return out;
 }

@@ -1,8 +1,9 @@
 #include "render/model_resolve.hpp"
 
 #include <algorithm>
-#include <set>
+#include <utility>
 
+#include "pack/parent_chain.hpp"
 #include "pack/resource_location.hpp"
 
 namespace armlint::render {
@@ -43,46 +44,25 @@ std::string listed(const std::vector<std::string>& paths) {
     return out;
 }
 
-// Reads the parent chain after `file`, filling what the child did not have.
-void follow_parents(ResolvedModel& resolved, ModelFile file, const std::string& pack_root,
-                    const std::vector<std::string>& other_roots, const ReadFile& read_file) {
-    std::set<std::string> seen(resolved.chain.begin(), resolved.chain.end());
-    const auto stop_unresolved = [&](const std::string& parent, bool builtin) {
-        if (!resolved.elements_file.empty()) return;
-        resolved.unresolved_parent = parent;
-        resolved.unresolved_builtin = builtin;
-    };
-    while (file.parent && resolved.chain.size() < kMaxParents) {
-        const std::string parent = *file.parent;
-        if (!pack::parent_model_path(pack_root, parent)) {
-            resolved.notes.push_back("parent `" + parent +
-                                     "` is built into the game (no elements)");
-            stop_unresolved(parent, true);
-            return;
-        }
-        std::vector<std::string> looked;
-        const auto found = find_parent(parent, pack_root, other_roots, read_file, looked);
-        if (!found) {
-            resolved.notes.push_back(
-                "parent `" + parent + "` is outside the pack (" + listed(looked) +
-                (looked.size() == 1 ? " not found" : ": none found") +
-                (resolved.elements_file.empty()
-                     ? "): its elements are unknown here; give the folder that holds it with "
-                       "--assets DIR"
-                     : "): it contributes nothing here"));
-            stop_unresolved(parent, false);
-            return;
-        }
-        const auto& [path, bytes] = *found;
-        if (!seen.insert(path).second) {
-            resolved.notes.push_back("parent `" + parent +
-                                     "` makes a cycle; vanilla fails to load it");
-            return;
-        }
-        ModelParse parsed = parse_model(bytes);
+// The parent chain as pictures read it: files found in the pack, then in the other roots; every
+// model on the chain adds the texture variables its child did not have, and the first non-empty
+// `elements` on the way up are the model's. `file` is the model read last.
+struct PictureWalk {
+    ResolvedModel& resolved;
+    const std::string& pack_root;
+    const std::vector<std::string>& other_roots;
+    const ReadFile& read_file;
+    ModelFile file;
+    bool at_model = true;               // the walk starts at the model itself
+    std::string found_bytes{};          // of the parent found last
+    std::vector<std::string> looked{};  // the paths tried for it
+
+    bool read(const std::string& path) {
+        if (std::exchange(at_model, false)) return true;  // resolve_model has read the model
+        ModelParse parsed = parse_model(found_bytes);
         if (!parsed.model) {
             resolved.notes.push_back("parent " + path + ": " + parsed.error);
-            return;
+            return false;
         }
         resolved.chain.push_back(path);
         merge_textures(resolved, *parsed.model);
@@ -91,6 +71,54 @@ void follow_parents(ResolvedModel& resolved, ModelFile file, const std::string& 
             resolved.elements_file = path;
         }
         file = std::move(*parsed.model);
+        return true;
+    }
+    bool done(const std::string&) const {
+        return !file.parent || resolved.chain.size() >= kMaxParents;
+    }
+    std::string parent(const std::string&) const { return *file.parent; }
+    std::optional<std::string> find(const std::string&, const std::string& parent) {
+        looked.clear();
+        auto found = find_parent(parent, pack_root, other_roots, read_file, looked);
+        if (!found) return std::nullopt;
+        found_bytes = std::move(found->second);
+        return std::move(found->first);
+    }
+};
+
+// Reads the parent chain after `file`, filling what the child did not have.
+void follow_parents(ResolvedModel& resolved, ModelFile file, const std::string& pack_root,
+                    const std::vector<std::string>& other_roots, const ReadFile& read_file) {
+    const auto stop_unresolved = [&](const std::string& parent, bool builtin) {
+        if (!resolved.elements_file.empty()) return;
+        resolved.unresolved_parent = parent;
+        resolved.unresolved_builtin = builtin;
+    };
+    PictureWalk walk{.resolved = resolved,
+                     .pack_root = pack_root,
+                     .other_roots = other_roots,
+                     .read_file = read_file,
+                     .file = std::move(file)};
+    const std::string model_path = resolved.chain.front();  // the walk adds to the chain
+    std::string last;
+    const pack::ChainEnd end = pack::follow_parent_chain(model_path, walk, last);
+    if (end == pack::ChainEnd::done || end == pack::ChainEnd::unreadable) return;
+    const std::string parent = *walk.file.parent;
+    if (end == pack::ChainEnd::builtin) {
+        resolved.notes.push_back("parent `" + parent + "` is built into the game (no elements)");
+        stop_unresolved(parent, true);
+    } else if (end == pack::ChainEnd::outside) {
+        const std::vector<std::string>& looked = walk.looked;
+        resolved.notes.push_back(
+            "parent `" + parent + "` is outside the pack (" + listed(looked) +
+            (looked.size() == 1 ? " not found" : ": none found") +
+            (resolved.elements_file.empty()
+                 ? "): its elements are unknown here; give the folder that holds it with "
+                   "--assets DIR"
+                 : "): it contributes nothing here"));
+        stop_unresolved(parent, false);
+    } else {
+        resolved.notes.push_back("parent `" + parent + "` makes a cycle; vanilla fails to load it");
     }
 }
 
