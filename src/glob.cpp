@@ -35,11 +35,15 @@ bool match_class(std::string_view pattern, std::size_t& p, char c, bool& matched
 // configuration file from a pull request must not hang CI).
 class Matcher {
   public:
-    Matcher(std::string_view pattern, std::string_view path)
-        : pattern_(pattern), path_(path), failed_((pattern.size() + 1) * (path.size() + 1), 0) {}
+    Matcher(std::string_view pattern, std::string_view path, std::size_t& tries)
+        : pattern_(pattern),
+          path_(path),
+          failed_((pattern.size() + 1) * (path.size() + 1), 0),
+          tries_(tries) {}
     bool at(std::size_t p, std::size_t s) {
         std::uint8_t& failed = failed_[p * (path_.size() + 1) + s];
         if (failed) return false;
+        ++tries_;
         const bool ok = match_here(p, s);
         failed = !ok;
         return ok;
@@ -49,6 +53,7 @@ class Matcher {
     bool match_here(std::size_t p, std::size_t s);
     std::string_view pattern_, path_;
     std::vector<std::uint8_t> failed_;
+    std::size_t& tries_;
 };
 
 bool Matcher::match_here(std::size_t p, std::size_t s) {
@@ -96,7 +101,9 @@ bool Matcher::match_here(std::size_t p, std::size_t s) {
 
 }  // namespace
 
-bool glob_match(std::string_view pattern, std::string_view path) {
+bool glob_match(std::string_view pattern, std::string_view path, std::size_t* tries) {
+    std::size_t ignored = 0;
+    std::size_t& counted = tries != nullptr ? *tries : ignored;
     if (pattern.starts_with("./")) pattern.remove_prefix(2);
     if (path.starts_with("./")) path.remove_prefix(2);
     const bool directories_only = pattern.ends_with('/');
@@ -108,7 +115,7 @@ bool glob_match(std::string_view pattern, std::string_view path) {
     // every folder on the way down and then the path itself.
     auto matches = [&](std::string_view candidate) {
         if (!anchored) candidate.remove_prefix(candidate.rfind('/') + 1);
-        return Matcher(pattern, candidate).at(0, 0);
+        return Matcher(pattern, candidate, counted).at(0, 0);
     };
     for (std::size_t slash = path.find('/'); slash != std::string_view::npos;
          slash = path.find('/', slash + 1)) {

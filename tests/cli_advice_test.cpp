@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "support/checking.hpp"
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -16,18 +17,9 @@ namespace {
 
 using testing::run_armlint;
 
-constexpr const char* kOneElementModel =
-    R"({"elements": [{"from": [0, 0, 0], "to": [16, 16, 16]}]})";
-constexpr const char* kArmature =
-    R"({"joints": {"lid": {"0": [1.0]}}, "clips": {"open": {"loop": true, "joint_clips": {"lid": [)"
-    R"({"variable": "offset_y", "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]},)"
-    R"( "events": {}}}})";
-
-std::string machine(const std::string& clips, const std::string& transitions = "{}") {
-    return R"({"parameters": {}, "clips": {"idle": "#identity", )" + clips +
-           R"(}, "states": ["idle"], "transitions": )" + transitions +
-           R"(, "start_state": "idle"})";
-}
+using testing::kOneElementModel;
+constexpr const char* kArmature = testing::kLidArmature;
+using testing::state_machine;
 
 bool has(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
@@ -49,7 +41,7 @@ TEST(Advice, ADuplicateTransitionsKeyIsMergedSoTheHelpSaysWriteOneEntry) {
 TEST(Advice, NoHelpPointsAtASuggestionThatIsNotThere) {
     testing::TempDir dir("advice-a710");
     // No clip is close to `zzzz`: the help lists the clips there are.
-    const std::string file = dir.write("m.json", machine(R"("run": ["apply", "#zzzz", 0])"));
+    const std::string file = dir.write("m.json", state_machine(R"("run": ["apply", "#zzzz", 0])"));
     const auto run = run_armlint({"check", file});
     EXPECT_TRUE(has(run.out, "error[A710]: `#zzzz` names no clip of this file")) << run.out;
     EXPECT_TRUE(has(run.out, "help: the clips are `idle`, `run`; or add the clip")) << run.out;
@@ -66,7 +58,7 @@ TEST(Advice, AOneLetterNamespaceIsNeverSuggestedBack) {
     testing::TempDir dir("advice-one-letter");
     dir.write("assets/m/models/block/door.json", kOneElementModel);
     dir.write("assets/m/armatures/block/door.json", kArmature);
-    dir.write("assets/m/asms/block/door.json", machine(R"("open": "m:block/door@open")"));
+    dir.write("assets/m/asms/block/door.json", state_machine(R"("open": "m:block/door@open")"));
     const auto run = run_armlint({"check", dir.str()});
     EXPECT_TRUE(has(run.out, "error[A715]")) << run.out;
     EXPECT_FALSE(has(run.out, "did you mean `m:block/door@open`")) << run.out;
@@ -80,7 +72,7 @@ TEST(Advice, ASuggestedLocationWhoseArmatureHasNoModelSaysSo) {
     testing::TempDir dir("advice-no-model");
     dir.write("assets/mod/armatures/block/anidemo.json", kArmature);
     dir.write("assets/mod/asms/block/anidemo.json",
-              machine(R"("open": "mod:block/anidemo.json@open")"));
+              state_machine(R"("open": "mod:block/anidemo.json@open")"));
     const auto run = run_armlint({"check", dir.str() + "/assets/mod/asms"});
     EXPECT_FALSE(has(run.out, "did you mean `mod:block/anidemo@open`")) << run.out;
     EXPECT_TRUE(has(run.out, "`mod:block/anidemo@open` without `.json` names the armature"))
@@ -98,7 +90,7 @@ TEST(Advice, ASuggestedLocationWhoseArmatureLacksTheClipSaysSo) {
     testing::TempDir dir("advice-no-clip");
     dir.write("assets/mod/models/block/box.json", kOneElementModel);
     dir.write("assets/mod/armatures/block/box.json", kArmature);
-    dir.write("assets/mod/asms/block/box.json", machine(R"("shut": "mod:/block/box@shut")"));
+    dir.write("assets/mod/asms/block/box.json", state_machine(R"("shut": "mod:/block/box@shut")"));
     const auto run = run_armlint({"check", dir.str() + "/assets/mod/asms"});
     EXPECT_FALSE(has(run.out, "did you mean `mod:block/box@shut`")) << run.out;
     EXPECT_TRUE(has(run.out, "is the armature meant, but it has no clip `shut`")) << run.out;
@@ -108,7 +100,7 @@ TEST(Advice, AClipTheArmatureLacksListsItsClipsWithSpaces) {
     testing::TempDir dir("advice-clip-list");
     dir.write("assets/mod/models/block/box.json", kOneElementModel);
     dir.write("assets/mod/armatures/block/box.json", kArmature);
-    dir.write("assets/mod/asms/block/box.json", machine(R"("x": "mod:block/box@zzzz")"));
+    dir.write("assets/mod/asms/block/box.json", state_machine(R"("x": "mod:block/box@zzzz")"));
     const auto run = run_armlint({"check", dir.str() + "/assets/mod/asms"});
     EXPECT_TRUE(has(run.out, "has no clip `zzzz`")) << run.out;
     EXPECT_TRUE(has(run.out, "help: its clips are `open`\n")) << run.out;

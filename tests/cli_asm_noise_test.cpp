@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <rapidjson/document.h>
 
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -17,8 +18,7 @@ constexpr const char* kArmature =
   "clips": {"open": {"loop": true, "joint_clips": {}, "events": {}}}})";
 
 std::string machine(const std::string& clips) {
-    return R"({"parameters": {}, "clips": {"idle": "#identity", )" + clips +
-           R"(}, "states": ["idle"], "transitions": {}, "start_state": "idle"})";
+    return testing::state_machine(clips);
 }
 
 TEST(AsmNoise, EachReferenceToAMissingModelNamesTheModel) {

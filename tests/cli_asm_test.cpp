@@ -4,6 +4,7 @@
 // model) says what Forge looks up and what was meant.
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -12,15 +13,10 @@ namespace {
 
 using testing::run_armlint;
 
-constexpr const char* kModel = R"({"elements": [{"from": [0, 0, 0], "to": [16, 16, 16]}]})";
-constexpr const char* kArmature =
-    R"({"joints": {"lid": {"0": [1.0]}}, "clips": {"open": {"loop": true, "joint_clips": {"lid": [)"
-    R"({"variable": "offset_y", "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]},)"
-    R"( "events": {}}}})";
-
+constexpr const char* kModel = testing::kOneElementModel;
+constexpr const char* kArmature = testing::kLidArmature;
 std::string asm_with_clips(const std::string& clips) {
-    return R"({"parameters": {}, "clips": {"idle": "#identity", )" + clips +
-           R"(}, "states": ["idle"], "transitions": {}, "start_state": "idle"})";
+    return testing::state_machine(clips);
 }
 
 TEST(AsmCli, AsmsFoldersAreWalkedAndCountedOnThePackLine) {

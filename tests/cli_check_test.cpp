@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "support/checking.hpp"
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 
 namespace armlint {
@@ -49,9 +50,7 @@ void write(const fs::path& path, const std::string& text) {
 const char* kGood = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": false,
   "joint_clips": {"lid": [{"variable": "offset_y", "type": "uniform",
   "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
-const char* kBad = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": false,
-  "joint_clips": {"lid": [{"variable": "offset_q", "type": "uniform",
-  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+constexpr const char* kBad = testing::kV401Armature;
 
 TEST(CheckCli, GoldenTextOnSamples) {
     std::vector<std::string> args{"check", "--color", "never", "--severity", "info"};

@@ -3,6 +3,7 @@
 // config errors at paths relative to the current directory.
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -11,9 +12,7 @@ namespace {
 
 using testing::run_armlint;
 
-const char* kWarning = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {
-  "joint_clips": {"lid": [{"variable": "offset_y", "type": "uniform",
-  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+constexpr const char* kWarning = testing::kC301Armature;
 
 TEST(ShowSettings, PrintsTheFileAndTheResolvedSettingsWithoutChecking) {
     testing::TempDir dir("show-settings");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 
 namespace armlint {
@@ -15,9 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_armlint;
 
-const char* kBad = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": false,
-  "joint_clips": {"lid": [{"variable": "offset_q", "type": "uniform",
-  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+constexpr const char* kBad = testing::kV401Armature;
 
 void write(const fs::path& path, const std::string& text) {
     fs::create_directories(path.parent_path());

@@ -2,6 +2,7 @@
 // exit status, --exit-zero, and --max-warnings accepts only what the configuration accepts.
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -11,13 +12,9 @@ namespace {
 using testing::run_armlint;
 
 // One warning: C301 (no loop).
-const char* kWarning = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {
-  "joint_clips": {"lid": [{"variable": "offset_y", "type": "uniform",
-  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+constexpr const char* kWarning = testing::kC301Armature;
 // One error: V401 (unknown variable).
-const char* kError = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": true,
-  "joint_clips": {"lid": [{"variable": "offset_q", "type": "uniform",
-  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+constexpr const char* kError = testing::kV401LoopingArmature;
 
 const char* kFormats[] = {"text", "concise", "json", "sarif", "github", "junit"};
 

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include "support/checking.hpp"
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -15,9 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_armlint;
 
-const char* kBad = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": true,
-  "joint_clips": {"lid": [{"variable": "offset_q", "type": "uniform",
-  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+constexpr const char* kBad = testing::kV401LoopingArmature;
 
 TEST(SeveralFormats, TextOnStandardOutputAndSarifToAFile) {
     testing::TempDir dir("formats");

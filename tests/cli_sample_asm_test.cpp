@@ -11,9 +11,10 @@ using testing::run_armlint;
 const std::string kAsm = "samples/pack/assets/asmdemo/asms/block/fan.json";
 const std::string kArmature = "samples/pack/assets/asmdemo/armatures/block/fan.json";
 
-// Until the ASM parser is merged, check_file builds no StateMachine and sample refuses the file.
-bool state_machine_not_built(const testing::ProcessResult& run) {
-    return run.exit_code != 0 && run.err.find("could not be built") != std::string::npos;
+// A state machine that check_file cannot build makes sample refuse the file with "could not be
+// built": that is the regression these tests exist to catch, so no test skips on it.
+void expect_built(const testing::ProcessResult& run) {
+    EXPECT_EQ(run.err.find("could not be built"), std::string::npos) << run.err;
 }
 
 // Issue #12, "done when": the state `idle` is ["apply", "asmdemo:block/fan@idle",
@@ -26,11 +27,7 @@ TEST(SampleAsmCli, AStateThatPlaysAClipUnchangedPrintsTheClipsSample) {
     std::vector<std::string> direct = {"sample", kArmature, "--clip", "idle"};
     direct.insert(direct.end(), common.begin(), common.end());
     const auto through_state = run_armlint(state);
-    if (state_machine_not_built(through_state)) {
-        GTEST_SKIP() << "the ASM parser is not on this branch yet (FileCheck.state_machine is "
-                        "not filled): "
-                     << through_state.err;
-    }
+    expect_built(through_state);
     const auto clip = run_armlint(direct);
     ASSERT_EQ(clip.exit_code, 0) << clip.err;
     EXPECT_EQ(through_state.exit_code, 0) << through_state.err;
@@ -42,7 +39,7 @@ TEST(SampleAsmCli, AStateThatPlaysAClipUnchangedPrintsTheClipsSample) {
 
 TEST(SampleAsmCli, UnknownStatesAndMissingParametersAreReported) {
     const auto unknown = run_armlint({"sample", kAsm, "--state", "nope"});
-    if (state_machine_not_built(unknown)) GTEST_SKIP() << "no ASM parser yet: " << unknown.err;
+    expect_built(unknown);
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_NE(unknown.err.find("its states are: idle, spinning, stopped"), std::string::npos)
         << unknown.err;
@@ -81,7 +78,7 @@ TEST(SampleAsmCli, AParamTheAsmNeverReadsIsAUsageError) {
 
 TEST(SampleAsmCli, JointsAreThoseOfThePlayedArmature) {
     const auto unknown = run_armlint({"sample", kAsm, "--state", "idle", "--joint", "nope"});
-    if (state_machine_not_built(unknown)) GTEST_SKIP() << "no ASM parser yet: " << unknown.err;
+    expect_built(unknown);
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_TRUE(unknown.out.empty()) << unknown.out;
     EXPECT_NE(unknown.err.find("its joints are: post, blades"), std::string::npos) << unknown.err;

@@ -254,12 +254,16 @@ namespace {
 // fast, and the glob must still mean what it says.
 TEST(FuzzRegression, AGlobOfManyStarsMatchesInBoundedTime) {
     const std::string deep = "a/b/c/d/e/f/g/h/i/j/k/l/m/n/o/p/q/r/s/t/u/v/w/x/y/z/aa/generatedoff";
-    const auto start = std::chrono::steady_clock::now();
-    EXPECT_FALSE(glob_match("*************************/a*/generatedon", deep));
+    // The work, counted rather than timed: each (pattern, path) position is tried at most once
+    // for each folder on the way down, where backtracking without memory tries ~10^9.
+    const std::string stars = "*************************/a*/generatedon";
+    std::size_t tries = 0;
+    EXPECT_FALSE(glob_match(stars, deep, &tries));
+    EXPECT_GT(tries, 0u);
+    EXPECT_LE(tries, (stars.size() + 1) * (deep.size() + 1) * 28) << "positions tried";
     EXPECT_TRUE(glob_match("*************************/a*/generatedoff", deep));
     EXPECT_TRUE(glob_match("**/**/**/**/**/**/**/**/**/**/**/aa/*off", deep));
     EXPECT_FALSE(glob_match("**/**/**/**/**/**/**/**/**/**/**/ab/*off", deep));
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
     const auto run = testing::run_armlint(
         {"check", "--config", fuzz_data("config-glob-backtracking.toml"), "-q", "samples/good"});
     EXPECT_EQ(run.exit_code, 0) << run.err;

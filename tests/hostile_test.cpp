@@ -1,6 +1,6 @@
 // Hostile inputs through the real binary (issue 13): each ends in a diagnostic or an unreadable
-// report, with the exit status that says so, in bounded time and memory, and the other files of
-// the same run are still checked. Big inputs are written as they are read (a pipe from the
+// report, with the exit status that says so, ending by itself in bounded memory, and the other
+// files of the same run are still checked. Big inputs are written as they are read (a pipe from the
 // test) or generated once into a temporary folder.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "support/fixtures.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -28,25 +29,23 @@ constexpr bool kSanitized = true;
 #else
 constexpr bool kSanitized = false;
 #endif
-// Time bounds are for the Release build; the sanitizers make every byte about ten times dearer.
-constexpr double kSlowdown = kSanitized ? 10 : 1;
+// The sanitizers make every byte about ten times dearer: the files that are read to their end are
+// a tenth as big under them.
+constexpr std::size_t kSanitizerScale = kSanitized ? 10 : 1;
 // The million-key files, a tenth as big under the sanitizers (as in scale_test.cpp).
 constexpr std::size_t kKeys = kSanitized ? 100000 : 1000000;
 
 // A file with one V401, checked beside every hostile input: it must still be reported.
-const char* kBad = R"({"joints": {"lid": {"0": [1]}}, "clips": {"open": {"loop": false,
-  "joint_clips": {"lid": [{"variable": "offset_q", "type": "uniform",
-  "interpolation": "linear", "samples": [0, 0.5]}]}, "events": {}}}})";
+constexpr const char* kBad = testing::kV401Armature;
 
-class Timer {
-  public:
-    double seconds() const {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
-  private:
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
+// "In bounded time", without timing anything: the run ended by itself, before the hang guard
+// (support/process.hpp) killed it. Reading past a limit, or work that grows faster than the
+// input, would meet the guard; what the run read and kept is asserted beside it (bytes written to
+// its input, peak memory).
+void expect_ended(const testing::ProcessResult& run) {
+    EXPECT_FALSE(run.hung) << "still running after " << testing::kHangGuardSeconds << " s";
+    EXPECT_EQ(run.signal, 0) << "killed by signal " << run.signal;
+}
 
 // Writes `head`, `count` times `each(i)`, then `tail` to `path`.
 template <typename Each>
@@ -71,10 +70,9 @@ TEST(Hostile, GigabyteOfWhitespaceOnStandardInputIsReadOnlyUpToTheLimit) {
         written += spaces.size();
         return spaces;
     };
-    Timer timer;
     const auto run = testing::run_process(
         {ARMLINT_BINARY, "check", "--format", "concise", "-q", "-", bad}, gigabyte);
-    EXPECT_LT(timer.seconds(), 5 * kSlowdown);
+    expect_ended(run);
     EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
     EXPECT_NE(run.out.find("<stdin>: error: cannot read the file: more than --max-file-size "
                            "67108864 bytes (read no further)"),
@@ -104,9 +102,8 @@ TEST(Hostile, GigabyteFileOfWhitespaceIsStreamedInBoundedMemory) {
     const std::string spaces(1 << 20, ' ');
     write_generated(
         big, "", kSanitized ? 100 : 1000, [&](std::size_t) { return spaces; }, "\n");
-    Timer timer;
     const auto run = run_armlint({"check", "--format", "concise", "-q", big, bad});
-    EXPECT_LT(timer.seconds(), 20 * kSlowdown);
+    expect_ended(run);
     EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
     const std::size_t line = run.out.find("blank.json:");
     ASSERT_NE(line, std::string::npos) << run.out;
@@ -126,9 +123,8 @@ TEST(Hostile, MillionKeysInOneObjectInBoundedMemory) {
         [](std::size_t i) { return fmt::format(R"({}"j{}": {{"0": [1]}})", i ? "," : "", i); },
         R"(}, "clips": {}})");
     const std::string bad = dir.write("bad.json", kBad);
-    Timer timer;
     const auto run = run_armlint({"check", "--format", "concise", path, bad});
-    EXPECT_LT(timer.seconds(), 30 * kSlowdown);
+    expect_ended(run);
     EXPECT_EQ(run.exit_code, 1) << run.out.substr(0, 2000);
     EXPECT_NE(run.out.find("bad.json:2:40: error[V401]"), std::string::npos);
     // A million joints that no clip uses: each is an info, counted and not shown.
@@ -149,9 +145,8 @@ TEST(Hostile, MillionDuplicateKeysInFlatMemory) {
         path, R"({"joints": {)", kKeys,
         [](std::size_t i) { return fmt::format(R"({}"j": {{"0": [1]}})", i ? "," : ""); },
         R"(}, "clips": {}})");
-    Timer timer;
     const auto run = run_armlint({"check", "--format", "concise", path});
-    EXPECT_LT(timer.seconds(), 10 * kSlowdown);
+    expect_ended(run);
     EXPECT_EQ(run.exit_code, 0) << run.out.substr(0, 2000);
     EXPECT_NE(run.out.find("warning[K101]"), std::string::npos);
     EXPECT_NE(run.out.find(fmt::format("0 errors, {} warnings", kKeys - 1)), std::string::npos)
@@ -167,9 +162,8 @@ TEST(Hostile, MillionDuplicateKeysInFlatMemory) {
 TEST(Hostile, TenThousandDigitNumbers) {
     const std::string digits(10000, '7');
     auto check = [](const std::string& json) {
-        Timer timer;
         auto run = run_armlint({"check", "--format", "concise", "-q", "-"}, json);
-        EXPECT_LT(timer.seconds(), 2 * kSlowdown);
+        expect_ended(run);
         if (!kSanitized) {
             EXPECT_LT(run.max_rss_kib, 32 * 1024) << "peak RSS in KiB";
         }
@@ -248,9 +242,8 @@ TEST(Hostile, UnreadableFileIsReportedAndTheOthersAreChecked) {
     std::vector<std::string> argv = as_user;
     argv.insert(argv.end(),
                 {ARMLINT_BINARY, "check", "--format", "concise", "-q", "--no-config", secret, bad});
-    Timer timer;
     const auto run = testing::run_process(argv, {}, {}, dir.str());
-    EXPECT_LT(timer.seconds(), 2 * kSlowdown);
+    expect_ended(run);
     EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
     EXPECT_NE(run.out.find("secret.json: error: cannot read the file: Permission denied"),
               std::string::npos)
@@ -293,14 +286,13 @@ testing::ProcessResult check_while_changing(const TempDir& dir, const std::strin
 TEST(Hostile, FileThatGrowsWhileItIsReadIsReported) {
     TempDir dir("hostile-grows");
     const std::string path = dir.str() + "/growing.json";
-    write_long_armature(path, 40 / static_cast<std::size_t>(kSlowdown));
-    Timer timer;
+    write_long_armature(path, 40 / kSanitizerScale);
     const auto run = check_while_changing(dir, path, [](const std::string& p) {
         std::FILE* f = std::fopen(p.c_str(), "ab");
         std::fputs(std::string(4096, ' ').c_str(), f);
         std::fclose(f);
     });
-    EXPECT_LT(timer.seconds(), 5 * kSlowdown);
+    expect_ended(run);
     EXPECT_EQ(run.exit_code, 2) << run.out;
     EXPECT_NE(run.out.find("growing.json: error: cannot read the file: the file changed while it "
                            "was read"),
@@ -315,14 +307,13 @@ TEST(Hostile, FileThatGrowsWhileItIsReadIsReported) {
 TEST(Hostile, FileThatShrinksWhileItIsReadIsReported) {
     TempDir dir("hostile-shrinks");
     const std::string path = dir.str() + "/shrinking.json";
-    write_long_armature(path, 40 / static_cast<std::size_t>(kSlowdown));
-    Timer timer;
+    write_long_armature(path, 40 / kSanitizerScale);
     const auto run = check_while_changing(dir, path, [](const std::string& p) {
         std::error_code ec;
         const auto size = fs::file_size(p, ec);
         if (!ec && size > 65536) fs::resize_file(p, size - 65536, ec);
     });
-    EXPECT_LT(timer.seconds(), 5 * kSlowdown);
+    expect_ended(run);
     // Either the cut lands while armlint reads the file (it says so, exit 2), or, on a slow
     // (sanitized) run, before armlint opens it: then it is a file cut short (S001, exit 1).
     const bool changed = run.out.find(

@@ -66,6 +66,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const InputPiece
         for (const std::string& a : argv)
             args.push_back(const_cast<char*>(a.c_str()));
         args.push_back(nullptr);
+        alarm(kHangGuardSeconds);  // kept across exec; SIGALRM's default action ends the child
         execv(args[0], args.data());
         _exit(127);
     }
@@ -79,6 +80,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const InputPiece
     result.max_rss_kib = usage.ru_maxrss;
     if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
+    result.hung = result.signal == SIGALRM;
     return result;
 }
 

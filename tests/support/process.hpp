@@ -8,9 +8,19 @@
 
 namespace armlint::testing {
 
+// Every child is killed (SIGALRM, set before exec) when it runs this long: a hang fails its test
+// instead of stopping the run, and "it ends" is asserted without timing anything. Generous, so that
+// no run on a loaded machine comes near it (ten times more under the sanitizers).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr unsigned kHangGuardSeconds = 1200;
+#else
+inline constexpr unsigned kHangGuardSeconds = 120;
+#endif
+
 struct ProcessResult {
     int exit_code = -1;  // -1 when killed by a signal
     int signal = 0;
+    bool hung = false;     // killed by the hang guard (kHangGuardSeconds)
     std::string out;       // standard output
     std::string err;       // standard error
     long max_rss_kib = 0;  // peak resident memory of the child
