@@ -17,43 +17,7 @@ std::string_view applicability_name(Applicability a) {
 
 namespace armlint::fix {
 
-namespace {
-
-bool is_digit(char c) {
-    return c >= '0' && c <= '9';
-}
-
-// JSON's number grammar: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
-bool is_json_number(std::string_view s, bool& integer) {
-    std::size_t i = 0;
-    integer = true;
-    if (i < s.size() && s[i] == '-') ++i;
-    if (i >= s.size() || !is_digit(s[i])) return false;
-    if (s[i] == '0') {
-        ++i;
-    } else {
-        while (i < s.size() && is_digit(s[i]))
-            ++i;
-    }
-    if (i < s.size() && s[i] == '.') {
-        integer = false;
-        ++i;
-        if (i >= s.size() || !is_digit(s[i])) return false;
-        while (i < s.size() && is_digit(s[i]))
-            ++i;
-    }
-    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        integer = false;
-        ++i;
-        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-        if (i >= s.size() || !is_digit(s[i])) return false;
-        while (i < s.size() && is_digit(s[i]))
-            ++i;
-    }
-    return i == s.size();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Fix one_edit(Applicability applicability, Edit edit) {
     Fix fix;
@@ -66,29 +30,13 @@ void attach(Diagnostic* d, Fix fix) {
     if (d != nullptr) d->fix = std::move(fix);
 }
 
-std::string json_string(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        const auto u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (u < 0x20) {
-            out += fmt::format("\\u{:04x}", u);
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
 std::optional<std::string> json_number_literal(std::string_view written, double value) {
     if (!std::isfinite(value)) return std::nullopt;
     const std::string_view trimmed = java_trim(written);
     bool integer = false;
     // Gson reads an integer literal as a long, so `-0` would lose its sign.
     const bool negative_zero = value == 0 && std::signbit(value);
-    if (is_json_number(trimmed, integer) && !(integer && negative_zero)) {
+    if (is_json_number(trimmed, &integer) && !(integer && negative_zero)) {
         return std::string(trimmed);
     }
     if (negative_zero) return "-0.0";
