@@ -41,6 +41,11 @@ bool FileSource::changed() const {
            now.nanoseconds != opened_.nanoseconds;
 }
 
+std::string FileSource::read_problem() const {
+    if (failed_) return error_;
+    return changed() ? "the file changed while it was read" : std::string();
+}
+
 FileSource::~FileSource() {
     ::close(fd_);
 }

@@ -18,6 +18,9 @@ class Source {
     const std::string& name() const { return name_; }
     // Reads up to `size` bytes at `offset`; returns how many were read (0 at the end).
     virtual std::size_t read_at(std::size_t offset, char* buffer, std::size_t size) = 0;
+    // Why what was read cannot be trusted (a read failed, the file changed while it was
+    // read); empty when it can. A source in memory is always whole.
+    virtual std::string read_problem() const { return {}; }
 
   protected:
     explicit Source(std::string name) : name_(std::move(name)) {}
@@ -52,6 +55,7 @@ class FileSource final : public Source {
     // Whether the file's size or modification time is not what it was when it was opened:
     // something wrote to it while it was read, and what was read may be half of each.
     bool changed() const;
+    std::string read_problem() const override;
 
   private:
     struct Version {

@@ -19,8 +19,8 @@ std::optional<Armature> checked_armature(Source& source, const std::string& name
     CheckOptions options;
     options.build_armature = true;
     CheckResult checked = check_source(source, options);
-    if (auto* file = dynamic_cast<FileSource*>(&source); file && file->failed()) {
-        print_error("cannot read " + name + ": " + file->error());
+    if (const std::string problem = source.read_problem(); !problem.empty()) {
+        print_error("cannot read " + name + ": " + problem);
         exit_status = kExitUsage;
         return std::nullopt;
     }

@@ -96,11 +96,9 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
     if (c.input.placement != Placement::kind_folder) c.input.kind = *verdict.kind;
     check_options.kept_in_other_folder = verdict.kept_in_other_folder;
     FileCheck check = check_file(*source, *verdict.kind, check_options);
-    if (auto* file = dynamic_cast<FileSource*>(source.get())) {
-        if (file->failed() || file->changed()) {
-            c.read_error = file->failed() ? file->error() : "the file changed while it was read";
-            return;
-        }
+    if (std::string problem = source->read_problem(); !problem.empty()) {
+        c.read_error = std::move(problem);
+        return;
     }
     std::vector<Diagnostic>& found = check.sink.settled();
     if (!found.empty()) locate(*source, found);
