@@ -74,7 +74,7 @@ void fix_report(const SourceManager& sources, const RunOptions& options, const I
     report.fixed_text = std::move(outcome.text);
 }
 
-// Reads and checks one file, and places its diagnostics while it is open.
+// Reads and checks one file (its diagnostics are placed at the end, in finish()).
 void check_one(const SourceManager& sources, const RunOptions& options, Checked& c) {
     std::string error;
     std::unique_ptr<Source> source = sources.open(c.input.id, error);
@@ -100,8 +100,6 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
         c.read_error = std::move(problem);
         return;
     }
-    std::vector<Diagnostic>& found = check.sink.settled();
-    if (!found.empty()) locate(*source, found);
     c.check = std::make_unique<FileCheck>(std::move(check));
 }
 
@@ -115,7 +113,8 @@ void check_all(const SourceManager& sources, const RunOptions& options,
     });
 }
 
-// Phase 3 for one file: place what phase 2 added, and its report.
+// Phase 3 for one file: its report, with every diagnostic the sink kept (phase 1's and phase
+// 2's) placed at its line and column in one read of the file.
 FileReport finish(const SourceManager& sources, const RunOptions& options, Checked& c) {
     const Severity lowest_shown = options.lowest_shown;
     FileReport report;
@@ -128,17 +127,11 @@ FileReport finish(const SourceManager& sources, const RunOptions& options, Check
     }
     report.read_to_end = c.check->facts.read_to_end;
     std::vector<Diagnostic> all = c.check->sink.take_diagnostics(report.tally);
-    std::vector<Diagnostic> added;
-    for (Diagnostic& d : all) {
-        if (d.location.start.line == 0) added.push_back(std::move(d));
-    }
-    std::erase_if(all, [](const Diagnostic& d) { return d.location.start.line == 0; });
-    if (!added.empty()) {
+    if (!all.empty()) {
         std::string error;
         if (std::unique_ptr<Source> source = sources.open(c.input.id, error)) {
-            locate(*source, added);
+            locate(*source, all);
         }
-        std::move(added.begin(), added.end(), std::back_inserter(all));
     }
     locate_related(sources, all);
     std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
