@@ -137,8 +137,7 @@ bool write_reports(const CheckSettings& settings, const RunSettings& run,
     return ok;
 }
 
-int run_check(const CheckSettings& settings) {
-    if (!paths_are_not_rule_codes(settings.paths)) return kExitUsage;
+int run_check_command(const CheckSettings& settings) {
     RunSettings run;
     if (!resolve(settings, run)) return kExitUsage;
     if (settings.show_settings) {
@@ -333,13 +332,14 @@ Runner add_check_command(CLI::App& app) {
     add_rule_options(cmd, *s);
     add_input_options(cmd, *s);
     add_pack_options(cmd, *s);
-    return [s, cmd] {
+    return [s, cmd](const CommandLine& args) {
         for (const CLI::Option* opt : cmd->get_options()) {
             if (opt->count() == 0) continue;
             s->given.insert(opt->get_lnames().empty() ? opt->get_name()
                                                       : "--" + opt->get_lnames().front());
         }
-        return run_check(*s);
+        if (!paths_are_not_rule_codes(*cmd, args, s->paths)) return kExitUsage;
+        return run_check_command(*s);
     };
 }
 

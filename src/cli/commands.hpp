@@ -13,7 +13,10 @@ inline constexpr int kExitClean = 0;   // no errors (warnings allowed)
 inline constexpr int kExitErrors = 1;  // at least one error
 inline constexpr int kExitUsage = 2;   // usage error, or a path that cannot be read
 
-using Runner = std::function<int()>;
+// Runs a parsed command; `args` is the command line as typed (after the program's name), for
+// hints that depend on the order of words.
+using CommandLine = std::vector<std::string>;
+using Runner = std::function<int(const CommandLine& args)>;
 
 // What armlint is, in one line: --help and the man page's NAME.
 inline constexpr std::string_view kSummary =

@@ -23,7 +23,7 @@ Runner add_completion_command(CLI::App& app) {
         ->required()
         ->check(CLI::IsMember(shells));
     // `shell` is captured to outlive the parse that writes into it.
-    return [&app, shell] {
+    return [&app, shell](const CommandLine&) {
         const std::vector<CompletedCommand> commands = completed_commands(app);
         write_stdout(*shell == "zsh"    ? zsh_completion(commands)
                      : *shell == "fish" ? fish_completion(commands)

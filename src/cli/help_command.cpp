@@ -11,7 +11,7 @@ Runner add_help_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("help", "Print the help of armlint, or of one command");
     // The commands it names are listed by name_help_topics, once they are all added.
     cmd->add_option("COMMAND", *command, "The command")->option_text("(optional)");
-    return [&app, command] {
+    return [&app, command](const CommandLine&) {
         if (command->empty()) {
             // app.help() would print the help of the command being run: this one.
             write_stdout(

@@ -11,11 +11,12 @@ namespace {
 using namespace armlint::cli;
 
 // CLI11's message, and for extra arguments what the user probably meant.
-int usage_error(const CLI::App& app, const CLI::ParseError& e) {
+int usage_error(const CLI::App& app, const std::vector<std::string>& args,
+                const CLI::ParseError& e) {
     std::string message = e.what();
     if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
         for (const CLI::App* sub : app.get_subcommands()) {
-            message += extras_hint(*sub, sub->remaining());
+            message += extras_hint(*sub, args, sub->remaining());
         }
     }
     std::fprintf(stderr, "armlint: %s\n", message.c_str());
@@ -50,7 +51,6 @@ int main(int argc, char** argv) {
     add(add_completion_command(app));
     name_help_topics(app);
     std::vector<std::string> args(argv + 1, argv + argc);
-    remember_command_line(args);
     if (auto status = reject_unknown_command(app, args)) return *status;
     try {
         app.parse(argc, argv);
@@ -61,10 +61,10 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        return usage_error(app, e);  // CLI11's own exit codes must not leak out
+        return usage_error(app, args, e);  // CLI11's own exit codes must not leak out
     }
     for (const CLI::App* sub : app.get_subcommands()) {
-        if (auto it = runners.find(sub); it != runners.end()) return it->second();
+        if (auto it = runners.find(sub); it != runners.end()) return it->second(args);
     }
     return kExitUsage;
 }

@@ -107,7 +107,7 @@ std::string man_page(const CLI::App& app) {
 
 Runner add_man_command(CLI::App& app) {
     app.add_subcommand("man", "Print the man page armlint.1 (roff; read it with man -l -)");
-    return [&app] {
+    return [&app](const CommandLine&) {
         write_stdout(man_page(app));
         return kExitClean;
     };

@@ -98,7 +98,7 @@ Runner add_plot_command(CLI::App& app) {
     add_list_option(cmd, "--joint", s->joints, "NAME[,NAME...]",
                     "Animated joints to plot; default: every animated joint");
     add_picture_output_options(cmd, s->format, s->output);
-    return [s] { return run_plot(*s); };
+    return [s](const CommandLine&) { return run_plot(*s); };
 }
 
 }  // namespace armlint::cli

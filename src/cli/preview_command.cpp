@@ -275,7 +275,7 @@ Runner add_preview_command(CLI::App& app) {
     cmd->add_flag("--highlight-moving", s->highlight_moving,
                   "Grey out the elements the clip never moves");
     add_picture_output_options(cmd, s->format, s->output);
-    return [s] { return run_preview(*s); };
+    return [s](const CommandLine&) { return run_preview(*s); };
 }
 
 }  // namespace armlint::cli

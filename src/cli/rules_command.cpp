@@ -151,7 +151,7 @@ Runner add_rules_command(CLI::App& app) {
                     "rule with its texts and examples, for tools")
         ->option_text("text|markdown|json")
         ->check(CLI::IsMember({"text", "markdown", "json"}));
-    return [format] {
+    return [format](const CommandLine&) {
         write_stdout(rules_table(*format, every_rule()));
         return kExitClean;
     };
@@ -165,7 +165,7 @@ Runner add_explain_command(CLI::App& app) {
                     "the list of that family")
         ->option_text("REQUIRED")
         ->required();
-    return [code] { return explain(*code); };
+    return [code](const CommandLine&) { return explain(*code); };
 }
 
 }  // namespace armlint::cli

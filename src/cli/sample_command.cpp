@@ -299,7 +299,7 @@ Runner add_sample_command(CLI::App& app) {
                     "joints of an armature (for --clip, --joint), states of an ASM (--state)")
         ->option_text(kListKinds)
         ->check(CLI::IsMember({"clips", "joints", "states"}));
-    return [s] { return run_sample(*s); };
+    return [s](const CommandLine&) { return run_sample(*s); };
 }
 
 }  // namespace armlint::cli

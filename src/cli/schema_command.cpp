@@ -8,7 +8,7 @@ namespace armlint::cli {
 Runner add_schema_command(CLI::App& app) {
     app.add_subcommand("schema",
                        "Print the JSON Schema (draft-07) of armature files, for editor support");
-    return [] {
+    return [](const CommandLine&) {
         write_stdout(armature_schema());
         return kExitClean;
     };

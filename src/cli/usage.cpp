@@ -26,11 +26,6 @@ std::vector<const CLI::App*> visible_commands(const CLI::App& app) {
 
 namespace {
 
-std::vector<std::string>& command_line() {
-    static std::vector<std::string> args;
-    return args;
-}
-
 // The long and short names of the options of `app` ("--select", "-j").
 std::vector<std::string> option_names(const CLI::App& app) {
     std::vector<std::string> names;
@@ -69,13 +64,26 @@ struct ListValue {
     std::string value;   // the one value it took
 };
 
-// The list option whose one value `word` follows in the command line (`--select E507 C301`).
-std::optional<ListValue> list_option_before(const std::string& word) {
-    const std::vector<std::string>& args = command_line();
+// The long names of the list options of `cmd` (those add_list_option made: comma-separated).
+std::vector<std::string> list_options(const CLI::App& cmd) {
+    std::vector<std::string> names;
+    for (const CLI::Option* option : cmd.get_options()) {
+        if (option->get_delimiter() != ',') continue;
+        for (const std::string& name : option->get_lnames())
+            names.push_back("--" + name);
+    }
+    return names;
+}
+
+// The list option whose one value `word` follows in the command line `args` (`--select E507
+// C301`).
+std::optional<ListValue> list_option_before(const CLI::App& cmd,
+                                            const std::vector<std::string>& args,
+                                            const std::string& word) {
+    const std::vector<std::string> lists = list_options(cmd);
     for (std::size_t i = 1; i < args.size(); ++i) {
         if (args[i] != word) continue;
-        for (const std::string list :
-             {"--select", "--ignore", "--clip", "--joint", "--at", "--poll", "--param"}) {
+        for (const std::string& list : lists) {
             if (args[i - 1].starts_with(list + "="))
                 return ListValue{list, args[i - 1].substr(list.size() + 1)};
             if (i >= 2 && args[i - 2] == list) return ListValue{list, args[i - 1]};
@@ -114,10 +122,6 @@ bool reject_command_word(const CLI::App& app, const std::string& word) {
         best ? "did you mean '" + *best + "'?" : "the commands are " + joined(commands);
     std::fprintf(stderr, "armlint: unknown command '%s'; %s\n", word.c_str(), hint.c_str());
     return true;
-}
-
-void remember_command_line(std::vector<std::string> args) {
-    command_line() = std::move(args);
 }
 
 CLI::Option* add_list_option(CLI::App* cmd, const std::string& name,
@@ -174,7 +178,8 @@ std::optional<int> reject_unknown_command(const CLI::App& app,
     return 2;
 }
 
-std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& extras) {
+std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& args,
+                        const std::vector<std::string>& extras) {
     std::string hint;
     for (const std::string& word : extras) {
         if (word.starts_with('-') && word.size() > 1) {
@@ -185,7 +190,7 @@ std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& ext
                 hint += "\n'" + name + "' is not an option of 'armlint " + cmd.get_name() +
                         "'; 'armlint help " + cmd.get_name() + "' lists them";
             }
-        } else if (const auto list = list_option_before(word)) {
+        } else if (const auto list = list_option_before(cmd, args, word)) {
             hint += "\n" + list->option + " takes one value at a time: write " +
                     comma_form(*list, word);
         }
@@ -193,14 +198,15 @@ std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& ext
     return hint;
 }
 
-bool paths_are_not_rule_codes(const std::vector<std::string>& paths) {
+bool paths_are_not_rule_codes(const CLI::App& cmd, const std::vector<std::string>& args,
+                              const std::vector<std::string>& paths) {
     for (const std::string& path : paths) {
         std::error_code ec;
         if (path == "-" || std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
             continue;
         }
         // A whole code or name anywhere, or a prefix right after a list option's value.
-        const auto list = list_option_before(path);
+        const auto list = list_option_before(cmd, args, path);
         const bool names_rules =
             find_rule(path) != nullptr || (list && !rules_matching(path).empty());
         if (!names_rules) continue;

@@ -9,9 +9,6 @@
 
 namespace armlint::cli {
 
-// The arguments after the program name, kept for the hints below.
-void remember_command_line(std::vector<std::string> args);
-
 // A list option: comma-separated values, and the option may be repeated (`--select V401,C301`
 // or `--select V401 --select C301`). One value per occurrence, so that the word after it is
 // never taken for a second value: `--select V401 C301 .` leaves `C301` to the positionals.
@@ -40,10 +37,12 @@ std::vector<const CLI::App*> visible_commands(const CLI::App& app);
 
 // What to add to CLI11's "The following argument was not expected" for `cmd`: the nearest option
 // for an unknown option, the comma form for a second value given to a list option.
-std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& extras);
+std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& args,
+                        const std::vector<std::string>& extras);
 
 // `check` paths that do not exist but name rules (`--select E507 C301 .`) are a usage error
 // that shows the list syntax, not an unreadable path. False (and the message) then.
-bool paths_are_not_rule_codes(const std::vector<std::string>& paths);
+bool paths_are_not_rule_codes(const CLI::App& cmd, const std::vector<std::string>& args,
+                              const std::vector<std::string>& paths);
 
 }  // namespace armlint::cli
