@@ -208,6 +208,38 @@ TEST(Fix, AFailedRenameLeavesTheOriginalIntact) {
     EXPECT_EQ(entries, 1u) << "the temporary file was left behind";
 }
 
+// --fix fixes each file as it checks it, in one run: the report is of the fixed text, and a
+// file that could not be written is reported as it is (its fixable finding still shown).
+TEST(Fix, OneRunReportsTheFixedTextAndAnUnwrittenFileAsItIs) {
+    TempDir dir("fix-one-run");
+    const std::string file = dir.write("armatures/a.json", kFixable);
+    const auto fixed = run_armlint({"check", "--no-config", "--fix", "--format", "concise", file});
+    EXPECT_EQ(read_file(file), kFixed);
+    EXPECT_EQ(fixed.out.find("K108"), std::string::npos) << fixed.out;
+    EXPECT_NE(fixed.out.find("fixed: 1 (1 number-as-string)"), std::string::npos) << fixed.out;
+    dir.write("armatures/a.json", kFixable);
+    const auto failed = run_armlint({"check", "--no-config", "--fix", "--format", "concise", file},
+                                    "", {"ARMLINT_TEST_FAIL_RENAME=1"});
+    EXPECT_EQ(failed.exit_code, 2);
+    EXPECT_NE(failed.out.find("warning[K108]"), std::string::npos) << failed.out;
+    EXPECT_NE(failed.out.find("fixed: 0"), std::string::npos) << failed.out;
+}
+
+// A model the pack rules read, broken by a trailing comma and clean once fixed: it is fixed,
+// counted, and not reported (it has nothing left to say).
+TEST(Fix, AFixedModelIsCountedThoughNothingIsLeftToReport) {
+    TempDir dir("fix-model");
+    dir.write("assets/mod/armatures/block/box.json",
+              R"({"joints": {"lid": {"0": [1.0]}}, "clips": {"open": {"loop": true, )"
+              R"("joint_clips": {}, "events": {}}}})");
+    const std::string model = dir.write("assets/mod/models/block/box.json",
+                                        R"({"elements": [{"from": [0, 0, 0], "to": [1, 1, 1]},]})");
+    const auto run = run_armlint({"check", "--no-config", "--fix", dir.str()});
+    EXPECT_EQ(read_file(model), R"({"elements": [{"from": [0, 0, 0], "to": [1, 1, 1]}]})");
+    EXPECT_NE(run.out.find("fixed: 1 (1 trailing-comma)"), std::string::npos) << run.out;
+    EXPECT_EQ(run.out.find("box.json:1"), std::string::npos) << run.out;
+}
+
 TEST(Fix, KeepsTheFileMode) {
     TempDir dir("fix-mode");
     const std::string file = dir.write("armatures/a.json", kFixable);

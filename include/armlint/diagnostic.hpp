@@ -167,11 +167,15 @@ struct FileReport {
     enum class Origin : std::uint8_t { file, standard_input, archive_member };
     Origin origin = Origin::file;
     std::string file_path;  // the file on disk, when origin is file
-    // With RunOptions::fix, for a file with fixes: its bytes and what the fixes make of them
-    // (the pipeline changes nothing; the CLI writes), and the rule of each fix applied.
+    // With RunOptions::fix, for a file with fixes: its bytes and what the fixes make of them,
+    // and the rule of each fix applied. When the run wrote it (RunOptions::write_fixed) or it
+    // is standard input, the diagnostics above are those of the fixed text; `fix_error` says
+    // why a file could not be written (its diagnostics are then the original's).
     std::optional<std::string> original_text;
     std::optional<std::string> fixed_text;
     std::vector<RuleId> fixed;
+    bool fix_applied = false;
+    std::string fix_error;
 };
 
 struct Summary {

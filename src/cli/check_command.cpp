@@ -137,6 +137,13 @@ bool write_reports(const CheckSettings& settings, const RunSettings& run,
     return ok;
 }
 
+// The reports of a --fix or --diff run and the files fixed that have nothing left to report.
+std::vector<FileReport> with_fixed_unreported(const RunResult& result) {
+    std::vector<FileReport> all = result.reports;
+    all.insert(all.end(), result.fixed_unreported.begin(), result.fixed_unreported.end());
+    return all;
+}
+
 int run_check_command(const CheckSettings& settings) {
     RunSettings run;
     if (!resolve(settings, run)) return kExitUsage;
@@ -151,24 +158,20 @@ int run_check_command(const CheckSettings& settings) {
         const std::uint64_t limit = std::min<std::uint64_t>(settings.max_file_size, SIZE_MAX - 1);
         stdin_bytes = read_stream(stdin, settings.stdin_filename, limit + 1)->bytes();
     }
-    std::optional<FixResults> fixes;
-    if (settings.fix || settings.diff) {
-        RunOptions options = run_options(settings, run, from_stdin ? &stdin_bytes : nullptr);
-        options.fix = true;
-        options.unsafe_fixes = settings.unsafe_fixes;
-        fixes = settle_fixes(run_check(options).reports, !settings.diff);
-        if (settings.diff) {
-            write_stdout(fixes->diff);
-            std::fputs(("armlint: " + fixed_line(*fixes, true)).c_str(), stderr);
-            return fixes->fixed > 0 ? kExitErrors : kExitClean;
-        }
-        // What is left is checked and reported below, on the fixed text.
-        if (fixes->standard_input) stdin_bytes = *fixes->standard_input;
-        if (from_stdin) write_stdout(stdin_bytes);
+    RunOptions options = run_options(settings, run, from_stdin ? &stdin_bytes : nullptr);
+    options.fix = settings.fix || settings.diff;
+    options.unsafe_fixes = settings.unsafe_fixes;
+    if (settings.diff) {
+        const RunResult would = run_check(options);
+        const FixResults fixes = settle_fixes(with_fixed_unreported(would), false);
+        write_stdout(fixes.diff);
+        std::fputs(("armlint: " + fixed_line(fixes, true)).c_str(), stderr);
+        return fixes.fixed > 0 ? kExitErrors : kExitClean;
     }
+    // --fix: each file is fixed as it is checked, in one run, and reported as fixed.
+    if (settings.fix) options.write_fixed = write_fixed_file;
     RunResult result;
     {
-        RunOptions options = run_options(settings, run, from_stdin ? &stdin_bytes : nullptr);
         Progress progress;
         if (progress.enabled()) {
             options.progress = [&](std::size_t done, std::size_t total) {
@@ -176,6 +179,11 @@ int run_check_command(const CheckSettings& settings) {
             };
         }
         result = run_check(options);
+    }
+    std::optional<FixResults> fixes;
+    if (settings.fix) {
+        fixes = settle_fixes(with_fixed_unreported(result), true);
+        if (from_stdin) write_stdout(fixes->standard_input.value_or(stdin_bytes));
     }
     for (const std::string& warning : result.discovery.warnings)
         std::fprintf(stderr, "armlint: warning: %s\n", warning.c_str());

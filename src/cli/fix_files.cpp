@@ -22,7 +22,7 @@ void count(const FileReport& report, FixResults& results) {
 
 }  // namespace
 
-FixResults settle_fixes(const std::vector<FileReport>& reports, bool write) {
+FixResults settle_fixes(const std::vector<FileReport>& reports, bool written) {
     FixResults results;
     for (const FileReport& report : reports) {
         if (report.origin == FileReport::Origin::standard_input && report.fixed_text) {
@@ -40,24 +40,25 @@ FixResults settle_fixes(const std::vector<FileReport>& reports, bool write) {
                          counted(report.fixed.size(), "fix", "fixes").c_str());
             continue;
         }
-        if (!write) {
+        if (!written) {
             results.diff +=
                 fix::unified_diff(*report.original_text, *report.fixed_text, report.path);
             count(report, results);
             continue;
         }
-        if (report.origin == FileReport::Origin::file) {
-            std::string error;
-            if (!replace_file(report.file_path, *report.fixed_text, error)) {
-                std::fprintf(stderr, "armlint: cannot fix %s: %s (the file is unchanged)\n",
-                             printable(report.path).c_str(), error.c_str());
-                results.write_failed = true;
-                continue;
-            }
+        if (!report.fix_applied) {
+            std::fprintf(stderr, "armlint: cannot fix %s: %s (the file is unchanged)\n",
+                         printable(report.path).c_str(), report.fix_error.c_str());
+            results.write_failed = true;
+            continue;
         }
         count(report, results);
     }
     return results;
+}
+
+bool write_fixed_file(const std::string& path, const std::string& text, std::string& error) {
+    return replace_file(path, text, error);
 }
 
 std::string fixed_line(const FixResults& results, bool would) {

@@ -1,6 +1,7 @@
-// --fix and --diff at the edge: the pipeline has worked out each file's fixed text in memory;
-// this writes it back (files in place, standard input to standard output) or turns it into a
-// unified diff. Archive members are never modified.
+// --fix and --diff at the edge: the pipeline has worked out each file's fixed text in memory
+// and, with --fix, handed it to replace_file (write_fixed below); this counts what was fixed,
+// says what could not be, and for --diff turns the texts into a unified diff. Archive members
+// are never modified.
 #pragma once
 
 #include <cstddef>
@@ -22,9 +23,12 @@ struct FixResults {
     std::string diff;                           // --diff
 };
 
-// `write`: --fix (files are replaced); else --diff (the diff is collected). Problems and
-// archive members are reported on standard error.
-FixResults settle_fixes(const std::vector<FileReport>& reports, bool write);
+// `written`: --fix (the run wrote the files); else --diff (the diff is collected). Files that
+// could not be written and archive members are reported on standard error.
+FixResults settle_fixes(const std::vector<FileReport>& reports, bool written);
+
+// What RunOptions::write_fixed does for --fix: the file replaced atomically (replace_file).
+bool write_fixed_file(const std::string& path, const std::string& text, std::string& error);
 
 // "fixed: 3 (2 number-as-string, 1 trailing-comma)", or, with --diff, what would be.
 std::string fixed_line(const FixResults& results, bool would);

@@ -35,9 +35,14 @@ struct RunOptions {
     bool asm_parameters_declared = false;
     std::vector<std::string> asm_parameters;
     // --fix/--diff: work out each file's fixed text (safe fixes, and unsafe ones too when
-    // unsafe_fixes), into FileReport::fixed_text; nothing is written.
+    // unsafe_fixes), into FileReport::fixed_text, while the file is checked (phase 1). With
+    // write_fixed (--fix), the fixed text is handed to it (the CLI writes files; the pipeline
+    // does not), and the file is reported, and judged by the pack rules, as fixed.
     bool fix = false;
     bool unsafe_fixes = false;
+    // Writes `text` to the file at `path`; false and `error` when it cannot.
+    std::function<bool(const std::string& path, const std::string& text, std::string& error)>
+        write_fixed;
     // Called from the checking threads as files finish (done, total); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -56,6 +61,9 @@ struct RunResult {
                                       // and what could not be read
     Discovery discovery;              // warnings, skipped folders (its inputs moved out)
     PackSummary pack;
+    // With RunOptions::fix: files fixed that have nothing left to report (a model read for the
+    // pack rules), for the count of fixes.
+    std::vector<FileReport> fixed_unreported;
 };
 
 RunResult run_check(const RunOptions& options);
