@@ -7,18 +7,18 @@
 namespace armlint {
 namespace {
 
-Diagnostic make(RuleId rule) {
-    Diagnostic d;
-    d.rule = rule;
-    d.severity = rule_info(rule).severity;
-    return d;
+// Asks the sink about a diagnostic of `rule`: true when it is kept (and then filled in).
+bool ask(DiagnosticSink& sink, RuleId rule) {
+    DiagnosticBuilder d = sink.diag(rule, Span::exact_range(0, 1));
+    if (d) d.says("a diagnostic");
+    return static_cast<bool>(d);
 }
 
 TEST(Sink, CapCountsWarningsButKeepsEveryError) {
     DiagnosticSink sink({}, 3);
     for (int i = 0; i < 10; ++i)
-        sink.add(make(RuleId::number_as_string));  // warning
-    sink.add(make(RuleId::unknown_variable));      // error, after the cap is full
+        ask(sink, RuleId::number_as_string);  // warning
+    ask(sink, RuleId::unknown_variable);      // error, after the cap is full
     Tally tally;
     const auto kept = sink.take_diagnostics(tally);
     ASSERT_EQ(kept.size(), 4u);
@@ -35,9 +35,9 @@ TEST(Sink, PolicyComesBeforeTheCap) {
     rules.set(RuleId::empty_clip, Severity::error);
     DiagnosticSink sink(rules, 2);
     for (int i = 0; i < 10; ++i)
-        EXPECT_FALSE(sink.admit(RuleId::number_as_string));
-    sink.add(make(RuleId::unknown_key));
-    sink.add(make(RuleId::empty_clip));
+        EXPECT_FALSE(ask(sink, RuleId::number_as_string));
+    ask(sink, RuleId::unknown_key);
+    ask(sink, RuleId::empty_clip);
     EXPECT_TRUE(sink.has_errors());
     Tally tally;
     const auto kept = sink.take_diagnostics(tally);
@@ -53,14 +53,14 @@ TEST(Sink, PolicyComesBeforeTheCap) {
 
 TEST(Sink, DiscardingReachesDiagnosticsOverTheCap) {
     DiagnosticSink sink({}, 2);
-    sink.add(make(RuleId::comment));  // a syntax rule: never discarded
+    ask(sink, RuleId::comment);  // a syntax rule: never discarded
     const DiagnosticSink::Mark from = sink.mark();
     for (int i = 0; i < 6; ++i)
-        sink.add(make(RuleId::number_as_string));
-    sink.add(make(RuleId::unknown_variable));
+        ask(sink, RuleId::number_as_string);
+    ask(sink, RuleId::unknown_variable);
     const DiagnosticSink::Mark middle = sink.mark();
     for (int i = 0; i < 4; ++i)
-        sink.add(make(RuleId::zero_weight));
+        ask(sink, RuleId::zero_weight);
     // Discard the value diagnostics of the first member only: 6 warnings and the error.
     sink.discard_values(from, middle);
     EXPECT_FALSE(sink.has_errors());
@@ -77,13 +77,13 @@ TEST(Sink, DiscardingReachesDiagnosticsOverTheCap) {
 TEST(Sink, DiscardingSplitsARunOfCountedDiagnostics) {
     DiagnosticSink sink({}, 0);
     for (int i = 0; i < 5; ++i)
-        sink.add(make(RuleId::number_as_string));
+        ask(sink, RuleId::number_as_string);
     const DiagnosticSink::Mark from = sink.mark();
     for (int i = 0; i < 5; ++i)
-        sink.add(make(RuleId::number_as_string));
+        ask(sink, RuleId::number_as_string);
     const DiagnosticSink::Mark to = sink.mark();
     for (int i = 0; i < 5; ++i)
-        sink.add(make(RuleId::number_as_string));
+        ask(sink, RuleId::number_as_string);
     sink.discard_values(from, to);
     sink.discard_values(from, to);  // twice is the same as once
     Tally tally;
@@ -97,10 +97,10 @@ TEST(Sink, BelowTheShownSeverityIsCountedNotKeptAndTakesNoPlaceUnderTheCap) {
     rules.show_from(Severity::warning);
     DiagnosticSink sink(rules, 2);
     for (int i = 0; i < 5; ++i)
-        EXPECT_FALSE(sink.admit(RuleId::empty_clip));  // info: counted only
-    sink.add(make(RuleId::unknown_key));
-    sink.add(make(RuleId::number_as_string));
-    sink.add(make(RuleId::unknown_variable));
+        EXPECT_FALSE(ask(sink, RuleId::empty_clip));  // info: counted only
+    ask(sink, RuleId::unknown_key);
+    ask(sink, RuleId::number_as_string);
+    ask(sink, RuleId::unknown_variable);
     Tally tally;
     const auto kept = sink.take_diagnostics(tally);
     ASSERT_EQ(kept.size(), 3u);  // both warnings fit under the cap of 2
@@ -116,7 +116,7 @@ TEST(Sink, DiscardingReachesDiagnosticsBelowTheShownSeverity) {
     DiagnosticSink sink(rules, 10);
     const DiagnosticSink::Mark from = sink.mark();
     for (int i = 0; i < 3; ++i)
-        sink.add(make(RuleId::number_as_string));  // a value rule: discarded with its value
+        ask(sink, RuleId::number_as_string);  // a value rule: discarded with its value
     sink.discard_values(from, sink.mark());
     Tally tally;
     sink.take_diagnostics(tally);

@@ -123,10 +123,6 @@ struct Diagnostic {
 inline constexpr std::string_view kStopsReadingNote =
     "armlint cannot read past this point: the rest of the file is not checked.";
 
-// A diagnostic of `rule` with the rule table's severity, help and Forge note, which the maker
-// may then refine.
-Diagnostic rule_diagnostic(RuleId rule, Span span, std::string message, std::string pointer = {});
-
 // Warnings and infos kept per file; the rest are counted.
 inline constexpr std::size_t kDefaultDiagnosticCap = 1000;
 

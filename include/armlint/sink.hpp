@@ -5,9 +5,13 @@
 // prints (summary, exit status, --max-warnings, --statistics) includes what the cap did not keep.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "armlint/diagnostic.hpp"
@@ -17,6 +21,40 @@ namespace armlint {
 // Errors are never capped; this only bounds memory on a pathological file (10^5 errors at about
 // 300 bytes each). Errors past it are counted like capped warnings, and the run still fails.
 inline constexpr std::size_t kErrorMemoryLimit = 100000;
+
+// A diagnostic the sink keeps, handed back for its maker to fill in; empty when the sink turned it
+// away or only counted it, and then its pointer and message are never built. It points into the
+// sink: fill it in before the next diagnostic is asked for.
+class DiagnosticBuilder {
+  public:
+    DiagnosticBuilder() = default;
+    explicit DiagnosticBuilder(Diagnostic* kept) : kept_(kept) {}
+
+    explicit operator bool() const { return kept_ != nullptr; }
+    Diagnostic* operator->() const { return kept_; }
+    Diagnostic& operator*() const { return *kept_; }
+    Diagnostic* get() const { return kept_; }
+
+    // The JSON pointer of the value or key at fault.
+    DiagnosticBuilder& at(std::string pointer) {
+        kept_->pointer = std::move(pointer);
+        return *this;
+    }
+    // The message, formatted here: the one place a diagnostic's words are made.
+    template <typename... Args>
+    DiagnosticBuilder& says(fmt::format_string<Args...> text, Args&&... args) {
+        set_message(fmt::format(text, std::forward<Args>(args)...));
+        return *this;
+    }
+
+  private:
+    void set_message(std::string message);
+    Diagnostic* kept_ = nullptr;
+};
+
+// How many messages DiagnosticBuilder::says has formatted on this thread: the tests check with it
+// that a diagnostic the sink only counts costs no formatting.
+std::uint64_t messages_formatted_on_this_thread();
 
 // What the policy says about every rule for one file: off, or on at a severity.
 class FileRules {
@@ -48,15 +86,13 @@ class DiagnosticSink {
 
     explicit DiagnosticSink(FileRules rules = {}, std::size_t cap = kDefaultDiagnosticCap);
 
-    // Whether a diagnostic of `rule` should be built and passed to keep(). False when the
-    // policy turns the rule off (it is not counted), or when its severity is below the shown
-    // ones or the cap is full for it (it is counted here). Call it before formatting a message, so
-    // skipped ones cost nothing.
-    bool admit(RuleId rule);
-    // Keeps a diagnostic admit() let through, at the policy's severity.
-    Diagnostic* keep(Diagnostic&& diagnostic);
-    // admit() and keep() in one, for a diagnostic already built.
-    Diagnostic* add(Diagnostic&& diagnostic);
+    // The policy's and the cap's decision on a diagnostic of `rule` at `span`, taken before any of
+    // it is built: the diagnostic to fill in (kept at the policy's severity, with the rule
+    // table's help and note), or an empty builder when the policy turns the rule off (it is not
+    // counted) or its severity is below the shown ones or the cap is full for it (it is counted
+    // here). Its maker builds the rest only when it is kept:
+    //     if (auto d = sink.diag(rule, span)) d.at(pointer).says("...", ...);
+    DiagnosticBuilder diag(RuleId rule, Span span);
 
     Mark mark() const;
     // Forge never binds a value that a later duplicate key replaces: its value diagnostics
@@ -76,6 +112,8 @@ class DiagnosticSink {
     std::vector<Diagnostic> take_diagnostics(Tally& tally);
 
   private:
+    // Whether a diagnostic of `rule` is kept (true) or only counted or turned off (false).
+    bool admit(RuleId rule);
     // Diagnostics counted but not kept (over the cap, or below the shown severity), run-length
     // encoded: a file of 10^7 quoted samples is one run.
     struct CountedRun {

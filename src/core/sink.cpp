@@ -5,10 +5,21 @@
 namespace armlint {
 
 namespace {
+thread_local std::uint64_t messages_formatted = 0;
+
 bool is_value_rule(RuleId rule) {
     return rule_info(rule).kind == RuleKind::value;
 }
 }  // namespace
+
+void DiagnosticBuilder::set_message(std::string message) {
+    ++messages_formatted;
+    kept_->message = std::move(message);
+}
+
+std::uint64_t messages_formatted_on_this_thread() {
+    return messages_formatted;
+}
 
 FileRules::FileRules() : on_(all_rules().size(), true) {
     for (const Rule& r : all_rules())
@@ -51,16 +62,18 @@ bool DiagnosticSink::admit(RuleId rule) {
     return false;
 }
 
-Diagnostic* DiagnosticSink::keep(Diagnostic&& diagnostic) {
-    diagnostic.severity = *rules_.severity(diagnostic.rule);
+DiagnosticBuilder DiagnosticSink::diag(RuleId rule, Span span) {
+    if (!admit(rule)) return DiagnosticBuilder();
+    const Rule& r = rule_info(rule);
+    Diagnostic& d = kept_.emplace_back();
+    d.rule = rule;
+    d.severity = *rules_.severity(rule);
+    d.span = span;
+    d.help = std::string(r.fix);
+    d.note = std::string(r.forge);
     ++kept_live_;
-    if (diagnostic.severity == Severity::error) ++kept_errors_;
-    return &kept_.emplace_back(std::move(diagnostic));
-}
-
-Diagnostic* DiagnosticSink::add(Diagnostic&& diagnostic) {
-    if (!admit(diagnostic.rule)) return nullptr;
-    return keep(std::move(diagnostic));
+    if (d.severity == Severity::error) ++kept_errors_;
+    return DiagnosticBuilder(&d);
 }
 
 void DiagnosticSink::count_over_cap(RuleId rule) {

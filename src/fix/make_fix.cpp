@@ -62,10 +62,6 @@ Fix one_edit(Applicability applicability, Edit edit) {
     return fix;
 }
 
-void attach(Diagnostic* d, Fix fix) {
-    if (d != nullptr) d->fix = std::move(fix);
-}
-
 std::string json_string(std::string_view text) {
     std::string out = "\"";
     for (char c : text) {

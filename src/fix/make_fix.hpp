@@ -12,9 +12,6 @@ namespace armlint::fix {
 
 // A fix of one edit.
 Fix one_edit(Applicability applicability, Edit edit);
-// Attaches `fix` to `d` when `d` was kept (report() returns nullptr for diagnostics it only
-// counts).
-void attach(Diagnostic* d, Fix fix);
 
 // `text` as a JSON string literal, quotes included.
 std::string json_string(std::string_view text);

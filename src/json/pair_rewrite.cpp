@@ -13,9 +13,9 @@ Edit replace_byte(std::size_t at, std::string content) {
 }
 }  // namespace
 
-void WalkerCore::start_pair_rewrite(Diagnostic* reported, std::size_t open_bracket) {
+void WalkerCore::start_pair_rewrite(bool kept, std::size_t open_bracket) {
     PairRewrite rewrite;
-    if (reported != nullptr) rewrite.diagnostic = sink_.kept_count() - 1;
+    if (kept) rewrite.diagnostic = sink_.kept_count() - 1;
     rewrite.edits.push_back(replace_byte(open_bracket, "{"));
     pair_rewrites_.push_back(std::move(rewrite));
 }

@@ -39,13 +39,15 @@ void WalkerCore::scan_comments(std::size_t token_end, bool is_string) {
         char next = 0;
         stream_.byte_at(slash + 1, next);
         const bool hash = is_hash_comment(slash);
-        Diagnostic* d = report(RuleId::comment, Span::exact_range(slash, slash + (hash ? 1 : 2)),
-                               container_pointer(),
-                               hash          ? "line comment `#`"
-                               : next == '*' ? "block comment `/* */`"
-                                             : "line comment `//`");
+        DiagnosticBuilder d =
+            diag(RuleId::comment, Span::exact_range(slash, slash + (hash ? 1 : 2)));
+        if (!d) continue;
+        d.at(container_pointer())
+            .says("{}", hash          ? "line comment `#`"
+                        : next == '*' ? "block comment `/* */`"
+                                      : "line comment `//`");
         if (const std::optional<Span> gap = comment_run(slash)) {
-            fix::attach(d, fix::one_edit(Applicability::safe, Edit::replace(*gap, "")));
+            d->fix = fix::one_edit(Applicability::safe, Edit::replace(*gap, ""));
         }
     }
 }
@@ -153,17 +155,15 @@ void WalkerCore::check_trailing_comma(std::size_t close_offset) {
     }
     stream_.byte_at(close_offset, c);
     const bool in_array = c == ']';
-    Diagnostic* d =
-        report(RuleId::trailing_comma, Span::exact_range(comma, comma + 1), container_pointer(),
-               fmt::format("trailing comma before `{}`", in_array ? ']' : '}'));
-    fix::attach(d, fix::one_edit(Applicability::safe,
-                                 Edit::replace(Span::exact_range(delete_begin, delete_end), "")));
-    if (d != nullptr) {
-        d->note = in_array
-                      ? fmt::format("Lenient Gson reads an extra null element here. {}",
-                                    null_element_note())
-                      : fmt::format(R"(Gson rejects it ("Expected name"): {})", rejected_at_load());
-    }
+    DiagnosticBuilder d = diag(RuleId::trailing_comma, Span::exact_range(comma, comma + 1));
+    if (!d) return;
+    d.at(container_pointer()).says("trailing comma before `{}`", in_array ? ']' : '}');
+    d->fix = fix::one_edit(Applicability::safe,
+                           Edit::replace(Span::exact_range(delete_begin, delete_end), ""));
+    d->note =
+        in_array
+            ? fmt::format("Lenient Gson reads an extra null element here. {}", null_element_note())
+            : fmt::format(R"(Gson rejects it ("Expected name"): {})", rejected_at_load());
 }
 
 // What Forge does with the null element a trailing comma adds to the innermost array.
@@ -185,8 +185,8 @@ void WalkerCore::check_utf8(std::string_view text, std::size_t end) {
     if (is_valid_utf8(text)) [[likely]] {
         return;
     }
-    report(RuleId::invalid_utf8, Span::string_token(end), value_pointer(),
-           "the string contains bytes that are not UTF-8");
+    if (auto d = diag(RuleId::invalid_utf8, Span::string_token(end)))
+        d.at(value_pointer()).says("the string contains bytes that are not UTF-8");
 }
 
 void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
@@ -197,7 +197,7 @@ void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
     // At the end of the input there is no byte to point at: the span is the empty one there.
     Span span = Span::exact_range(offset, have_char ? offset + 1 : offset);
     if (code == kParseErrorDocumentEmpty) {
-        report(RuleId::empty_document, span, "", "the file holds no JSON value");
+        if (auto d = diag(RuleId::empty_document, span)) d.says("the file holds no JSON value");
         return;
     }
     if (code == kParseErrorNumberTooBig && report_huge_number(span)) return;
@@ -272,11 +272,12 @@ void WalkerCore::report_parse_error(int error_code, std::size_t offset) {
                 break;
         }
     }
-    Diagnostic* d = report(RuleId::not_json, span, container_pointer(), message);
-    if (d == nullptr) {
+    DiagnosticBuilder d = diag(RuleId::not_json, span);
+    if (!d) {
         if (have_char) read_to_end_ = false;
         return;
     }
+    d.at(container_pointer()).says("{}", message);
     if (related) d->related.push_back(*related);
     char second = 0;
     stream_.byte_at(1, second);
@@ -314,9 +315,8 @@ bool WalkerCore::report_huge_number(Span span) {
     const NodeSpec& element = spec(spec(frames_.back().node).element);
     if (element.shape != Shape::number || element.too_big == RuleId::not_json) return false;
     ++frames_.back().count;
-    Diagnostic* d = report(element.too_big, span, value_pointer(),
-                           fmt::format("the {} is too big even for a double", element.label));
-    if (d != nullptr) {
+    if (DiagnosticBuilder d = diag(element.too_big, span)) {
+        d.at(value_pointer()).says("the {} is too big even for a double", element.label);
         stop_reading(*d);
     } else {
         read_to_end_ = false;
@@ -387,30 +387,30 @@ void WalkerCore::report_lenient_forms(std::size_t upto) {
         const LenientForm& form = forms[next_form_];
         const Span span = Span::exact_range(form.begin, form.end);
         if (form.what == LenientForm::What::bare_hash) {
-            Diagnostic* d = report(RuleId::comment, span, container_pointer(), "line comment `#`");
-            fix::attach(
-                d, fix::one_edit(
-                       Applicability::safe,
-                       Edit::replace(Span::exact_range(form.delete_begin, form.delete_end), "")));
+            if (DiagnosticBuilder d = diag(RuleId::comment, span)) {
+                d.at(container_pointer()).says("line comment `#`");
+                d->fix = fix::one_edit(
+                    Applicability::safe,
+                    Edit::replace(Span::exact_range(form.delete_begin, form.delete_end), ""));
+            }
             continue;
         }
-        Diagnostic* d = report(RuleId::lenient_syntax, span, container_pointer(),
-                               lenient_message(form, form.original));
-        if (d != nullptr && form.strict.size() <= 60) {
-            d->help = fmt::format("write `{}`", printable(form.strict));
-        }
-        fix::attach(d, fix::one_edit(Applicability::safe,
-                                     Edit::replace(Span::exact_range(form.fix_begin, form.end),
-                                                   form.strict)));
+        DiagnosticBuilder d = diag(RuleId::lenient_syntax, span);
+        if (!d) continue;
+        d.at(container_pointer()).says("{}", lenient_message(form, form.original));
+        if (form.strict.size() <= 60) d->help = fmt::format("write `{}`", printable(form.strict));
+        d->fix =
+            fix::one_edit(Applicability::safe,
+                          Edit::replace(Span::exact_range(form.fix_begin, form.end), form.strict));
     }
 }
 
 bool WalkerCore::finish(bool parse_ok, int error_code, std::size_t error_offset) {
     if (stream_.starts_with_bom()) {
-        Diagnostic* d = report(RuleId::byte_order_mark, Span::exact_range(0, 3), "",
-                               "the file starts with a UTF-8 byte order mark");
-        fix::attach(d,
-                    fix::one_edit(Applicability::safe, Edit::replace(Span::exact_range(0, 3), "")));
+        if (DiagnosticBuilder d = diag(RuleId::byte_order_mark, Span::exact_range(0, 3))) {
+            d.says("the file starts with a UTF-8 byte order mark");
+            d->fix = fix::one_edit(Applicability::safe, Edit::replace(Span::exact_range(0, 3), ""));
+        }
     }
     if (!parse_ok) {
         // The lenient forms before the place RapidJSON stopped at; none after it is read.
@@ -420,17 +420,19 @@ bool WalkerCore::finish(bool parse_ok, int error_code, std::size_t error_offset)
     }
     if (lenient_ != nullptr) report_lenient_forms(SIZE_MAX);
     if (!stream_.at_end()) {
-        report(RuleId::not_json, Span::exact_range(stream_.Tell(), stream_.Tell() + 1), "",
-               "unexpected NUL byte after the top-level value");
+        if (auto d = diag(RuleId::not_json, Span::exact_range(stream_.Tell(), stream_.Tell() + 1)))
+            d.says("unexpected NUL byte after the top-level value");
         return false;
     }
     if (stream_.has_pending_slashes()) {
         const std::size_t slash = stream_.next_slash();
         while (stream_.has_pending_slashes())
             stream_.pop_slash();
-        Diagnostic* d = report(RuleId::comment_after_value, Span::exact_range(slash, slash + 2), "",
-                               "comment after the top-level value");
-        fix::attach(d, fix::one_edit(Applicability::safe, trailing_comment_deletion(slash)));
+        const Span span = Span::exact_range(slash, slash + 2);
+        if (DiagnosticBuilder d = diag(RuleId::comment_after_value, span)) {
+            d.says("comment after the top-level value");
+            d->fix = fix::one_edit(Applicability::safe, trailing_comment_deletion(slash));
+        }
         return false;
     }
     syntax_ok_ = true;

@@ -105,44 +105,48 @@ bool WalkerCore::classify(NodeId slot, Scalar& s) {
 void WalkerCore::wrong_kind(NodeId slot, JsonKind kind, Span span) {
     const NodeSpec& node = spec(slot);
     if (slot == grammar_.root) {
-        report(RuleId::top_level_not_object, span, "",
-               fmt::format("the top-level value is {}, not an object", kind_name(kind)));
+        if (auto d = diag(RuleId::top_level_not_object, span))
+            d.says("the top-level value is {}, not an object", kind_name(kind));
         return;
     }
-    report(RuleId::wrong_kind, span, value_pointer(),
-           fmt::format("expected {} for the {}, found {}", shape_expectation(node.shape),
-                       node.label, kind_name(kind)));
+    if (auto d = diag(RuleId::wrong_kind, span))
+        d.at(value_pointer())
+            .says("expected {} for the {}, found {}", shape_expectation(node.shape), node.label,
+                  kind_name(kind));
 }
 
 void WalkerCore::null_value(NodeId slot, Span span) {
     const NodeSpec& node = spec(slot);
     if (node.shape == Shape::any) return;
     if (slot == grammar_.root) {
-        report(RuleId::top_level_not_object, span, "", "the document is the literal `null`");
+        if (auto d = diag(RuleId::top_level_not_object, span))
+            d.says("the document is the literal `null`");
         return;
     }
-    Diagnostic* d = report(RuleId::null_value, span, value_pointer(),
-                           fmt::format("`null` is not a valid {}", node.label));
-    if (d != nullptr) d->note = node.null_note.empty() ? grammar_.null_note : node.null_note;
+    if (DiagnosticBuilder d = diag(RuleId::null_value, span)) {
+        d.at(value_pointer()).says("`null` is not a valid {}", node.label);
+        d->note = node.null_note.empty() ? grammar_.null_note : node.null_note;
+    }
 }
 
 void WalkerCore::report_non_standard_literal(std::string_view literal, Span span) {
-    report(RuleId::non_standard_literal, span, value_pointer(),
-           fmt::format("`{}` is not JSON", literal));
+    if (auto d = diag(RuleId::non_standard_literal, span))
+        d.at(value_pointer()).says("`{}` is not JSON", literal);
 }
 
 // A quoted number where Forge expects a float: Gson hands the string to Double.parseDouble.
 std::optional<double> WalkerCore::float_from_string(std::string_view text, Span span) {
     std::optional<double> value = java_parse_double(text);
     if (!value) {
-        report(RuleId::invalid_number, span, value_pointer(),
-               fmt::format("`\"{}\"` is not a number", shown(text)));
+        if (auto d = diag(RuleId::invalid_number, span))
+            d.at(value_pointer()).says("`\"{}\"` is not a number", shown(text));
         return std::nullopt;
     }
-    Diagnostic* d = report(RuleId::number_as_string, span, value_pointer(),
-                           fmt::format("the number `{}` is written as a string", shown(text)));
+    DiagnosticBuilder d = diag(RuleId::number_as_string, span);
+    if (!d) return value;
+    d.at(value_pointer()).says("the number `{}` is written as a string", shown(text));
     if (const std::optional<std::string> literal = fix::json_number_literal(text, *value)) {
-        fix::attach(d, fix::one_edit(Applicability::safe, Edit::replace(span, *literal)));
+        d->fix = fix::one_edit(Applicability::safe, Edit::replace(span, *literal));
     }
     return value;
 }

@@ -35,9 +35,10 @@ Slot WalkerCore::next_slot(JsonKind kind, Span span) {
                 return {SlotKind::none, 0};
             }
             pair_rewrite_impossible();
-            report(RuleId::wrong_kind, span, value_pointer(),
-                   fmt::format("expected a [key, value] pair in the {}, found {}",
-                               spec(frame.node).label, kind_name(kind)));
+            if (auto d = diag(RuleId::wrong_kind, span))
+                d.at(value_pointer())
+                    .says("expected a [key, value] pair in the {}, found {}",
+                          spec(frame.node).label, kind_name(kind));
             return {SlotKind::value, grammar_.ignored};
         case FrameMode::pair_entry:
             ++frame.count;
@@ -49,9 +50,9 @@ Slot WalkerCore::next_slot(JsonKind kind, Span span) {
                     return {SlotKind::pair_key, 0};
                 }
                 pair_rewrite_impossible();
-                report(
-                    RuleId::wrong_kind, span, value_pointer(),
-                    fmt::format("the key of a pair must be a string, found {}", kind_name(kind)));
+                if (auto d = diag(RuleId::wrong_kind, span))
+                    d.at(value_pointer())
+                        .says("the key of a pair must be a string, found {}", kind_name(kind));
                 return {SlotKind::value, grammar_.ignored};
             }
             if (frame.count == 2) {
@@ -59,8 +60,9 @@ Slot WalkerCore::next_slot(JsonKind kind, Span span) {
                 return {SlotKind::value, frame.child};
             }
             pair_rewrite_impossible();
-            report(RuleId::wrong_kind, span, value_pointer(),
-                   "a pair has exactly two elements, [key, value]; this is a third one");
+            if (auto d = diag(RuleId::wrong_kind, span))
+                d.at(value_pointer())
+                    .says("a pair has exactly two elements, [key, value]; this is a third one");
             return {SlotKind::value, grammar_.ignored};
         case FrameMode::tagged: {
             ++frame.count;
@@ -99,11 +101,12 @@ bool WalkerCore::open_container(JsonKind kind, NodeId slot, std::size_t begin) {
             if (is_object) {
                 push(slot, FrameMode::map, begin);
             } else {
-                start_pair_rewrite(
-                    report(RuleId::pair_array_map, span, value_pointer(),
-                           fmt::format("the {} is written as an array of [key, value] pairs",
-                                       s.label)),
-                    begin);
+                DiagnosticBuilder d = diag(RuleId::pair_array_map, span);
+                if (d) {
+                    d.at(value_pointer())
+                        .says("the {} is written as an array of [key, value] pairs", s.label);
+                }
+                start_pair_rewrite(static_cast<bool>(d), begin);
                 push(slot, FrameMode::pair_list, begin);
             }
             return true;
@@ -169,9 +172,10 @@ void WalkerCore::check_depth() {
     nesting_reported_ = true;
     // Point at the value that holds the deep nesting, the same value the pointer names.
     const std::size_t begin = frames_.back().begin;
-    report(RuleId::deep_nesting, Span::exact_range(begin, begin + 1), container_pointer(),
-           fmt::format("values are nested more than {} levels deep under `{}`", max_depth_,
-                       shown(std::string_view(keys_).substr(root.key_base, root.key_size))));
+    if (auto d = diag(RuleId::deep_nesting, Span::exact_range(begin, begin + 1)))
+        d.at(container_pointer())
+            .says("values are nested more than {} levels deep under `{}`", max_depth_,
+                  shown(std::string_view(keys_).substr(root.key_base, root.key_size)));
 }
 
 Frame* WalkerCore::closing_frame() {
@@ -187,8 +191,8 @@ Frame* WalkerCore::closing_frame() {
     close_member(frame);
     if (frame.mode == FrameMode::pair_entry && frame.count < 2) {
         pair_rewrite_impossible();
-        report(RuleId::wrong_kind, Span::exact_range(frame.begin, bracket_end()),
-               container_pointer(), "a pair needs two elements, [key, value]");
+        if (auto d = diag(RuleId::wrong_kind, Span::exact_range(frame.begin, bracket_end())))
+            d.at(container_pointer()).says("a pair needs two elements, [key, value]");
     }
     return &frame;
 }
@@ -255,8 +259,9 @@ KeyEntry& WalkerCore::map_key(Frame& frame, std::string_view key, bool pair_form
         seen.key_end = key_end;
     } else if (pair_form) {
         pair_rewrite_impossible();  // Gson fails on it: the object form would load
-        report(RuleId::duplicate_pair_key, Span::string_token(key_end), value_pointer(),
-               fmt::format("`{}` appears twice in the {} written as pairs", shown(key), s.label));
+        if (auto d = diag(RuleId::duplicate_pair_key, Span::string_token(key_end)))
+            d.at(value_pointer())
+                .says("`{}` appears twice in the {} written as pairs", shown(key), s.label);
     } else {
         report_duplicate_key(s, key, Span::string_token(key_end), seen);
         if (s.duplicates == DuplicateKeys::last_wins) discard(seen.diag_begin, seen.diag_end);

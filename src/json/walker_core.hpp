@@ -50,12 +50,9 @@ class WalkerCore {
     // ---- what kind handlers use -----------------------------------------------------------
     const Grammar& grammar() const { return grammar_; }
     const NodeSpec& spec(NodeId node) const { return grammar_.node(node); }
-    // Reports a diagnostic unless the sink turns it away (then the message is never built).
-    Diagnostic* report(RuleId rule, Span span, std::string pointer, std::string message);
-    // A diagnostic built now and added later (when it is known whether it applies).
-    Diagnostic make_diagnostic(RuleId rule, Span span, std::string pointer,
-                               std::string message) const;
-    Diagnostic* add(Diagnostic&& diagnostic) { return sink_.add(std::move(diagnostic)); }
+    // The sink's decision on a diagnostic (DiagnosticSink::diag), worded for the kind of file
+    // when it is a syntax rule: fill in its pointer and message only when it is kept.
+    DiagnosticBuilder diag(RuleId rule, Span span);
     DiagnosticSink& sink() { return sink_; }
     void discard(DiagnosticSink::Mark from, DiagnosticSink::Mark to) {
         sink_.discard_values(from, to);
@@ -167,7 +164,8 @@ class WalkerCore {
         std::vector<Edit> edits;
         bool possible = true;
     };
-    void start_pair_rewrite(Diagnostic* reported, std::size_t open_bracket);
+    // `kept`: the K106 diagnostic of the map is the last one the sink kept.
+    void start_pair_rewrite(bool kept, std::size_t open_bracket);
     void rewrite_pair_open(std::size_t open_bracket);
     void rewrite_pair_separator();
     void rewrite_pair_close(const Frame& frame, std::size_t close_bracket);

@@ -93,18 +93,12 @@ void WalkerCore::word_for_kind(Diagnostic& d) const {
     }
 }
 
-Diagnostic WalkerCore::make_diagnostic(RuleId rule, Span span, std::string pointer,
-                                       std::string message) const {
-    Diagnostic d = rule_diagnostic(rule, span, std::move(message), std::move(pointer));
-    if (rule_info(rule).kind == RuleKind::syntax) word_for_kind(d);
+// The sink decides before anything is formatted, so diagnostics the policy turns off or the cap
+// only counts cost no formatting.
+DiagnosticBuilder WalkerCore::diag(RuleId rule, Span span) {
+    DiagnosticBuilder d = sink_.diag(rule, span);
+    if (d && rule_info(rule).kind == RuleKind::syntax) word_for_kind(*d);
     return d;
-}
-
-// The sink decides before the message is formatted, so diagnostics the policy turns off or the
-// cap only counts cost no formatting.
-Diagnostic* WalkerCore::report(RuleId rule, Span span, std::string pointer, std::string message) {
-    if (!sink_.admit(rule)) return nullptr;
-    return sink_.keep(make_diagnostic(rule, span, std::move(pointer), std::move(message)));
 }
 
 std::string WalkerCore::pointer_upto(std::size_t frame_count, bool include_last_key) const {
@@ -143,9 +137,9 @@ std::string WalkerCore::container_pointer() const {
 
 void WalkerCore::report_unknown_key(const Frame& frame, std::string_view key, Span span) {
     const NodeSpec& s = spec(frame.node);
-    Diagnostic* d = report(RuleId::unknown_key, span, value_pointer(),
-                           fmt::format("unknown key `{}` in the {}", shown(key), s.label));
-    if (d == nullptr) return;
+    DiagnosticBuilder d = diag(RuleId::unknown_key, span);
+    if (!d) return;
+    d.at(value_pointer()).says("unknown key `{}` in the {}", shown(key), s.label);
     std::vector<std::string_view> known;
     for (const Field& f : s.fields)
         known.push_back(f.key);
@@ -166,9 +160,9 @@ void WalkerCore::report_unknown_key(const Frame& frame, std::string_view key, Sp
 
 void WalkerCore::report_duplicate_key(const NodeSpec& s, std::string_view key, Span span,
                                       const KeyEntry& earlier) {
-    Diagnostic* d = report(RuleId::duplicate_key, span, value_pointer(),
-                           fmt::format("duplicate key `{}`", shown(key)));
-    if (d == nullptr) return;
+    DiagnosticBuilder d = diag(RuleId::duplicate_key, span);
+    if (!d) return;
+    d.at(value_pointer()).says("duplicate key `{}`", shown(key));
     d->related.push_back(Related::at(Span::string_token(earlier.key_end), "first defined here"));
     // Forge ignores the earlier copy: delete it, up to the key after it. In a map the kept value
     // sits where the first key was, so only a copy right before this one can go unnoticed.
@@ -229,9 +223,10 @@ void WalkerCore::report_missing_fields(const Frame& frame, std::string_view name
     for (std::size_t i = 0; i < s.fields.size(); ++i) {
         const Field& field = s.fields[i];
         if (frame.has_field(static_cast<int>(i)) || field.presence == Presence::optional) continue;
-        Diagnostic* d = report(field.when_missing, span, container_pointer(),
-                               fmt::format("the {} has no `{}`", name, field.key));
-        if (d != nullptr && !field.added_when_missing.empty()) {
+        DiagnosticBuilder d = diag(field.when_missing, span);
+        if (!d) continue;
+        d.at(container_pointer()).says("the {} has no `{}`", name, field.key);
+        if (!field.added_when_missing.empty()) {
             // After the last member: on a line of its own, indented like it, when the members
             // are one per line; else on the same line.
             const std::string member =
@@ -240,10 +235,10 @@ void WalkerCore::report_missing_fields(const Frame& frame, std::string_view name
             d->fix =
                 fix::one_edit(Applicability::safe, Edit::insert(last_token_end_, before + member));
         }
-        if (d != nullptr && !field.forge_when_missing.empty()) {
+        if (!field.forge_when_missing.empty()) {
             d->note = std::string(field.forge_when_missing);
         }
-        if (d == nullptr || field.presence != Presence::required) continue;
+        if (field.presence != Presence::required) continue;
         const NodeSpec& value = spec(field.value);
         if (!value.default_json.empty()) {
             d->help = fmt::format("add `\"{}\": {}`", field.key, value.default_json);

@@ -16,6 +16,9 @@ namespace armlint {
 
 namespace {
 
+constexpr std::string_view kCheckedAsMachine =
+    "this is an animation state machine, not an armature; it is checked as one";
+
 // `found_in_armatures`: the file was checked as an armature first and turned out to be an ASM
 // (rule S011 says so, as an info, at its first byte).
 // `lenient`: the file is read through the patches of this lenient reading (json/lenient.hpp).
@@ -23,9 +26,8 @@ FileCheck check_state_machine(Source& source, const json::LenientReading* lenien
                               const CheckOptions& options, std::optional<Span> found_in_armatures) {
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     if (found_in_armatures) {
-        out.sink.add(rule_diagnostic(
-            RuleId::asm_file, *found_in_armatures,
-            "this is an animation state machine, not an armature; it is checked as one"));
+        if (auto d = out.sink.diag(RuleId::asm_file, *found_in_armatures))
+            d.says("{}", kCheckedAsMachine);
     }
     json::ChunkedStream stream(source, options.chunk_size);
     machine::HandlerOptions handler_options{options.asm_parameters_declared,
@@ -36,9 +38,9 @@ FileCheck check_state_machine(Source& source, const json::LenientReading* lenien
     walker.run(stream);
     if (options.kept_in_other_folder && !found_in_armatures && walker.syntax_ok()) {
         const std::size_t begin = walker.root_begin();
-        out.sink.add(rule_diagnostic(
-            RuleId::asm_file, Span::exact_range(begin, begin + 1),
-            "this is an animation state machine, not an armature; it is checked as one"));
+        if (auto d = out.sink.diag(RuleId::asm_file, Span::exact_range(begin, begin + 1))) {
+            d.says("{}", kCheckedAsMachine);
+        }
     }
     out.facts.kind = FileKind::state_machine;
     out.facts.syntax_ok = walker.syntax_ok();
@@ -70,10 +72,12 @@ FileCheck check_armature(Source& source, const json::LenientReading* lenient,
     out.facts.armature = walker.handler().take_facts();
     if (options.kept_in_other_folder && walker.syntax_ok()) {
         const std::size_t begin = walker.root_begin();
-        out.sink.add(rule_diagnostic(RuleId::armature_outside_armatures,
-                                     Span::exact_range(begin, begin + 1),
-                                     "this is an armature, kept outside `armatures/`; it is "
-                                     "checked as one, but Forge never loads it from here"));
+        if (auto d = out.sink.diag(RuleId::armature_outside_armatures,
+                                   Span::exact_range(begin, begin + 1))) {
+            d.says(
+                "this is an armature, kept outside `armatures/`; it is checked as one, but "
+                "Forge never loads it from here");
+        }
     }
     if (options.build_armature && walker.syntax_ok() && !walker.handler().is_state_machine()) {
         out.armature = walker.handler().take_model();
@@ -130,9 +134,11 @@ FileCheck check_model(Source& source, const json::LenientReading* lenient,
     // armature that needs the model is not blamed for it (M605 is for a model armlint cannot
     // read at all).
     for (Diagnostic& d : found) {
-        if (!out.sink.admit(d.rule)) continue;
+        DiagnosticBuilder kept = out.sink.diag(d.rule, d.span);
+        if (!kept) continue;
         out.facts.model.problem_reported = true;
-        out.sink.keep(std::move(d));
+        d.severity = kept->severity;
+        *kept = std::move(d);
     }
     return out;
 }

@@ -80,29 +80,26 @@ void report_counted(const PackEntry& armature, const FileFacts& facts, const Ele
     for (const ArmatureFacts::Joint& joint : facts.armature.joints) {
         for (const ArmatureFacts::ElementIndex& e : joint.elements) {
             if (e.element < 0 || static_cast<std::size_t>(e.element) < count.count) continue;
-            if (!sink.admit(RuleId::element_index_past_end)) continue;
-            Diagnostic d = rule_diagnostic(
-                RuleId::element_index_past_end, e.span,
-                fmt::format("joint `{}` names element {}, but the model has {}", shown(joint.name),
-                            e.element, counted(count.count, "element")));
-            d.pointer = e.pointer;
+            DiagnosticBuilder d = sink.diag(RuleId::element_index_past_end, e.span);
+            if (!d) continue;
+            d.at(e.pointer).says("joint `{}` names element {}, but the model has {}",
+                                 shown(joint.name), e.element, counted(count.count, "element"));
             const PackEntry& owner = *count.defined_by;
             const FileFacts& owner_facts = *owner.facts;
             const bool own = &owner == &model;
             const std::string where = own ? "the model" : "its parent " + model_name(owner);
             if (owner_facts.model.has_elements) {
-                d.related.push_back(related_in(
+                d->related.push_back(related_in(
                     owner, owner_facts.model.elements_span,
                     fmt::format("{} has {} here", where, counted(count.count, "element"))));
             } else {
-                d.related.push_back(
+                d->related.push_back(
                     related_in(owner, kFileStart, where + " has no `elements` and no parent"));
             }
-            d.help = count.count == 0
-                         ? "add the model's elements, or delete the joint's index"
-                         : fmt::format("the indices of this model are 0 to {}", count.count - 1);
+            d->help = count.count == 0
+                          ? "add the model's elements, or delete the joint's index"
+                          : fmt::format("the indices of this model are 0 to {}", count.count - 1);
             (void)armature;
-            sink.keep(std::move(d));
         }
     }
 }
@@ -173,23 +170,23 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
         DiagnosticSink& sink = sink_of(armature->id);
         const std::string path = "assets/" + printable(armature->asset.location.domain) +
                                  "/armatures/" + printable(armature->asset.location.path) + ".json";
-        if (!forge_can_find(armature->asset) && sink.admit(RuleId::uppercase_path)) {
-            sink.keep(
-                rule_diagnostic(RuleId::uppercase_path, kFileStart,
-                                fmt::format("`{}` has upper-case letters; Forge looks for `{}`",
-                                            path, lower_ascii(path))));
+        if (!forge_can_find(armature->asset)) {
+            if (auto d = sink.diag(RuleId::uppercase_path, kFileStart)) {
+                d.says("`{}` has upper-case letters; Forge looks for `{}`", path,
+                       lower_ascii(path));
+            }
         }
         PackEntry* model = index.find(armature->tree, "models", armature->asset.location);
         if (model == nullptr) {
-            if (!sink.admit(RuleId::missing_model)) continue;
-            Diagnostic d =
-                rule_diagnostic(RuleId::missing_model, kFileStart,
-                                fmt::format("no model `assets/{}/models/{}.json` for this "
-                                            "armature: Forge never loads it",
-                                            printable(armature->asset.location.domain),
-                                            printable(armature->asset.location.path)));
-            if (std::string help = suggest_model(index, *armature); !help.empty()) d.help = help;
-            sink.keep(std::move(d));
+            if (auto d = sink.diag(RuleId::missing_model, kFileStart)) {
+                d.says(
+                    "no model `assets/{}/models/{}.json` for this armature: Forge never loads it",
+                    printable(armature->asset.location.domain),
+                    printable(armature->asset.location.path));
+                if (std::string help = suggest_model(index, *armature); !help.empty()) {
+                    d->help = help;
+                }
+            }
             continue;
         }
         if (!facts->syntax_ok) continue;  // Forge never reads this armature's joints
@@ -199,29 +196,28 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                 report_counted(*armature, *facts, count, sink);
                 break;
             case ElementCount::Outcome::outside:
-                if (const auto* first = first_index(*facts);
-                    first && sink.admit(RuleId::element_count_unknown)) {
+                if (const auto* first = first_index(*facts)) {
+                    DiagnosticBuilder d = sink.diag(RuleId::element_count_unknown, first->span);
+                    if (!d) break;
                     // A builtin/ parent is made in code: no folder of files can supply it.
                     const bool builtin =
                         parse_resource_location(count.outside).path.starts_with("builtin/");
-                    Diagnostic d = rule_diagnostic(
-                        RuleId::element_count_unknown, first->span,
-                        fmt::format("the element indices are not checked: the model's elements "
-                                    "come from `{}`, {}",
-                                    shown(count.outside),
-                                    builtin ? "which the game makes in code (no file holds it)"
-                                            : "outside the pack"));
+                    d.at(first->pointer)
+                        .says(
+                            "the element indices are not checked: the model's elements come "
+                            "from `{}`, {}",
+                            shown(count.outside),
+                            builtin ? "which the game makes in code (no file holds it)"
+                                    : "outside the pack");
                     if (builtin) {
-                        d.help =
+                        d->help =
                             "Nothing to fix here; a `builtin/` model has no file, so `--assets` "
                             "cannot supply it: compare the indices with the elements the mod "
                             "draws";
                     }
                     const PackEntry& last = *count.chain.back();
-                    d.related.push_back(related_in(last, last.facts->model.parent_span,
-                                                   "the parent outside the pack"));
-                    d.pointer = first->pointer;
-                    sink.keep(std::move(d));
+                    d->related.push_back(related_in(last, last.facts->model.parent_span,
+                                                    "the parent outside the pack"));
                 }
                 break;
             case ElementCount::Outcome::cycle:
@@ -232,16 +228,14 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                         continue;
                     }
                     DiagnosticSink& model_sink = sink_of(looped.id);
-                    if (!model_sink.admit(RuleId::parent_cycle)) continue;
+                    DiagnosticBuilder d =
+                        model_sink.diag(RuleId::parent_cycle, looped.facts->model.parent_span);
+                    if (!d) continue;
                     const PackEntry& next = **(it + 1);
-                    Diagnostic d = rule_diagnostic(
-                        RuleId::parent_cycle, looped.facts->model.parent_span,
-                        fmt::format("the parents of `{}` lead back to it", model_name(looped)));
-                    d.pointer = "/parent";
-                    d.related.push_back(
+                    d.at("/parent").says("the parents of `{}` lead back to it", model_name(looped));
+                    d->related.push_back(
                         related_in(next, next.facts->model.parent_span,
                                    fmt::format("{} names its parent here", model_name(next))));
-                    model_sink.keep(std::move(d));
                 }
                 break;
             case ElementCount::Outcome::unreadable: {
@@ -249,18 +243,16 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                 // The model's own finding says it, at its place (a syntax error belongs to
                 // the model, not to the armature that needs it).
                 if (bad.facts && bad.facts->model.problem_reported && !bad.quiet) break;
-                if (!sink.admit(RuleId::unreadable_model)) break;
+                DiagnosticBuilder d = sink.diag(RuleId::unreadable_model, kFileStart);
+                if (!d) break;
                 const bool own = &bad == model;
                 const std::string problem = bad.facts ? bad.facts->model.problem : "cannot be read";
-                Diagnostic d = rule_diagnostic(
-                    RuleId::unreadable_model, kFileStart,
-                    fmt::format("the model `{}`{} cannot be used: {}", model_name(bad),
-                                own ? "" : " (a parent)", problem));
+                d.says("the model `{}`{} cannot be used: {}", model_name(bad),
+                       own ? "" : " (a parent)", problem);
                 if (bad.facts) {
-                    d.related.push_back(related_in(bad, bad.facts->model.problem_span,
-                                                   "the model cannot be read from here"));
+                    d->related.push_back(related_in(bad, bad.facts->model.problem_span,
+                                                    "the model cannot be read from here"));
                 }
-                sink.keep(std::move(d));
                 break;
             }
             case ElementCount::Outcome::no_model:

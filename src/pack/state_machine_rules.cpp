@@ -11,10 +11,6 @@ namespace armlint::pack {
 
 namespace {
 
-Diagnostic make(RuleId rule, const StateMachineFacts::ModelClip& ref, std::string message) {
-    return rule_diagnostic(rule, ref.span, std::move(message), ref.pointer);
-}
-
 std::string written(const StateMachineFacts::ModelClip& ref) {
     return printable(ref.location + "@" + ref.clip);
 }
@@ -137,14 +133,25 @@ class StateMachineRules {
     }
 
   private:
-    void add(const PackEntry& machine, Diagnostic&& d) { sink_of_(machine.id).add(std::move(d)); }
+    // The machine's sink's decision on a diagnostic of `rule` at `span`: what is kept is filled
+    // in, at `pointer`.
+    DiagnosticBuilder diag(const PackEntry& machine, RuleId rule, Span span,
+                           const std::string& pointer) {
+        DiagnosticBuilder d = sink_of_(machine.id).diag(rule, span);
+        if (d) d.at(pointer);
+        return d;
+    }
+    DiagnosticBuilder diag(const PackEntry& machine, RuleId rule,
+                           const StateMachineFacts::ModelClip& ref) {
+        return diag(machine, rule, ref.span, ref.pointer);
+    }
 
     void not_found(const PackEntry& machine, const StateMachineFacts::ModelClip& ref,
-                   std::string why, std::string help) {
-        Diagnostic d = make(RuleId::model_clip_not_found, ref,
-                            fmt::format("`{}` finds no clip: {}", written(ref), why));
-        if (!help.empty()) d.help = std::move(help);
-        add(machine, std::move(d));
+                   std::string_view why, std::string_view help) {
+        if (auto d = diag(machine, RuleId::model_clip_not_found, ref)) {
+            d.says("`{}` finds no clip: {}", written(ref), why);
+            if (!help.empty()) d->help = help;
+        }
     }
 
     void check_reference(const PackEntry& machine, const StateMachineFacts& facts,
@@ -164,8 +171,10 @@ class StateMachineRules {
         // has one clip, `main`. OBJ models have none.
         if (loc.path.ends_with(".b3d")) {
             if (ref.clip != "main") {
-                not_found(machine, ref, "a B3D model's only clip is `main`",
-                          fmt::format("write `{}@main`", printable(ref.location)));
+                if (auto d = diag(machine, RuleId::model_clip_not_found, ref)) {
+                    d.says("`{}` finds no clip: a B3D model's only clip is `main`", written(ref));
+                    d->help = fmt::format("write `{}@main`", printable(ref.location));
+                }
             }
             return;
         }
@@ -181,64 +190,67 @@ class StateMachineRules {
             loc.path.starts_with('/') || loc.path.find("//") != std::string::npos;
         PackEntry* armature = empty_folder ? nullptr : index_.find(machine.tree, "armatures", loc);
         if (armature == nullptr) {
-            not_found(machine, ref, fmt::format("there is no armature `{}`", shown_armature),
-                      near_miss(index_, read_, machine.tree, loc, ref.location,
-                                machine.asset.location.domain, ref.clip));
+            if (auto d = diag(machine, RuleId::model_clip_not_found, ref)) {
+                d.says("`{}` finds no clip: there is no armature `{}`", written(ref),
+                       shown_armature);
+                std::string help = near_miss(index_, read_, machine.tree, loc, ref.location,
+                                             machine.asset.location.domain, ref.clip);
+                if (!help.empty()) d->help = std::move(help);
+            }
             return;
         }
         if (index_.find(machine.tree, "models", loc) == nullptr) {
+            DiagnosticBuilder d = diag(machine, RuleId::model_clip_not_found, ref);
+            if (!d) return;
             const std::string model =
                 fmt::format("assets/{}/models/{}.json", printable(loc.domain), printable(loc.path));
-            Diagnostic d = make(
-                RuleId::model_clip_not_found, ref,
-                fmt::format("`{}` finds no clip: there is no model `{}`, so Forge never reads the "
-                            "armature",
-                            written(ref), model));
-            d.help =
+            d.says("`{}` finds no clip: there is no model `{}`, so Forge never reads the armature",
+                   written(ref), model);
+            d->help =
                 "add the block model of the same name (Forge reads armatures through their model)";
-            d.related.push_back(Related::missing_file(display_of(machine.tree + model),
-                                                      "the model Forge looks for"));
-            d.cause = fmt::format("{}:{}, which has no model", printable(loc.domain),
-                                  printable(loc.path));
-            add(machine, std::move(d));
+            d->related.push_back(Related::missing_file(display_of(machine.tree + model),
+                                                       "the model Forge looks for"));
+            d->cause = fmt::format("{}:{}, which has no model", printable(loc.domain),
+                                   printable(loc.path));
             return;
         }
         const FileFacts* read = read_(*armature);
         if (read == nullptr || !read->syntax_ok || read->kind != FileKind::armature) {
-            Diagnostic d = make(RuleId::model_clip_not_found, ref,
-                                fmt::format("`{}` finds no clip: the armature `{}` cannot be read",
-                                            written(ref), shown_armature));
-            d.related.push_back(related_in(*armature, Span::exact_range(0, 1), "the armature"));
-            add(machine, std::move(d));
+            if (auto d = diag(machine, RuleId::model_clip_not_found, ref)) {
+                d.says("`{}` finds no clip: the armature `{}` cannot be read", written(ref),
+                       shown_armature);
+                d->related.push_back(
+                    related_in(*armature, Span::exact_range(0, 1), "the armature"));
+            }
             return;
         }
         const ArmatureFacts& a = read->armature;
         if (!a.has_clips) {
-            Diagnostic d = make(RuleId::armature_without_clips, ref,
-                                fmt::format("the armature `{}` has no `clips`", shown_armature));
-            d.related.push_back(related_in(*armature, Span::exact_range(0, 1), "the armature"));
-            add(machine, std::move(d));
+            if (auto d = diag(machine, RuleId::armature_without_clips, ref)) {
+                d.says("the armature `{}` has no `clips`", shown_armature);
+                d->related.push_back(
+                    related_in(*armature, Span::exact_range(0, 1), "the armature"));
+            }
             return;
         }
         const auto clip =
             std::find_if(a.clips.begin(), a.clips.end(),
                          [&](const ArmatureFacts::Clip& c) { return c.name == ref.clip; });
         if (clip == a.clips.end()) {
+            DiagnosticBuilder d = diag(machine, RuleId::model_clip_not_found, ref);
+            if (!d) return;
+            d.says("the armature `{}` has no clip `{}`", shown_armature, printable(ref.clip));
             std::vector<std::string_view> names;
             for (const ArmatureFacts::Clip& c : a.clips)
                 names.push_back(c.name);
-            Diagnostic d = make(RuleId::model_clip_not_found, ref,
-                                fmt::format("the armature `{}` has no clip `{}`", shown_armature,
-                                            printable(ref.clip)));
-            d.help = did_you_mean(ref.clip, names, "its clips are ");
+            d->help = did_you_mean(ref.clip, names, "its clips are ");
             // The armature's clips (its first one), rather than the file's first byte.
-            d.related.push_back(a.clips.empty()
-                                    ? related_in(*armature, Span::exact_range(0, 1), "the armature")
-                                    : related_in(*armature, a.clips.front().span,
-                                                 "the armature's clips start here"));
-            d.cause = fmt::format("{}:{}, whose armature lacks the clip", printable(loc.domain),
-                                  printable(loc.path));
-            add(machine, std::move(d));
+            d->related.push_back(
+                a.clips.empty() ? related_in(*armature, Span::exact_range(0, 1), "the armature")
+                                : related_in(*armature, a.clips.front().span,
+                                             "the armature's clips start here"));
+            d->cause = fmt::format("{}:{}, whose armature lacks the clip", printable(loc.domain),
+                                   printable(loc.path));
             return;
         }
         check_transition_events(machine, facts, ref, *armature, *clip);
@@ -298,17 +310,20 @@ class StateMachineRules {
             const bool edge = std::find(facts.transitions.begin(), facts.transitions.end(),
                                         std::pair(state, target)) != facts.transitions.end();
             if (usable && edge) continue;
+            DiagnosticBuilder d =
+                diag(machine, RuleId::transition_event_target, source.span, source.pointer);
+            if (!d) continue;
             const std::string what = fmt::format("state `{}` {} `{}`", printable(state), source.how,
                                                  printable(source.text));
-            Diagnostic d = rule_diagnostic(
-                RuleId::transition_event_target, source.span,
-                usable ? fmt::format("{}{} needs a transition from `{}` to `{}`", what,
-                                     source.joiner, printable(state), printable(target))
-                       : fmt::format("{}{} names no state with a clip", what, source.joiner),
-                source.pointer);
-            d.help = usable ? fmt::format("add `\"{}\"` to the transitions of `{}`",
-                                          printable(target), printable(state))
-                            : std::string(rule_info(RuleId::transition_event_target).fix);
+            if (usable) {
+                d.says("{}{} needs a transition from `{}` to `{}`", what, source.joiner,
+                       printable(state), printable(target));
+            } else {
+                d.says("{}{} names no state with a clip", what, source.joiner);
+            }
+            d->help = usable ? fmt::format("add `\"{}\"` to the transitions of `{}`",
+                                           printable(target), printable(state))
+                             : std::string(rule_info(RuleId::transition_event_target).fix);
             if (!source.code_parameters.empty()) {
                 std::string names;
                 const std::size_t n = source.code_parameters.size();
@@ -319,13 +334,12 @@ class StateMachineRules {
                                                       : ", ",
                                          printable(source.code_parameters[i]));
                 }
-                d.note = fmt::format(
+                d->note = fmt::format(
                     "{} When it fires depends on {}, which the mod's code supplies: armlint "
                     "cannot tell whether it does in play, only that Forge throws when it does.",
                     rule_info(RuleId::transition_event_target).forge, names);
             }
-            decorate(d);
-            add(machine, std::move(d));
+            decorate(*d);
         }
     }
 

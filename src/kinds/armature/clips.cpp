@@ -40,9 +40,8 @@ void Handler::on_loop(const json::Scalar& value) {
     }
     const bool loops = iequals_true(value.text);  // Boolean.parseBoolean
     clip_.loop = loops;
-    if (Diagnostic* d =
-            walker_.report(RuleId::loop_as_string, value.span, walker_.value_pointer(),
-                           fmt::format("`loop` is the string \"{}\"", shown(value.text)))) {
+    if (auto d = walker_.diag(RuleId::loop_as_string, value.span)) {
+        d.at(walker_.value_pointer()).says("`loop` is the string \"{}\"", shown(value.text));
         d->note = fmt::format("Forge reads it with Boolean.parseBoolean: \"{}\" means {}.",
                               shown(value.text), loops ? "true" : "false");
         d->help = fmt::format("write `\"loop\": {}`", loops ? "true" : "false");
@@ -55,29 +54,38 @@ void Handler::end_clip(const json::Frame& frame) {
     const bool loops = clip_.loop.value_or(false);
     if (current_clip_) current_clip_->loop = loops;
     if (!loops) {
-        for (Diagnostic& d : clip_.pending_single_sample_linear)
-            walker_.add(std::move(d));
+        for (const SingleSampleTrack& track : clip_.single_sample_linear) {
+            if (auto d = walker_.diag(RuleId::single_sample_linear, track.samples_span)) {
+                d.at(track.pointer)
+                    .says(
+                        "`{}` of joint `{}` is `linear` with a single sample in clip `{}`, "
+                        "which does not loop",
+                        track.variable ? variable_name(*track.variable) : "the variable",
+                        shown(track.joint), shown(clip_.name));
+            }
+        }
         if (clip_.event_times.size() >= 2) {
-            Diagnostic* d =
-                walker_.report(RuleId::non_looping_events_hang,
-                               Span::exact_range(clip_.events_begin, clip_.events_begin + 1),
-                               walker_.container_pointer() + "/events",
-                               fmt::format("clip `{}` does not loop but has {} events",
-                                           shown(clip_.name), clip_.event_times.size()));
+            DiagnosticBuilder d =
+                walker_.diag(RuleId::non_looping_events_hang,
+                             Span::exact_range(clip_.events_begin, clip_.events_begin + 1));
+            if (d)
+                d.at(walker_.container_pointer() + "/events")
+                    .says("clip `{}` does not loop but has {} events", shown(clip_.name),
+                          clip_.event_times.size());
             if (d && !clip_.loop) d->help = "add `\"loop\": true`, or keep one event";
         }
     }
-    clip_.pending_single_sample_linear.clear();
+    clip_.single_sample_linear.clear();
     check_reachable_events();
     const auto& g = grammar();
     const bool complete =
         frame.has_field(g.field_index(id(Node::clip), id(Node::joint_clip_map))) &&
         frame.has_field(g.field_index(id(Node::clip), id(Node::event_map)));
     if (complete && clip_.track_count == 0 && clip_.event_entries == 0) {
-        walker_.report(
-            RuleId::empty_clip, Span::exact_range(frame.begin, frame.begin + 1),
-            walker_.container_pointer(),
-            fmt::format("clip `{}` animates nothing and has no events", shown(clip_.name)));
+        if (auto d =
+                walker_.diag(RuleId::empty_clip, Span::exact_range(frame.begin, frame.begin + 1)))
+            d.at(walker_.container_pointer())
+                .says("clip `{}` animates nothing and has no events", shown(clip_.name));
     }
     current_clip_ = nullptr;
 }

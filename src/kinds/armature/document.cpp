@@ -19,8 +19,8 @@ void Handler::end_document() {
         state_machine_ = true;
         walker_.discard({}, walker_.sink().mark());
         const std::size_t begin = walker_.root_begin();
-        walker_.report(RuleId::asm_file, Span::exact_range(begin, begin + 1), "",
-                       "this is an animation state machine, not an armature; it is not checked");
+        if (auto d = walker_.diag(RuleId::asm_file, Span::exact_range(begin, begin + 1)))
+            d.says("this is an animation state machine, not an armature; it is not checked");
         return;
     }
     if (root_has(Node::joint_map)) check_references();
@@ -42,10 +42,10 @@ void Handler::check_references() {
             pointer += "/joint_clips";
             json::append_pointer_token(pointer, ref.joint);
         }
-        Diagnostic* d = walker_.report(
-            RuleId::undeclared_joint, Span::string_token(ref.key_end), std::move(pointer),
-            fmt::format("joint `{}` is not declared in `joints`", shown(ref.joint)));
-        if (d == nullptr) continue;
+        DiagnosticBuilder d =
+            walker_.diag(RuleId::undeclared_joint, Span::string_token(ref.key_end));
+        if (!d) continue;
+        d.at(std::move(pointer)).says("joint `{}` is not declared in `joints`", shown(ref.joint));
         if (auto best = closest_name(ref.joint, declared)) {
             d->help = fmt::format("did you mean `{}`?", shown(*best));
         }
@@ -63,8 +63,8 @@ void Handler::check_unused_joints() {
         if (animated_joints_.contains(name)) continue;
         std::string pointer = "/joints";
         json::append_pointer_token(pointer, name);
-        walker_.report(RuleId::unused_joint, Span::string_token(key_end), std::move(pointer),
-                       fmt::format("no clip animates joint `{}`", shown(name)));
+        if (auto d = walker_.diag(RuleId::unused_joint, Span::string_token(key_end)))
+            d.at(std::move(pointer)).says("no clip animates joint `{}`", shown(name));
     }
 }
 

@@ -60,21 +60,20 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
     const Span span = Span::string_token(walker_.offset());
     const std::optional<float> time = java_parse_float(key);
     if (!time) {
-        walker_.report(RuleId::invalid_event_time, span, walker_.value_pointer(),
-                       fmt::format("`\"{}\"` is not an event time", shown(key)));
+        if (auto d = walker_.diag(RuleId::invalid_event_time, span))
+            d.at(walker_.value_pointer()).says("`\"{}\"` is not an event time", shown(key));
         return;
     }
     raw_event_times_.push_back(*time);
     if (!std::isfinite(*time)) {
-        walker_.report(RuleId::non_finite_event_time, span, walker_.value_pointer(),
-                       fmt::format("the event time `{}` is not finite", shown(key)));
+        if (auto d = walker_.diag(RuleId::non_finite_event_time, span))
+            d.at(walker_.value_pointer()).says("the event time `{}` is not finite", shown(key));
     } else if (!spec(Node::event_map).key_range->contains(*time)) {
-        walker_.report(RuleId::event_time_out_of_range, span, walker_.value_pointer(),
-                       fmt::format("the event time `{}` is outside [0, 1]", shown(key)));
+        if (auto d = walker_.diag(RuleId::event_time_out_of_range, span))
+            d.at(walker_.value_pointer()).says("the event time `{}` is outside [0, 1]", shown(key));
     } else if (!plain) {
-        if (Diagnostic* d =
-                walker_.report(RuleId::unusual_event_time, span, walker_.value_pointer(),
-                               fmt::format("the event time is written as `\"{}\"`", shown(key)))) {
+        if (auto d = walker_.diag(RuleId::unusual_event_time, span)) {
+            d.at(walker_.value_pointer()).says("the event time is written as `\"{}\"`", shown(key));
             d->help = fmt::format("write `\"{}\"`", plain_time(*time));
             // -0 stays a key of its own in Forge: writing it as 0 could merge two events.
             if (!std::signbit(*time)) {
@@ -95,13 +94,15 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
         collapses = java_float_compare(clip_.event_times[i], *time) == 0;
     }
     if (same != SIZE_MAX) {
-        if (Diagnostic* d = walker_.report(
-                RuleId::duplicate_event_time, span, walker_.value_pointer(),
-                collapses ? fmt::format("the event time `{}` is the same float as an earlier one",
+        if (auto d = walker_.diag(RuleId::duplicate_event_time, span)) {
+            d.at(walker_.value_pointer())
+                .says("{}",
+                      collapses
+                          ? fmt::format("the event time `{}` is the same float as an earlier one",
                                         shown(key))
                           : fmt::format("the event time `{}` fires at the same instant as an "
                                         "earlier one",
-                                        shown(key)))) {
+                                        shown(key)));
             d->related.push_back(Related::at(Span::string_token(clip_.event_key_ends[same]),
                                              "the earlier event time"));
             if (!collapses) {
@@ -164,15 +165,14 @@ void Handler::on_event_text(const json::Scalar& value) {
     // Gson keeps a number's literal text, except that it reads `-0` as the long 0.
     if (value.kind == json::JsonKind::number && text == "-0") text = "0";
     if (value.kind != json::JsonKind::string) {
-        if (Diagnostic* d =
-                walker_.report(RuleId::event_not_string, value.span, walker_.value_pointer(),
-                               fmt::format("the event text is {}", json::kind_name(value.kind)))) {
+        if (auto d = walker_.diag(RuleId::event_not_string, value.span)) {
+            d.at(walker_.value_pointer()).says("the event text is {}", json::kind_name(value.kind));
             d->help = fmt::format("write `\"{}\"`", shown(text));
         }
     } else if (!value.pattern_ok) {
-        if (Diagnostic* d = walker_.report(
-                RuleId::unknown_special_event, value.span, walker_.value_pointer(),
-                fmt::format("`{}` is not a special event Forge knows", shown(text)))) {
+        if (auto d = walker_.diag(RuleId::unknown_special_event, value.span)) {
+            d.at(walker_.value_pointer())
+                .says("`{}` is not a special event Forge knows", shown(text));
             if (text.starts_with("!Transition:") || text.starts_with("!TRANSITION:")) {
                 d->help = fmt::format("write `!transition:{}`", shown(text.substr(12)));
             }
@@ -204,13 +204,15 @@ void Handler::check_reachable_events() {
             model < facts_.clips[current_clip_index_].events.size()) {
             text = facts_.clips[current_clip_index_].events[model].text;
         }
-        Diagnostic* d = walker_.report(
-            RuleId::event_never_fires, Span::string_token(clip_.event_key_ends[i]),
-            clip_.event_pointers[i],
-            fmt::format("the event `{}` at {} never fires: no poll of clip `{}`{} reaches it",
-                        shown(text), plain_time(clip_.event_times[i]), shown(clip_.name),
-                        probe.loop ? "" : ", which does not loop,"));
-        if (d != nullptr) d->help = R"(move it just below 1 (`"0.99"`), or add `"loop": true`)";
+        DiagnosticBuilder d =
+            walker_.diag(RuleId::event_never_fires, Span::string_token(clip_.event_key_ends[i]));
+        if (d) {
+            d.at(clip_.event_pointers[i])
+                .says("the event `{}` at {} never fires: no poll of clip `{}`{} reaches it",
+                      shown(text), plain_time(clip_.event_times[i]), shown(clip_.name),
+                      probe.loop ? "" : ", which does not loop,");
+            d->help = R"(move it just below 1 (`"0.99"`), or add `"loop": true`)";
+        }
     }
 }
 

@@ -95,11 +95,11 @@ void Handler::close(const json::Frame& frame) {
 void Handler::too_few(const json::Frame& frame) {
     const Span span = Span::exact_range(frame.begin, walker_.bracket_end());
     if (node_of(frame.node) == Node::weights) {
-        walker_.report(RuleId::empty_weights, span, walker_.container_pointer(),
-                       "the weight array is empty");
+        if (auto d = walker_.diag(RuleId::empty_weights, span))
+            d.at(walker_.container_pointer()).says("the weight array is empty");
     } else if (node_of(frame.node) == Node::samples) {
-        walker_.report(RuleId::empty_samples, span, walker_.container_pointer(),
-                       "`samples` is empty");
+        if (auto d = walker_.diag(RuleId::empty_samples, span))
+            d.at(walker_.container_pointer()).says("`samples` is empty");
     }
 }
 
@@ -168,18 +168,19 @@ void Handler::scalar(NodeId slot, const json::Scalar& value) {
 bool Handler::null_value(NodeId slot, Span span) {
     if (node_of(slot) == Node::loop) {
         clip_.loop = false;
-        if (Diagnostic* d = walker_.report(RuleId::missing_loop, span, walker_.value_pointer(),
-                                           "`loop` is null")) {
+        if (auto d = walker_.diag(RuleId::missing_loop, span)) {
+            d.at(walker_.value_pointer()).says("`loop` is null");
             d->note = "Forge treats a null `loop` as false: the clip does not loop.";
             d->fix = fix::one_edit(Applicability::safe, Edit::replace(span, "false"));
         }
         return true;
     }
     if (node_of(slot) == Node::type) {
-        fix::attach(walker_.report(RuleId::type_not_uniform, span, walker_.value_pointer(),
-                                   "`type` is null"),
-                    fix::one_edit(Applicability::safe,
-                                  Edit::replace(span, std::string(spec(Node::type).default_json))));
+        if (auto d = walker_.diag(RuleId::type_not_uniform, span)) {
+            d.at(walker_.value_pointer()).says("`type` is null");
+            d->fix = fix::one_edit(Applicability::safe,
+                                   Edit::replace(span, std::string(spec(Node::type).default_json)));
+        }
         return true;
     }
     return false;

@@ -68,6 +68,12 @@ class Handler : public json::KindHandler {
         std::string clip;     // the pointer is /clips/<clip>/joint_clips/<joint> ...
         std::string pointer;  // ... unless a map on the way is written as pairs: then this
     };
+    struct SingleSampleTrack {  // a linear track with one sample
+        Span samples_span;
+        std::string pointer;  // of its `samples`
+        std::optional<Variable> variable;
+        std::string joint;
+    };
     struct ClipState {
         std::string name;
         std::optional<bool> loop;  // what Forge makes of `loop`
@@ -79,7 +85,8 @@ class Handler : public json::KindHandler {
         std::vector<std::size_t> event_model_index;
         std::vector<std::uint32_t> event_owner;  // the raw key whose value is each event's text
         std::size_t events_begin = 0;
-        std::vector<Diagnostic> pending_single_sample_linear;  // reported if the clip does not loop
+        // Reported if the clip does not loop, which `loop` may say after the tracks.
+        std::vector<SingleSampleTrack> single_sample_linear;
     };
     struct TrackListState {
         std::uint32_t variables = 0;  // bit per Variable

@@ -34,8 +34,8 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
     const Span span = Span::string_token(walker_.offset());
     const std::optional<std::int32_t> index = java_parse_int(key);
     if (!index) {
-        Diagnostic* d = walker_.report(RuleId::invalid_element_index, span, walker_.value_pointer(),
-                                       fmt::format("`{}` is not an element index", shown(key)));
+        DiagnosticBuilder d = walker_.diag(RuleId::invalid_element_index, span);
+        if (d) d.at(walker_.value_pointer()).says("`{}` is not an element index", shown(key));
         const std::optional<double> number = java_parse_double(key);
         if (d && number && std::isfinite(*number) && *number >= 0 && *number < 2147483648.0 &&
             std::floor(*number) == *number) {
@@ -46,12 +46,11 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
     }
     if (!plain) {  // Integer.parseInt reads it, but it is not written the plain way
         if (key[0] == '-' && *index != 0) {
-            walker_.report(
-                RuleId::unusual_element_index, span, walker_.value_pointer(),
-                fmt::format("negative element index `{}` never names a model element", key));
-        } else if (Diagnostic* d =
-                       walker_.report(RuleId::unusual_element_index, span, walker_.value_pointer(),
-                                      fmt::format("element index written as `{}`", key))) {
+            if (auto d = walker_.diag(RuleId::unusual_element_index, span))
+                d.at(walker_.value_pointer())
+                    .says("negative element index `{}` never names a model element", key);
+        } else if (auto d = walker_.diag(RuleId::unusual_element_index, span)) {
+            d.at(walker_.value_pointer()).says("element index written as `{}`", key);
             d->help = fmt::format("write `\"{}\"`", *index);
             d->note = fmt::format("Integer.parseInt reads it as element {}.", *index);
             d->fix = fix::one_edit(Applicability::safe,
@@ -63,12 +62,12 @@ void Handler::on_element_index(std::string_view key, json::KeyEntry& entry, bool
     if (!inserted) {
         // Forge fails on the pair (IllegalArgumentException); one plain key would hide it.
         indices_collide_ = true;
-        Diagnostic* d =
-            walker_.report(RuleId::colliding_element_index, span, walker_.value_pointer(),
-                           fmt::format("`{}` names element {} a second time", key, *index));
-        if (d)
+        DiagnosticBuilder d = walker_.diag(RuleId::colliding_element_index, span);
+        if (d) {
+            d.at(walker_.value_pointer()).says("`{}` names element {} a second time", key, *index);
             d->related.push_back(
                 Related::at(Span::string_token(first->second), "first named here"));
+        }
     }
     if (current_joint_index_ < facts_.joints.size()) {
         facts_.joints[current_joint_index_].elements.push_back(
@@ -96,41 +95,45 @@ void Handler::on_weight(const json::Scalar& value) {
     if (current_element_) current_element_->weights.push_back(weight);
     if (weight_count_ == 1) first_weight_end_ = value.span.end;
     if (weight_count_ != 1 || value.in_range) return;
-    const std::string written =
-        value.quoted ? fmt::format("{}", value.number) : std::string(value.text);
+    auto written = [&] {
+        return value.quoted ? fmt::format("{}", value.number) : std::string(value.text);
+    };
     const Span span = value.span;
     if (std::isnan(weight)) {
-        walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(),
-                       "the weight is NaN");
+        if (auto d = walker_.diag(RuleId::non_finite_weight, span))
+            d.at(walker_.value_pointer()).says("the weight is NaN");
     } else if (std::isinf(weight)) {
-        walker_.report(RuleId::non_finite_weight, span, walker_.value_pointer(),
-                       !std::isinf(value.number)
-                           ? fmt::format("the weight `{}` is beyond float range", written)
-                       : value.text.find('I') != std::string_view::npos
-                           ? std::string("the weight is infinite")
-                           : fmt::format("the weight `{}` is beyond double range, so infinite",
-                                         shown(value.text)));
+        if (auto d = walker_.diag(RuleId::non_finite_weight, span))
+            d.at(walker_.value_pointer())
+                .says("{}", !std::isinf(value.number)
+                                ? fmt::format("the weight `{}` is beyond float range", written())
+                            : value.text.find('I') != std::string_view::npos
+                                ? std::string("the weight is infinite")
+                                : fmt::format("the weight `{}` is beyond double range, so infinite",
+                                              shown(value.text)));
     } else if (weight == 0) {
-        walker_.report(RuleId::zero_weight, span, walker_.value_pointer(), "the weight is 0");
+        if (auto d = walker_.diag(RuleId::zero_weight, span))
+            d.at(walker_.value_pointer()).says("the weight is 0");
     } else {
-        fix::attach(
-            walker_.report(RuleId::weight_out_of_range, span, walker_.value_pointer(),
-                           fmt::format("the weight `{}` is outside [0, 1]", written)),
-            fix::one_edit(Applicability::unsafe, Edit::replace(span, weight > 1 ? "1.0" : "0.0")));
+        if (auto d = walker_.diag(RuleId::weight_out_of_range, span)) {
+            d.at(walker_.value_pointer()).says("the weight `{}` is outside [0, 1]", written());
+            d->fix = fix::one_edit(Applicability::unsafe,
+                                   Edit::replace(span, weight > 1 ? "1.0" : "0.0"));
+        }
     }
 }
 
 // Everything after weights[0] goes, up to the closing bracket (the walker is at it).
 void Handler::end_weights(const json::Frame&) {
     if (!extra_weight_) return;
-    Diagnostic* d = walker_.report(RuleId::extra_weights, *extra_weight_, extra_weight_pointer_,
-                                   "the weight array has more than one weight; only the first is "
-                                   "used");
-    if (first_weight_end_ != 0) {
-        fix::attach(d,
-                    fix::one_edit(
-                        Applicability::safe,
-                        Edit::replace(Span::exact_range(first_weight_end_, walker_.offset()), "")));
+    if (auto d = walker_.diag(RuleId::extra_weights, *extra_weight_)) {
+        d.at(extra_weight_pointer_)
+            .says("the weight array has more than one weight; only the first is used");
+        if (first_weight_end_ != 0) {
+            d->fix = fix::one_edit(
+                Applicability::safe,
+                Edit::replace(Span::exact_range(first_weight_end_, walker_.offset()), ""));
+        }
     }
     extra_weight_.reset();
 }
@@ -143,8 +146,9 @@ void Handler::end_joint(const json::Frame& frame) {
     }
     index_fixes_.clear();
     if (walker_.key_set_of(frame).size() == 0) {
-        walker_.report(RuleId::empty_joint, Span::exact_range(frame.begin, frame.begin + 1),
-                       walker_.container_pointer(), "the joint controls no model element");
+        if (auto d =
+                walker_.diag(RuleId::empty_joint, Span::exact_range(frame.begin, frame.begin + 1)))
+            d.at(walker_.container_pointer()).says("the joint controls no model element");
     }
 }
 

@@ -55,12 +55,13 @@ void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
     const Node node = node_of(slot);
     if (node == Node::type) {
         if (value.value_index < 0) {
-            fix::attach(
-                walker_.report(RuleId::type_not_uniform, value.span, walker_.value_pointer(),
-                               fmt::format("`type` is `{}`, not `uniform`", shown(value.text))),
-                fix::one_edit(
+            if (auto d = walker_.diag(RuleId::type_not_uniform, value.span)) {
+                d.at(walker_.value_pointer())
+                    .says("`type` is `{}`, not `uniform`", shown(value.text));
+                d->fix = fix::one_edit(
                     Applicability::safe,
-                    Edit::replace(value.span, std::string(spec(Node::type).default_json))));
+                    Edit::replace(value.span, std::string(spec(Node::type).default_json)));
+            }
         }
         return;
     }
@@ -68,10 +69,10 @@ void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
     if (is_variable && value.value_index >= 0 &&
         !forge_has_variable(forge_, static_cast<Variable>(value.value_index))) {
         track_.variable_span = value.span;
-        if (Diagnostic* d =
-                walker_.report(RuleId::unknown_variable, value.span, walker_.value_pointer(),
-                               fmt::format("`{}` is not a variable in Forge for Minecraft {}",
-                                           shown(value.text), forge_target_name(forge_)))) {
+        if (auto d = walker_.diag(RuleId::unknown_variable, value.span)) {
+            d.at(walker_.value_pointer())
+                .says("`{}` is not a variable in Forge for Minecraft {}", shown(value.text),
+                      forge_target_name(forge_));
             d->help =
                 "move the pivot with offset variables, or target a Forge with origin_x/y/z "
                 "(1.11.2 from 13.20.1, 1.12.2 from 14.23.0)";
@@ -88,12 +89,11 @@ void Handler::on_enum_value(NodeId slot, const json::Scalar& value) {
         track_.interpolation = static_cast<Interpolation>(value.value_index);
     }
     if (value.value_index >= 0) return;
-    Diagnostic* d =
-        walker_.report(is_variable ? RuleId::unknown_variable : RuleId::unknown_interpolation,
-                       value.span, walker_.value_pointer(),
-                       fmt::format("unknown {} `{}`", is_variable ? "variable" : "interpolation",
-                                   shown(value.text)));
-    if (d == nullptr) return;
+    DiagnosticBuilder d = walker_.diag(
+        is_variable ? RuleId::unknown_variable : RuleId::unknown_interpolation, value.span);
+    if (!d) return;
+    d.at(walker_.value_pointer())
+        .says("unknown {} `{}`", is_variable ? "variable" : "interpolation", shown(value.text));
     d->help = did_you_mean(value.text, walker_.spec(slot).values, "use one of: ");
     if (const auto best = sole_closest_name(value.text, walker_.spec(slot).values)) {
         d->fix = fix::one_edit(Applicability::unsafe,
@@ -114,21 +114,22 @@ void Handler::on_sample(const json::Scalar& value) {
     if (build_) track_.samples.push_back(sample);
     if (value.in_range) return;
     if (std::isnan(value.number)) {
-        walker_.report(RuleId::non_finite_sample, value.span, walker_.value_pointer(),
-                       "the sample is NaN");
+        if (auto d = walker_.diag(RuleId::non_finite_sample, value.span))
+            d.at(walker_.value_pointer()).says("the sample is NaN");
     } else if (std::isinf(value.number)) {
         // `Infinity` as written, or a number beyond double range (1.8e308), which Gson, like
         // Double.parseDouble, reads as an infinity.
-        walker_.report(RuleId::non_finite_sample, value.span, walker_.value_pointer(),
-                       value.text.find('I') != std::string_view::npos
-                           ? std::string("the sample is infinite")
-                           : fmt::format("the sample `{}` is beyond double range, so infinite",
-                                         shown(value.text)));
+        if (auto d = walker_.diag(RuleId::non_finite_sample, value.span))
+            d.at(walker_.value_pointer())
+                .says("{}", value.text.find('I') != std::string_view::npos
+                                ? std::string("the sample is infinite")
+                                : fmt::format("the sample `{}` is beyond double range, so infinite",
+                                              shown(value.text)));
     } else {
-        walker_.report(
-            RuleId::sample_out_of_range, value.span, walker_.value_pointer(),
-            fmt::format("the sample `{}` is beyond float range",
-                        value.quoted ? fmt::format("{}", value.number) : std::string(value.text)));
+        if (auto d = walker_.diag(RuleId::sample_out_of_range, value.span))
+            d.at(walker_.value_pointer())
+                .says("the sample `{}` is beyond float range",
+                      value.quoted ? fmt::format("{}", value.number) : std::string(value.text));
     }
 }
 
@@ -146,13 +147,13 @@ void Handler::end_track() {
     if (track_.variable) {
         const auto v = static_cast<std::size_t>(*track_.variable);
         if (track_list_.variables & bit(*track_.variable)) {
-            Diagnostic* d = walker_.report(
-                RuleId::duplicate_variable, track_.variable_span,
-                walker_.container_pointer() + "/variable",
-                fmt::format("`{}` is animated twice for joint `{}`",
-                            variable_name(*track_.variable), shown(current_joint_clip_name_)));
-            if (d)
+            DiagnosticBuilder d = walker_.diag(RuleId::duplicate_variable, track_.variable_span);
+            if (d) {
+                d.at(walker_.container_pointer() + "/variable")
+                    .says("`{}` is animated twice for joint `{}`", variable_name(*track_.variable),
+                          shown(current_joint_clip_name_));
                 d->related.push_back(Related::at(track_list_.first_span[v], "first animated here"));
+            }
         } else {
             track_list_.variables |= bit(*track_.variable);
             track_list_.first_span[v] = track_.variable_span;
@@ -160,13 +161,9 @@ void Handler::end_track() {
         }
     }
     if (track_.interpolation == Interpolation::linear && track_.sample_count == 1) {
-        clip_.pending_single_sample_linear.push_back(walker_.make_diagnostic(
-            RuleId::single_sample_linear, track_.samples_span,
-            walker_.container_pointer() + "/samples",
-            fmt::format("`{}` of joint `{}` is `linear` with a single sample in clip `{}`, "
-                        "which does not loop",
-                        track_.variable ? variable_name(*track_.variable) : "the variable",
-                        shown(current_joint_clip_name_), shown(clip_.name))));
+        clip_.single_sample_linear.push_back({track_.samples_span,
+                                              walker_.container_pointer() + "/samples",
+                                              track_.variable, current_joint_clip_name_});
     }
     if (current_joint_clip_ && track_.variable && track_.interpolation) {
         current_joint_clip_->tracks.push_back(
@@ -183,19 +180,19 @@ void Handler::end_track_list() {
     const std::uint32_t vars = track_list_.variables;
     const std::size_t angle = static_cast<std::size_t>(Variable::angle);
     if ((vars & bit(Variable::angle)) && !(vars & kAxisBits)) {
-        walker_.report(RuleId::angle_without_axis, track_list_.first_span[angle],
-                       track_pointer(track_list_.first_track[angle]),
-                       fmt::format("joint `{}` animates `angle` but has no axis",
-                                   shown(current_joint_clip_name_)));
+        if (auto d = walker_.diag(RuleId::angle_without_axis, track_list_.first_span[angle]))
+            d.at(track_pointer(track_list_.first_track[angle]))
+                .says("joint `{}` animates `angle` but has no axis",
+                      shown(current_joint_clip_name_));
     }
     if ((vars & kAxisBits) && !(vars & bit(Variable::angle))) {
         for (Variable axis : {Variable::axis_x, Variable::axis_y, Variable::axis_z}) {
             if (!(vars & bit(axis))) continue;
             const auto a = static_cast<std::size_t>(axis);
-            walker_.report(RuleId::axis_without_angle, track_list_.first_span[a],
-                           track_pointer(track_list_.first_track[a]),
-                           fmt::format("joint `{}` animates `{}` but no `angle`",
-                                       shown(current_joint_clip_name_), variable_name(axis)));
+            if (auto d = walker_.diag(RuleId::axis_without_angle, track_list_.first_span[a]))
+                d.at(track_pointer(track_list_.first_track[a]))
+                    .says("joint `{}` animates `{}` but no `angle`",
+                          shown(current_joint_clip_name_), variable_name(axis));
             break;
         }
     }

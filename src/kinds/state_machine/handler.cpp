@@ -71,8 +71,8 @@ void Handler::scalar(NodeId slot, const json::Scalar& value) {
             break;
         case Node::clip:
             if (value.kind == json::JsonKind::number) {
-                walker_.report(RuleId::invalid_clip, value.span, walker_.value_pointer(),
-                               "a clip cannot be a number");
+                if (auto d = walker_.diag(RuleId::invalid_clip, value.span))
+                    d.at(walker_.value_pointer()).says("a clip cannot be a number");
                 break;
             }
             attach_clip(clip_from_string(value));
@@ -82,8 +82,9 @@ void Handler::scalar(NodeId slot, const json::Scalar& value) {
             break;
         case Node::event:
             if (value.kind == json::JsonKind::boolean) {
-                walker_.report(RuleId::wrong_kind, value.span, walker_.value_pointer(),
-                               "expected a string for the trigger event, found a boolean");
+                if (auto d = walker_.diag(RuleId::wrong_kind, value.span))
+                    d.at(walker_.value_pointer())
+                        .says("expected a string for the trigger event, found a boolean");
             } else if (!pending_.empty()) {
                 pending_.back().clip.event = valid_utf8(value.text);
                 facts_.trigger_events.push_back({pending_.back().clip.event,
@@ -103,9 +104,10 @@ void Handler::scalar(NodeId slot, const json::Scalar& value) {
             // fails the load (inside an array, it is read as its text).
             if (value.kind != json::JsonKind::string &&
                 node_of(walker_.top().node) == Node::transitions) {
-                walker_.report(RuleId::wrong_kind, value.span, walker_.value_pointer(),
-                               fmt::format("expected a state name or an array of them, found {}",
-                                           json::kind_name(value.kind)));
+                if (auto d = walker_.diag(RuleId::wrong_kind, value.span))
+                    d.at(walker_.value_pointer())
+                        .says("expected a state name or an array of them, found {}",
+                              json::kind_name(value.kind));
                 break;
             }
             machine_.transitions.emplace_back(from_key_, valid_utf8(value.text));

@@ -29,9 +29,10 @@ bool contains(const std::vector<std::string_view>& names, std::string_view name)
 
 // The help of a name that names nothing: the close name, else the names there are (`what`:
 // "states", "clips", ...), so that the help always says what to write.
-void suggest(Diagnostic* d, std::string_view written, const std::vector<std::string_view>& names,
-             std::string_view what, std::string_view otherwise = {}) {
-    if (d == nullptr) return;
+void suggest(const DiagnosticBuilder& d, std::string_view written,
+             const std::vector<std::string_view>& names, std::string_view what,
+             std::string_view otherwise = {}) {
+    if (!d) return;
     if (auto best = closest_name(written, names)) {
         d->help = fmt::format("did you mean `{}`?", shown(*best));
         return;
@@ -61,23 +62,23 @@ void Handler::check_states() {
             if (usable.insert(state.name).second) facts_.states.push_back(state.name);
             continue;
         }
-        Diagnostic* d = walker_.report(
-            RuleId::state_without_clip, state.span, state.pointer,
-            fmt::format("state `{}` has no clip of the same name", shown(state.name)));
-        if (d != nullptr) {
+        DiagnosticBuilder d = walker_.diag(RuleId::state_without_clip, state.span);
+        if (d) {
+            d.at(state.pointer).says("state `{}` has no clip of the same name", shown(state.name));
             d->help = fmt::format("add `\"{}\": \"#identity\"` (or its animation) to `clips`",
                                   shown(state.name));
         }
     }
     if (!start_ || !states_seen_) return;
     if (!contains(states, start_->name)) {
-        Diagnostic* d = walker_.report(
-            RuleId::unknown_start_state, start_->span, start_->pointer,
-            fmt::format("the start state `{}` is not in `states`", shown(start_->name)));
+        DiagnosticBuilder d = walker_.diag(RuleId::unknown_start_state, start_->span);
+        if (d)
+            d.at(start_->pointer)
+                .says("the start state `{}` is not in `states`", shown(start_->name));
         suggest(d, start_->name, states, "states");
     } else if (!contains(clips, start_->name)) {
-        walker_.report(RuleId::unknown_start_state, start_->span, start_->pointer,
-                       fmt::format("the start state `{}` has no clip", shown(start_->name)));
+        if (auto d = walker_.diag(RuleId::unknown_start_state, start_->span))
+            d.at(start_->pointer).says("the start state `{}` has no clip", shown(start_->name));
     }
 }
 
@@ -85,9 +86,10 @@ void Handler::check_transitions() {
     const std::vector<std::string_view> states = names_of(state_names_);
     for (const Named& from : from_names_) {
         if (contains(states, from.name)) continue;
-        Diagnostic* d = walker_.report(
-            RuleId::transition_from_unknown_state, from.span, from.pointer,
-            fmt::format("`{}` is not a state: its transitions are never used", shown(from.name)));
+        DiagnosticBuilder d = walker_.diag(RuleId::transition_from_unknown_state, from.span);
+        if (d)
+            d.at(from.pointer)
+                .says("`{}` is not a state: its transitions are never used", shown(from.name));
         suggest(d, from.name, states, "states", "; or delete the entry");
     }
     std::vector<std::string_view> usable(facts_.states.begin(), facts_.states.end());
@@ -95,11 +97,15 @@ void Handler::check_transitions() {
         facts_.transitions.emplace_back(target.owner, target.name);
         if (contains(usable, target.name)) continue;
         const bool listed = contains(states, target.name);
-        Diagnostic* d = walker_.report(
-            RuleId::transition_to_unknown_state, target.span, target.pointer,
-            listed ? fmt::format("the transition target `{}` has no clip", shown(target.name))
-                   : fmt::format("the transition target `{}` is not a state", shown(target.name)));
-        if (!listed) suggest(d, target.name, states, "states", "; or add it to `states`, with a clip");
+        DiagnosticBuilder d = walker_.diag(RuleId::transition_to_unknown_state, target.span);
+        if (d)
+            d.at(target.pointer)
+                .says("{}", listed ? fmt::format("the transition target `{}` has no clip",
+                                                 shown(target.name))
+                                   : fmt::format("the transition target `{}` is not a state",
+                                                 shown(target.name)));
+        if (!listed)
+            suggest(d, target.name, states, "states", "; or add it to `states`, with a clip");
     }
 }
 
@@ -107,14 +113,13 @@ void Handler::check_clip_references() {
     const std::vector<std::string_view> clips = names_of(clip_names_);
     for (const Reference& ref : clip_refs_) {
         if (ref.name.empty()) {
-            walker_.report(RuleId::undefined_clip, ref.span, ref.pointer,
-                           "a bare `#` names no clip");
+            if (auto d = walker_.diag(RuleId::undefined_clip, ref.span))
+                d.at(ref.pointer).says("a bare `#` names no clip");
             continue;
         }
         if (contains(clips, ref.name)) continue;
-        Diagnostic* d =
-            walker_.report(RuleId::undefined_clip, ref.span, ref.pointer,
-                           fmt::format("`#{}` names no clip of this file", shown(ref.name)));
+        DiagnosticBuilder d = walker_.diag(RuleId::undefined_clip, ref.span);
+        if (d) d.at(ref.pointer).says("`#{}` names no clip of this file", shown(ref.name));
         suggest(d, ref.name, clips, "clips", "; or add the clip");
     }
 }
@@ -132,10 +137,11 @@ void Handler::check_parameter_references() {
         if (contains(defined, ref.name)) continue;
         if (options_.asm_parameters_declared) {
             if (contains(known, ref.name)) continue;
-            Diagnostic* d = walker_.report(
-                RuleId::undefined_parameter, ref.span, ref.pointer,
-                fmt::format("`#{}` is defined neither in `parameters` nor in `asm-parameters`",
-                            shown(ref.name)));
+            DiagnosticBuilder d = walker_.diag(RuleId::undefined_parameter, ref.span);
+            if (d)
+                d.at(ref.pointer)
+                    .says("`#{}` is defined neither in `parameters` nor in `asm-parameters`",
+                          shown(ref.name));
             suggest(d, ref.name, known, "known parameters", "; or add it to `asm-parameters`");
             continue;
         }
@@ -147,11 +153,11 @@ void Handler::check_parameter_references() {
         names += fmt::format("{}`#{}`", names.empty() ? "" : ", ", shown(ref->name));
         toml += fmt::format("{}\"{}\"", toml.empty() ? "" : ", ", shown(ref->name));
     }
-    Diagnostic* d = walker_.report(
-        RuleId::parameter_from_code, from_code.front()->span, from_code.front()->pointer,
-        fmt::format("{} {} not defined in `parameters`: the mod's code must supply {}", names,
-                    from_code.size() == 1 ? "is" : "are", from_code.size() == 1 ? "it" : "them"));
-    if (d == nullptr) return;
+    DiagnosticBuilder d = walker_.diag(RuleId::parameter_from_code, from_code.front()->span);
+    if (!d) return;
+    d.at(from_code.front()->pointer)
+        .says("{} {} not defined in `parameters`: the mod's code must supply {}", names,
+              from_code.size() == 1 ? "is" : "are", from_code.size() == 1 ? "it" : "them");
     d->help = fmt::format(
         "if the code passes {} to loadASM, declare {} in armlint.toml: asm-parameters = [{}]",
         from_code.size() == 1 ? "it" : "them", from_code.size() == 1 ? "it" : "them", toml);
@@ -184,11 +190,13 @@ void Handler::check_cycles() {
             for (const std::string& member : seen)
                 reported.insert(member);
             reported.insert(ref.owner);
-            walker_.report(RuleId::reference_cycle, ref.span, ref.pointer,
-                           ref.name == ref.owner
-                               ? fmt::format("the {} `{}` refers to itself", what, shown(ref.owner))
-                               : fmt::format("`#{}` leads back to the {} `{}` that refers to it",
-                                             shown(ref.name), what, shown(ref.owner)));
+            if (auto d = walker_.diag(RuleId::reference_cycle, ref.span))
+                d.at(ref.pointer)
+                    .says("{}",
+                          ref.name == ref.owner
+                              ? fmt::format("the {} `{}` refers to itself", what, shown(ref.owner))
+                              : fmt::format("`#{}` leads back to the {} `{}` that refers to it",
+                                            shown(ref.name), what, shown(ref.owner)));
         }
     };
     check(clip_refs_, "clip");
@@ -199,10 +207,11 @@ void Handler::check_identity_names() {
     auto check = [&](const std::vector<Named>& names, std::string_view what) {
         for (const Named& n : names) {
             if (n.name != "identity") continue;
-            walker_.report(RuleId::unreachable_identity_name, n.span, n.pointer,
-                           fmt::format("`#identity` always means the identity {}: this {} can "
-                                       "never be referenced",
-                                       what, what));
+            if (auto d = walker_.diag(RuleId::unreachable_identity_name, n.span))
+                d.at(n.pointer).says(
+                    "`#identity` always means the identity {}: this {} can "
+                    "never be referenced",
+                    what, what);
         }
     };
     check(clip_names_, "clip");

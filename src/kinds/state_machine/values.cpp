@@ -36,10 +36,10 @@ ClipNode Handler::clip_from_string(const json::Scalar& value) {
             {ref->location, ref->clip, value.span, walker_.value_pointer(), {}, {}});
         return clip;
     }
-    Diagnostic* d = walker_.report(
-        RuleId::clip_without_at, value.span, walker_.value_pointer(),
-        fmt::format("the clip `{}` has no `@<clip>` and no leading `#`", shown(text)));
-    if (d != nullptr) {
+    DiagnosticBuilder d = walker_.diag(RuleId::clip_without_at, value.span);
+    if (d) {
+        d.at(walker_.value_pointer())
+            .says("the clip `{}` has no `@<clip>` and no leading `#`", shown(text));
         d->help = fmt::format(
             "name one of the model's clips, `{}@<clip>`, or write `#<name>` "
             "for a clip of this file",
@@ -53,9 +53,9 @@ TimeValue Handler::time_from_scalar(const json::Scalar& value) {
     tv.offset = value.span.begin;
     if (value.kind == json::JsonKind::number) {
         if (!std::isfinite(value.number)) {
-            walker_.report(RuleId::invalid_time_value, value.span, walker_.value_pointer(),
-                           fmt::format("`{}` is not a time value: Gson reads it as a string",
-                                       shown(value.text)));
+            if (auto d = walker_.diag(RuleId::invalid_time_value, value.span))
+                d.at(walker_.value_pointer())
+                    .says("`{}` is not a time value: Gson reads it as a string", shown(value.text));
         }
         tv.constant = static_cast<float>(value.number);
         return tv;
@@ -73,25 +73,20 @@ TimeValue Handler::time_from_scalar(const json::Scalar& value) {
                                    in_parameters_ ? parameter_key_ : std::string()});
         return tv;
     }
-    Diagnostic* d = nullptr;
+    DiagnosticBuilder d = walker_.diag(RuleId::invalid_time_value, value.span);
+    if (!d) return tv;
+    d.at(walker_.value_pointer());
     if (const std::optional<double> number = java_parse_double(text)) {
-        d = walker_.report(RuleId::invalid_time_value, value.span, walker_.value_pointer(),
-                           fmt::format("`\"{}\"` is a number in quotes: a time value string must "
-                                       "start with `#`",
-                                       shown(text)));
-        if (d != nullptr)
-            d->help = fmt::format("write the number without quotes: `{}`", shown(text));
+        d.says("`\"{}\"` is a number in quotes: a time value string must start with `#`",
+               shown(text));
+        d->help = fmt::format("write the number without quotes: `{}`", shown(text));
         // Forge fails on the file, and the number has one evident meaning.
         if (const std::optional<std::string> literal = fix::json_number_literal(text, *number)) {
-            fix::attach(d, fix::one_edit(Applicability::safe, Edit::replace(value.span, *literal)));
+            d->fix = fix::one_edit(Applicability::safe, Edit::replace(value.span, *literal));
         }
     } else {
-        d = walker_.report(RuleId::invalid_time_value, value.span, walker_.value_pointer(),
-                           fmt::format("`\"{}\"` is not a time value", shown(text)));
-        if (d != nullptr) {
-            d->help =
-                fmt::format("a parameter is written `#{}`; a constant is a number", shown(text));
-        }
+        d.says("`\"{}\"` is not a time value", shown(text));
+        d->help = fmt::format("a parameter is written `#{}`; a constant is a number", shown(text));
     }
     return tv;
 }
@@ -109,11 +104,12 @@ void Handler::head(bool is_clip, const json::Scalar& value) {
                               : ClipNode::Form::trigger_positive;
             return;
         }
-        Diagnostic* d = walker_.report(RuleId::invalid_clip, value.span, walker_.value_pointer(),
-                                       value.kind == json::JsonKind::string
-                                           ? fmt::format("`{}` is not a clip form", shown(text))
-                                           : "a clip array must start with its form's name");
-        if (d != nullptr) {
+        DiagnosticBuilder d = walker_.diag(RuleId::invalid_clip, value.span);
+        if (d) {
+            d.at(walker_.value_pointer())
+                .says("{}", value.kind == json::JsonKind::string
+                                ? fmt::format("`{}` is not a clip form", shown(text))
+                                : "a clip array must start with its form's name");
             d->help = did_you_mean(text, kClipHeads, "a clip array starts with one of ");
             d->note = "The form names are case-sensitive.";
         }
@@ -128,12 +124,13 @@ void Handler::head(bool is_clip, const json::Scalar& value) {
         p.value.operators = text;
         return;
     }
-    Diagnostic* d = walker_.report(
-        RuleId::invalid_time_value, value.span, walker_.value_pointer(),
-        value.kind == json::JsonKind::string
-            ? fmt::format("`{}` is neither `compose` nor a string of operators", shown(text))
-            : "a time value array must start with `compose` or its operators");
-    if (d != nullptr) {
+    DiagnosticBuilder d = walker_.diag(RuleId::invalid_time_value, value.span);
+    if (d) {
+        d.at(walker_.value_pointer())
+            .says("{}", value.kind == json::JsonKind::string
+                            ? fmt::format("`{}` is neither `compose` nor a string of operators",
+                                          shown(text))
+                            : "a time value array must start with `compose` or its operators");
         d->help = "the operators are + - * / m M r R f F, one argument for each";
     }
 }
@@ -143,9 +140,9 @@ void Handler::check_arity(const json::Frame& frame, Pending& p) {
     const std::uint32_t elements = frame.count;
     const RuleId rule = p.is_clip ? RuleId::invalid_clip : RuleId::invalid_time_value;
     if (elements == 0) {
-        walker_.report(
-            rule, span, walker_.container_pointer(),
-            fmt::format("an empty array is not a {}", p.is_clip ? "clip" : "time value"));
+        if (auto d = walker_.diag(rule, span))
+            d.at(walker_.container_pointer())
+                .says("an empty array is not a {}", p.is_clip ? "clip" : "time value");
         return;
     }
     if (frame.field < 0) return;  // the head was reported
@@ -154,26 +151,30 @@ void Handler::check_arity(const json::Frame& frame, Pending& p) {
     if (form.head_pattern != nullptr) {
         const std::size_t operators = p.value.operators.size();
         if (arguments < operators) {
-            Diagnostic* d = walker_.report(
-                RuleId::missing_operator_argument, span, walker_.container_pointer(),
-                fmt::format("`{}` has {} operators but {} argument{}", shown(p.value.operators),
-                            operators, arguments, arguments == 1 ? "" : "s"));
-            if (d != nullptr) d->help = "give one argument per operator character";
+            DiagnosticBuilder d = walker_.diag(RuleId::missing_operator_argument, span);
+            if (d) {
+                d.at(walker_.container_pointer())
+                    .says("`{}` has {} operators but {} argument{}", shown(p.value.operators),
+                          operators, arguments, arguments == 1 ? "" : "s");
+                d->help = "give one argument per operator character";
+            }
         } else if (arguments > operators) {
             const std::size_t extra = arguments - operators;
-            walker_.report(
-                RuleId::extra_operator_argument, span, walker_.container_pointer(),
-                fmt::format("`{}` uses {} argument{}; {} more {} ignored", shown(p.value.operators),
-                            operators, operators == 1 ? "" : "s", extra,
-                            extra == 1 ? "is" : "are"));
+            if (auto d = walker_.diag(RuleId::extra_operator_argument, span))
+                d.at(walker_.container_pointer())
+                    .says("`{}` uses {} argument{}; {} more {} ignored", shown(p.value.operators),
+                          operators, operators == 1 ? "" : "s", extra, extra == 1 ? "is" : "are");
         }
         return;
     }
     if (arguments != form.arguments.size()) {
-        Diagnostic* d = walker_.report(rule, span, walker_.container_pointer(),
-                                       fmt::format("`{}` takes exactly {} arguments, found {}",
-                                                   form.head, form.arguments.size(), arguments));
-        if (d != nullptr) d->help = std::string(form.description);
+        DiagnosticBuilder d = walker_.diag(rule, span);
+        if (d) {
+            d.at(walker_.container_pointer())
+                .says("`{}` takes exactly {} arguments, found {}", form.head, form.arguments.size(),
+                      arguments);
+            d->help = std::string(form.description);
+        }
     }
 }
 
