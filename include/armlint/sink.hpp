@@ -1,6 +1,7 @@
-// The one way into a report. Every diagnostic a check makes passes through a DiagnosticSink, in
-// this order: the policy (is the rule on for this file, at which severity), then the per-file
-// cap (kept, or only counted), and only what is kept is later placed at a line:column. Errors
+// The one way into a report. Every diagnostic a check makes is asked of a DiagnosticSink before
+// any of it is built, and decided in this order: the policy (is the rule on for this file, at
+// which severity), then the per-file cap (kept, or only counted). Only what is kept is then
+// worded by its maker, and later placed at a line:column; a counted one costs a counter. Errors
 // are never capped, so no error can be hidden by the warnings in front of it; every count a run
 // prints (summary, exit status, --max-warnings, --statistics) includes what the cap did not keep.
 #pragma once
@@ -33,7 +34,6 @@ class DiagnosticBuilder {
     explicit operator bool() const { return kept_ != nullptr; }
     Diagnostic* operator->() const { return kept_; }
     Diagnostic& operator*() const { return *kept_; }
-    Diagnostic* get() const { return kept_; }
 
     // The JSON pointer of the value or key at fault.
     DiagnosticBuilder& at(std::string pointer) {

@@ -96,13 +96,8 @@ void Handler::on_event_time(const json::Frame& map, std::string_view key, json::
     if (same != SIZE_MAX) {
         if (auto d = walker_.diag(RuleId::duplicate_event_time, span)) {
             d.at(walker_.value_pointer())
-                .says("{}",
-                      collapses
-                          ? fmt::format("the event time `{}` is the same float as an earlier one",
-                                        shown(key))
-                          : fmt::format("the event time `{}` fires at the same instant as an "
-                                        "earlier one",
-                                        shown(key)));
+                .says("the event time `{}` {} as an earlier one", shown(key),
+                      collapses ? "is the same float" : "fires at the same instant");
             d->related.push_back(Related::at(Span::string_token(clip_.event_key_ends[same]),
                                              "the earlier event time"));
             if (!collapses) {

@@ -103,14 +103,16 @@ void Handler::on_weight(const json::Scalar& value) {
         if (auto d = walker_.diag(RuleId::non_finite_weight, span))
             d.at(walker_.value_pointer()).says("the weight is NaN");
     } else if (std::isinf(weight)) {
-        if (auto d = walker_.diag(RuleId::non_finite_weight, span))
-            d.at(walker_.value_pointer())
-                .says("{}", !std::isinf(value.number)
-                                ? fmt::format("the weight `{}` is beyond float range", written())
-                            : value.text.find('I') != std::string_view::npos
-                                ? std::string("the weight is infinite")
-                                : fmt::format("the weight `{}` is beyond double range, so infinite",
-                                              shown(value.text)));
+        DiagnosticBuilder d = walker_.diag(RuleId::non_finite_weight, span);
+        if (!d) return;
+        d.at(walker_.value_pointer());
+        if (!std::isinf(value.number)) {
+            d.says("the weight `{}` is beyond float range", written());
+        } else if (value.text.find('I') != std::string_view::npos) {
+            d.says("the weight is infinite");
+        } else {
+            d.says("the weight `{}` is beyond double range, so infinite", shown(value.text));
+        }
     } else if (weight == 0) {
         if (auto d = walker_.diag(RuleId::zero_weight, span))
             d.at(walker_.value_pointer()).says("the weight is 0");

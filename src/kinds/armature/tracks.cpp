@@ -119,12 +119,14 @@ void Handler::on_sample(const json::Scalar& value) {
     } else if (std::isinf(value.number)) {
         // `Infinity` as written, or a number beyond double range (1.8e308), which Gson, like
         // Double.parseDouble, reads as an infinity.
-        if (auto d = walker_.diag(RuleId::non_finite_sample, value.span))
-            d.at(walker_.value_pointer())
-                .says("{}", value.text.find('I') != std::string_view::npos
-                                ? std::string("the sample is infinite")
-                                : fmt::format("the sample `{}` is beyond double range, so infinite",
-                                              shown(value.text)));
+        DiagnosticBuilder d = walker_.diag(RuleId::non_finite_sample, value.span);
+        if (!d) return;
+        d.at(walker_.value_pointer());
+        if (value.text.find('I') != std::string_view::npos) {
+            d.says("the sample is infinite");
+        } else {
+            d.says("the sample `{}` is beyond double range, so infinite", shown(value.text));
+        }
     } else {
         if (auto d = walker_.diag(RuleId::sample_out_of_range, value.span))
             d.at(walker_.value_pointer())

@@ -100,10 +100,8 @@ void Handler::check_transitions() {
         DiagnosticBuilder d = walker_.diag(RuleId::transition_to_unknown_state, target.span);
         if (d)
             d.at(target.pointer)
-                .says("{}", listed ? fmt::format("the transition target `{}` has no clip",
-                                                 shown(target.name))
-                                   : fmt::format("the transition target `{}` is not a state",
-                                                 shown(target.name)));
+                .says("the transition target `{}` {}", shown(target.name),
+                      listed ? "has no clip" : "is not a state");
         if (!listed)
             suggest(d, target.name, states, "states", "; or add it to `states`, with a clip");
     }
@@ -190,13 +188,15 @@ void Handler::check_cycles() {
             for (const std::string& member : seen)
                 reported.insert(member);
             reported.insert(ref.owner);
-            if (auto d = walker_.diag(RuleId::reference_cycle, ref.span))
-                d.at(ref.pointer)
-                    .says("{}",
-                          ref.name == ref.owner
-                              ? fmt::format("the {} `{}` refers to itself", what, shown(ref.owner))
-                              : fmt::format("`#{}` leads back to the {} `{}` that refers to it",
-                                            shown(ref.name), what, shown(ref.owner)));
+            DiagnosticBuilder d = walker_.diag(RuleId::reference_cycle, ref.span);
+            if (!d) continue;
+            d.at(ref.pointer);
+            if (ref.name == ref.owner) {
+                d.says("the {} `{}` refers to itself", what, shown(ref.owner));
+            } else {
+                d.says("`#{}` leads back to the {} `{}` that refers to it", shown(ref.name), what,
+                       shown(ref.owner));
+            }
         }
     };
     check(clip_refs_, "clip");

@@ -104,12 +104,13 @@ void Handler::head(bool is_clip, const json::Scalar& value) {
                               : ClipNode::Form::trigger_positive;
             return;
         }
-        DiagnosticBuilder d = walker_.diag(RuleId::invalid_clip, value.span);
-        if (d) {
-            d.at(walker_.value_pointer())
-                .says("{}", value.kind == json::JsonKind::string
-                                ? fmt::format("`{}` is not a clip form", shown(text))
-                                : "a clip array must start with its form's name");
+        if (DiagnosticBuilder d = walker_.diag(RuleId::invalid_clip, value.span)) {
+            d.at(walker_.value_pointer());
+            if (value.kind == json::JsonKind::string) {
+                d.says("`{}` is not a clip form", shown(text));
+            } else {
+                d.says("a clip array must start with its form's name");
+            }
             d->help = did_you_mean(text, kClipHeads, "a clip array starts with one of ");
             d->note = "The form names are case-sensitive.";
         }
@@ -124,13 +125,13 @@ void Handler::head(bool is_clip, const json::Scalar& value) {
         p.value.operators = text;
         return;
     }
-    DiagnosticBuilder d = walker_.diag(RuleId::invalid_time_value, value.span);
-    if (d) {
-        d.at(walker_.value_pointer())
-            .says("{}", value.kind == json::JsonKind::string
-                            ? fmt::format("`{}` is neither `compose` nor a string of operators",
-                                          shown(text))
-                            : "a time value array must start with `compose` or its operators");
+    if (DiagnosticBuilder d = walker_.diag(RuleId::invalid_time_value, value.span)) {
+        d.at(walker_.value_pointer());
+        if (value.kind == json::JsonKind::string) {
+            d.says("`{}` is neither `compose` nor a string of operators", shown(text));
+        } else {
+            d.says("a time value array must start with `compose` or its operators");
+        }
         d->help = "the operators are + - * / m M r R f F, one argument for each";
     }
 }
