@@ -17,17 +17,11 @@ std::string_view applicability_name(Applicability a) {
 
 namespace armlint::fix {
 
-namespace {}  // namespace
-
 Fix one_edit(Applicability applicability, Edit edit) {
     Fix fix;
     fix.applicability = applicability;
     fix.edits.push_back(std::move(edit));
     return fix;
-}
-
-void attach(Diagnostic* d, Fix fix) {
-    if (d != nullptr) d->fix = std::move(fix);
 }
 
 std::optional<std::string> json_number_literal(std::string_view written, double value) {

@@ -13,9 +13,6 @@ namespace armlint::fix {
 
 // A fix of one edit.
 Fix one_edit(Applicability applicability, Edit edit);
-// Attaches `fix` to `d` when `d` was kept (report() returns nullptr for diagnostics it only
-// counts).
-void attach(Diagnostic* d, Fix fix);
 
 // `text` as a JSON string literal, quotes included: the one JSON string escaper
 // (report/escape.hpp), named here too because check sites spell it `fix::json_string`.

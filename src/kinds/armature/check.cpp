@@ -28,10 +28,12 @@ FileCheck check(Source& source, const json::LenientReading* lenient, const Check
     out.facts.of = walker.handler().take_facts();
     if (options.kept_in_other_folder && walker.syntax_ok()) {
         const std::size_t begin = walker.root_begin();
-        out.sink.add(rule_diagnostic(RuleId::armature_outside_armatures,
-                                     Span::exact_range(begin, begin + 1),
-                                     "this is an armature, kept outside `armatures/`; it is "
-                                     "checked as one, but Forge never loads it from here"));
+        if (auto d = out.sink.diag(RuleId::armature_outside_armatures,
+                                   Span::exact_range(begin, begin + 1))) {
+            d.says(
+                "this is an armature, kept outside `armatures/`; it is checked as one, but "
+                "Forge never loads it from here");
+        }
     }
     if (options.build_armature && walker.syntax_ok()) out.armature = walker.handler().take_model();
     return out;

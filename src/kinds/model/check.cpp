@@ -59,9 +59,11 @@ FileCheck check(Source& source, const json::LenientReading* lenient, const Check
     // armature that needs the model is not blamed for it (M605 is for a model armlint cannot
     // read at all).
     for (Diagnostic& d : found) {
-        if (!out.sink.admit(d.rule)) continue;
+        DiagnosticBuilder kept = out.sink.diag(d.rule, d.span);
+        if (!kept) continue;
         facts.problem_reported = true;
-        out.sink.keep(std::move(d));
+        d.severity = kept->severity;
+        *kept = std::move(d);
     }
     return out;
 }

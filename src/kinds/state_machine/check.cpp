@@ -16,7 +16,8 @@ FileCheck check_machine(Source& source, const json::LenientReading* lenient,
                         const CheckOptions& options, std::optional<Span> found_in_armatures) {
     FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
     if (found_in_armatures) {
-        out.sink.add(rule_diagnostic(RuleId::asm_file, *found_in_armatures, kNotAnArmature));
+        if (auto d = out.sink.diag(RuleId::asm_file, *found_in_armatures))
+            d.says("{}", kNotAnArmature);
     }
     json::ChunkedStream stream(source, options.chunk_size);
     HandlerOptions handler_options{options.asm_parameters_declared, &options.asm_parameters};
@@ -26,8 +27,9 @@ FileCheck check_machine(Source& source, const json::LenientReading* lenient,
     walker.run(stream);
     if (options.kept_in_other_folder && !found_in_armatures && walker.syntax_ok()) {
         const std::size_t begin = walker.root_begin();
-        out.sink.add(
-            rule_diagnostic(RuleId::asm_file, Span::exact_range(begin, begin + 1), kNotAnArmature));
+        if (auto d = out.sink.diag(RuleId::asm_file, Span::exact_range(begin, begin + 1))) {
+            d.says("{}", kNotAnArmature);
+        }
     }
     out.facts.kind = FileKind::state_machine;
     out.facts.syntax_ok = walker.syntax_ok();
