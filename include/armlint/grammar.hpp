@@ -156,6 +156,9 @@ struct Grammar {
     const Field* find_field(NodeId object, std::string_view key) const;
     // The index in the object's fields of the field holding `value`, or -1.
     int field_index(NodeId object, NodeId value) const;
+    // The key of the object's field holding `value` (the grammar spells every key once):
+    // pointers are built from it, never from a literal.
+    std::string_view key_of(NodeId object, NodeId value) const;
     // The form of a tagged node whose head is `head`, or -1.
     int find_form(NodeId tagged, std::string_view head) const;
 };

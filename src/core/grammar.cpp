@@ -17,6 +17,10 @@ int Grammar::field_index(NodeId object, NodeId value) const {
     return -1;
 }
 
+std::string_view Grammar::key_of(NodeId object, NodeId value) const {
+    return node(object).fields[static_cast<std::size_t>(field_index(object, value))].key;
+}
+
 int Grammar::find_form(NodeId tagged, std::string_view head) const {
     const auto forms = node(tagged).forms;
     for (std::size_t i = 0; i < forms.size(); ++i) {

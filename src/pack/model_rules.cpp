@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <set>
 
+#include "armlint/model_grammar.hpp"
 #include "armlint/plural.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
+#include "json/pointer.hpp"
 
 namespace armlint::pack {
 
@@ -22,6 +24,14 @@ std::string file_name(std::string_view path) {
 
 // A file-level diagnostic points at the first byte.
 const Span kFileStart = Span::exact_range(0, 1);
+
+// The pointer of a model's `parent`, from the model grammar's field table.
+std::string parent_pointer() {
+    std::string pointer;
+    json::append_pointer_token(pointer, model::grammar().key_of(model::id(model::Node::root),
+                                                                model::id(model::Node::parent)));
+    return pointer;
+}
 
 std::string model_name(const PackEntry& model) {
     return "models/" + printable(model.asset.location.path) + ".json";
@@ -257,7 +267,8 @@ void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of
                         model_sink.diag(RuleId::parent_cycle, looped.facts->model().parent_span);
                     if (!d) continue;
                     const PackEntry& next = **(it + 1);
-                    d.at("/parent").says("the parents of `{}` lead back to it", model_name(looped));
+                    d.at(parent_pointer())
+                        .says("the parents of `{}` lead back to it", model_name(looped));
                     d->related.push_back(
                         related_in(next, next.facts->model().parent_span,
                                    fmt::format("{} names its parent here", model_name(next))));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "armlint/utf8.hpp"
+#include "json/pointer.hpp"
 #include "kinds/armature/handler.hpp"
 
 namespace armlint::armature {
@@ -68,11 +69,15 @@ void Handler::end_clip(const json::Frame& frame) {
             DiagnosticBuilder d =
                 walker_.diag(RuleId::non_looping_events_hang,
                              Span::exact_range(clip_.events_begin, clip_.events_begin + 1));
-            if (d)
-                d.at(walker_.container_pointer() + "/events")
+            if (d) {
+                std::string pointer = walker_.container_pointer();
+                json::append_pointer_token(pointer,
+                                           grammar().key_of(id(Node::clip), id(Node::event_map)));
+                d.at(std::move(pointer))
                     .says("clip `{}` does not loop but has {} events", shown(clip_.name),
                           clip_.event_times.size());
-            if (d && !clip_.loop) d->help = "add `\"loop\": true`, or keep one event";
+                if (!clip_.loop) d->help = "add `\"loop\": true`, or keep one event";
+            }
         }
     }
     clip_.single_sample_linear.clear();

@@ -37,9 +37,10 @@ void Handler::check_references() {
         if (declared_joints_.contains(ref.joint)) continue;
         std::string pointer = ref.pointer;
         if (pointer.empty()) {
-            pointer = "/clips";
+            const Grammar& g = grammar();
+            json::append_pointer_token(pointer, g.key_of(id(Node::root), id(Node::clip_map)));
             json::append_pointer_token(pointer, ref.clip);
-            pointer += "/joint_clips";
+            json::append_pointer_token(pointer, g.key_of(id(Node::clip), id(Node::joint_clip_map)));
             json::append_pointer_token(pointer, ref.joint);
         }
         DiagnosticBuilder d =
@@ -61,7 +62,8 @@ void Handler::check_references() {
 void Handler::check_unused_joints() {
     for (const auto& [name, key_end] : declared_joints_) {
         if (animated_joints_.contains(name)) continue;
-        std::string pointer = "/joints";
+        std::string pointer;
+        json::append_pointer_token(pointer, grammar().key_of(id(Node::root), id(Node::joint_map)));
         json::append_pointer_token(pointer, name);
         if (auto d = walker_.diag(RuleId::unused_joint, Span::string_token(key_end)))
             d.at(std::move(pointer)).says("no clip animates joint `{}`", shown(name));

@@ -8,6 +8,7 @@
 #include "armlint/java_numbers.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
+#include "json/pointer.hpp"
 #include "kinds/armature/handler.hpp"
 
 namespace armlint::armature {
@@ -151,7 +152,10 @@ void Handler::end_track() {
         if (track_list_.variables & bit(*track_.variable)) {
             DiagnosticBuilder d = walker_.diag(RuleId::duplicate_variable, track_.variable_span);
             if (d) {
-                d.at(walker_.container_pointer() + "/variable")
+                std::string pointer = walker_.container_pointer();
+                json::append_pointer_token(pointer,
+                                           grammar().key_of(id(Node::track), id(Node::variable)));
+                d.at(std::move(pointer))
                     .says("`{}` is animated twice for joint `{}`", variable_name(*track_.variable),
                           shown(current_joint_clip_name_));
                 d->related.push_back(Related::at(track_list_.first_span[v], "first animated here"));
