@@ -1,7 +1,8 @@
 // THE rule table, kRules below: one entry per rule, in RuleId order (checked at compile time).
 // Its rows are written one family to a file beside the code that emits them
-// (src/<module>/rules_<family>.inc, designated initialisers), included into this one array. Facts about what Forge does come from ../shared/forge-behaviour.md, measured on Forge
-// 1.12.2 and Gson 2.8.0.
+// (src/<module>/rules_<family>.inc, designated initialisers), included into this one array. Facts
+// about what Forge does come from ../shared/forge-behaviour.md, measured on Forge 1.12.2 and
+// Gson 2.8.0.
 #include "armlint/rules.hpp"
 
 #include <algorithm>
@@ -73,35 +74,42 @@ bool iequals(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-std::string example_document(const Rule& rule, std::string_view fragment) {
+ExampleDocument example_placed(const Rule& rule, std::string_view fragment) {
     const std::string_view base = kExampleArmature;
     const std::string_view target = rule.example_target;
-    if (target.empty()) return std::string(fragment);
+    const std::string whole(fragment);
+    if (target.empty()) return {whole, 0, whole.size()};
     constexpr std::string_view kGap = "...";
     const std::size_t target_gap = target.find(kGap);
     if (target_gap == std::string_view::npos) {
         std::string out(base);
         const std::size_t at = out.find(target);
-        if (at != std::string::npos) out.replace(at, target.size(), fragment);
-        return out;
+        if (at == std::string::npos) return {out, 0, 0};
+        out.replace(at, target.size(), fragment);
+        return {out, at, at + fragment.size()};
     }
     // "A...B": from the first A to the first B after it; a fragment "C...D" keeps what was in
     // between, a fragment without "..." replaces all of it.
     const std::string_view before = target.substr(0, target_gap);
     const std::string_view after = target.substr(target_gap + kGap.size());
     const std::size_t from = base.find(before);
-    if (from == std::string_view::npos) return std::string(base);
+    if (from == std::string_view::npos) return {std::string(base), 0, 0};
     const std::size_t middle = from + before.size();
     const std::size_t to = base.find(after, middle);
-    if (to == std::string_view::npos) return std::string(base);
+    if (to == std::string_view::npos) return {std::string(base), 0, 0};
     std::string replacement(fragment);
     if (const std::size_t gap = fragment.find(kGap); gap != std::string_view::npos) {
         replacement = std::string(fragment.substr(0, gap)) +
                       std::string(base.substr(middle, to - middle)) +
                       std::string(fragment.substr(gap + kGap.size()));
     }
-    return std::string(base.substr(0, from)) + replacement +
-           std::string(base.substr(to + after.size()));
+    return {std::string(base.substr(0, from)) + replacement +
+                std::string(base.substr(to + after.size())),
+            from, from + replacement.size()};
+}
+
+std::string example_document(const Rule& rule, std::string_view fragment) {
+    return example_placed(rule, fragment).text;
 }
 
 std::string_view fix_kind_name(FixKind kind) {

@@ -3,6 +3,9 @@
 // tests/schema_validate.py runs the same documents through the JSON Schema.
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include "armlint/rules.hpp"
 #include "support/checking.hpp"
 
@@ -39,6 +42,53 @@ TEST_P(RuleExample, BadFiresAndGoodDoesNot) {
         << rule.code << " fires on its good example:\n"
         << good << "\n"
         << good_checked.describe();
+}
+
+// The object or array that holds offset `at` of a JSON text: [its opening bracket, its closing
+// one]; the whole text when none does.
+std::pair<std::size_t, std::size_t> enclosing_container(const std::string& text, std::size_t at) {
+    std::vector<std::size_t> open;
+    std::size_t begin = 0;
+    bool found = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '"') {
+            for (++i; i < text.size() && text[i] != '"'; ++i)
+                i += text[i] == '\\';
+            continue;
+        }
+        if (i == at && !open.empty() && !found) begin = open.back(), found = true;
+        if (c == '{' || c == '[') open.push_back(i);
+        if ((c == '}' || c == ']') && !open.empty()) {
+            if (found && open.back() == begin) return {begin, i};
+            open.pop_back();
+        }
+    }
+    return {0, text.size()};
+}
+
+// Where a rule fires comes from its own bad example, not from a hand-entered line and column:
+// inside the object or array the fragment edits in the base armature (the base is clean, so
+// nothing outside the edit can be the cause; a rule about what an object lacks, or about its
+// other members, fires on that object).
+TEST_P(RuleExample, BadFiresWhereItsFragmentIs) {
+    const Rule& rule = GetParam();
+    if (rule.id == RuleId::deep_nesting) GTEST_SKIP() << "the example only sketches the nesting";
+    if (rule.kind == RuleKind::pack) GTEST_SKIP() << "tests/pack_test.cpp places pack rules";
+    const ExampleDocument bad = example_placed(rule, rule.bad);
+    ASSERT_LE(bad.begin, bad.end);
+    const auto [from, to] = rule.example_target.empty()
+                                ? std::pair<std::size_t, std::size_t>{0, bad.text.size()}
+                                : enclosing_container(bad.text, bad.begin);
+    const auto checked = check_text(bad.text, testing::options_for_examples(rule.id));
+    bool inside = false;
+    for (const Diagnostic* d : checked.with_code(rule.code)) {
+        const std::size_t at = d->span.start == SpanStart::exact ? d->span.begin : d->span.end;
+        inside |= at >= from && at <= to;
+    }
+    EXPECT_TRUE(inside) << rule.code << " does not fire in [" << from << ", " << to << "] of\n"
+                        << bad.text << "\n"
+                        << checked.describe();
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRules, RuleExample,

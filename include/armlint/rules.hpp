@@ -144,7 +144,14 @@ inline constexpr std::string_view kExampleArmature =
     R"({"variable": "angle", "type": "uniform", "interpolation": "linear", "samples": [0, 90]}]}, )"
     R"("events": {"0.5": "opened"}}}})";
 
-// The whole file a rule's example fragment (its `bad` or `good`) stands for.
+// The whole file a rule's example fragment (its `bad` or `good`) stands for, and where in it the
+// fragment went: [begin, end) holds the edited text (the whole file for whole-file examples).
+struct ExampleDocument {
+    std::string text;
+    std::size_t begin = 0;
+    std::size_t end = 0;
+};
+ExampleDocument example_placed(const Rule& rule, std::string_view fragment);
 std::string example_document(const Rule& rule, std::string_view fragment);
 
 std::span<const Rule> all_rules();
