@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the grammar-driven walker (src/json/walker_report.cpp) emits them, for every kind.
-// Family K: keys and kinds. In RuleId order: a static_assert in src/rules.cpp checks order and
+// Family K: keys and kinds. In RuleId order: a static_assert in src/core/rules.cpp checks order and
 // uniqueness.
 {.id = duplicate_key,
  .code = "K101",

@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the generic walker and the syntax errors (src/json/) emit them, for every kind.
-// Family S: syntax and encoding. In RuleId order: a static_assert in src/rules.cpp checks order and
+// Family S: syntax and encoding. In RuleId order: a static_assert in src/core/rules.cpp checks order and
 // uniqueness.
 {.id = not_json,
  .code = "S001",

@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the pack's model rules emit them (model_rules.cpp). Family M: models, across the
-// pack. In RuleId order: a static_assert in src/rules.cpp checks order and uniqueness.
+// pack. In RuleId order: a static_assert in src/core/rules.cpp checks order and uniqueness.
 {.id = missing_model,
  .code = "M601",
  .name = "missing-model",

@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the armature handler emits them (clips.cpp). Family C: clips. In RuleId order: a
-// static_assert in src/rules.cpp checks order and uniqueness.
+// static_assert in src/core/rules.cpp checks order and uniqueness.
 {.id = missing_loop,
  .code = "C301",
  .name = "missing-loop",

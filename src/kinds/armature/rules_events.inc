@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the armature handler emits them (events.cpp). Family E: events. In RuleId order: a
-// static_assert in src/rules.cpp checks order and uniqueness.
+// static_assert in src/core/rules.cpp checks order and uniqueness.
 {.id = invalid_event_time,
  .code = "E501",
  .name = "invalid-event-time",

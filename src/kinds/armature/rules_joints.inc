@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the armature handler emits them (joints.cpp); J2xx across files are in src/pack/.
-// Family J: joints. In RuleId order: a static_assert in src/rules.cpp checks order and uniqueness.
+// Family J: joints. In RuleId order: a static_assert in src/core/rules.cpp checks order and uniqueness.
 {.id = invalid_element_index,
  .code = "J201",
  .name = "invalid-element-index",

@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the armature handler emits them (tracks.cpp, handler.cpp). Family V: variable clips.
-// In RuleId order: a static_assert in src/rules.cpp checks order and uniqueness.
+// In RuleId order: a static_assert in src/core/rules.cpp checks order and uniqueness.
 {.id = unknown_variable,
  .code = "V401",
  .name = "unknown-variable",

@@ -1,6 +1,6 @@
-// Rows of THE rule table (src/rules.cpp includes this file inside kRules), beside the code that
+// Rows of THE rule table (src/core/rules.cpp includes this file inside kRules), beside the code that
 // emits them: the ASM handler emits A701-A714; src/pack/state_machine_rules.cpp A715-A718. Family
-// A: animation state machines. In RuleId order: a static_assert in src/rules.cpp checks order and
+// A: animation state machines. In RuleId order: a static_assert in src/core/rules.cpp checks order and
 // uniqueness.
 {.id = unknown_start_state,
  .code = "A701",
