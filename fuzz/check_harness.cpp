@@ -22,6 +22,7 @@ Checked check_at(std::string_view bytes, FileKind kind, std::size_t chunk_size) 
     MemorySource source(kPath, std::string(bytes));
     CheckOptions options;
     options.chunk_size = chunk_size;
+    options.build_model_geometry = true;  // the pictures' reading of a model runs too
     FileCheck file = check_file(source, kind, options);
     Checked out;
     out.diagnostics = take_in_file_order(file.sink, out.tally);

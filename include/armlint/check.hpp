@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "armlint/armature.hpp"
+#include "armlint/block_model.hpp"
 #include "armlint/diagnostic.hpp"
 #include "armlint/facts.hpp"
 #include "armlint/grammar.hpp"
@@ -19,8 +20,9 @@
 namespace armlint {
 
 struct CheckOptions {
-    bool build_armature = false;       // keep joints, clips and samples for `armlint sample`
-    bool build_state_machine = false;  // keep an ASM's parameters, clips, states, ...
+    bool build_armature = false;        // keep joints, clips and samples for `armlint sample`
+    bool build_state_machine = false;   // keep an ASM's parameters, clips, states, ...
+    bool build_model_geometry = false;  // keep a model's elements and textures, for pictures
     // The ASM parameters the mod's code supplies (configuration `asm-parameters`). When declared,
     // an undefined `#parameter` not in it is an error (A712) instead of an info (A711).
     bool asm_parameters_declared = false;
@@ -43,6 +45,8 @@ struct FileCheck {
     std::optional<Armature> armature;
     // When asked for, the file is an ASM and it was read to the end.
     std::optional<StateMachine> state_machine;
+    // When asked for, the file is a model whose top-level object was read to its end.
+    std::optional<ModelGeometry> model_geometry;
 };
 
 // Checks `source` as a file of `kind`. An armature that turns out to be an animation state

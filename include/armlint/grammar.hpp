@@ -135,6 +135,11 @@ struct NodeSpec {
     // the stack (rule S008). Values bound by streaming are skipped without recursion.
     bool parsed_as_tree = false;
     std::string_view null_note = {};  // what Forge does with a null here (K104)
+    // false: a value read only for pictures (a block model's element geometry). The walker says
+    // nothing about it (another JSON kind, a null, a number in a string) and hands the kind only
+    // values of the node's own JSON kind, as Minecraft's JsonUtils getters take them: a model's
+    // findings stay what the pack needs of it (kinds/model/check.cpp).
+    bool judged = true;
     // ---- documentation and editor support (the JSON Schema); the checker does not read these.
     std::string_view markdown = {};  // what it does and what Forge does with it (Markdown)
     std::span<const std::string_view> value_docs = {};  // one per entry of `values`

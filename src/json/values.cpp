@@ -34,6 +34,21 @@ std::string_view shape_expectation(Shape shape) {
     }
     return "a value";
 }
+
+// The JSON kind a leaf node takes as it is (null: none, for the containers and `any`).
+JsonKind own_kind(Shape shape) {
+    switch (shape) {
+        case Shape::number:
+            return JsonKind::number;
+        case Shape::boolean:
+            return JsonKind::boolean;
+        case Shape::enumeration:
+        case Shape::text:
+            return JsonKind::string;
+        default:
+            return JsonKind::null;
+    }
+}
 }  // namespace
 
 std::string_view kind_name(JsonKind kind) {
@@ -56,6 +71,7 @@ std::string_view kind_name(JsonKind kind) {
 
 bool WalkerCore::classify(NodeId slot, Scalar& s) {
     const NodeSpec& node = spec(slot);
+    if (!node.judged && s.kind != own_kind(node.shape)) return false;
     switch (node.shape) {
         case Shape::any:
             return false;  // never read
@@ -104,6 +120,7 @@ bool WalkerCore::classify(NodeId slot, Scalar& s) {
 
 void WalkerCore::wrong_kind(NodeId slot, JsonKind kind, Span span) {
     const NodeSpec& node = spec(slot);
+    if (!node.judged) return;
     if (slot == grammar_.root) {
         report(RuleId::top_level_not_object, span, "",
                fmt::format("the top-level value is {}, not an object", kind_name(kind)));
@@ -116,7 +133,7 @@ void WalkerCore::wrong_kind(NodeId slot, JsonKind kind, Span span) {
 
 void WalkerCore::null_value(NodeId slot, Span span) {
     const NodeSpec& node = spec(slot);
-    if (node.shape == Shape::any) return;
+    if (node.shape == Shape::any || !node.judged) return;
     if (slot == grammar_.root) {
         report(RuleId::top_level_not_object, span, "", "the document is the literal `null`");
         return;

@@ -96,6 +96,7 @@ bool WalkerCore::open_container(JsonKind kind, NodeId slot, std::size_t begin) {
             push(slot, FrameMode::object, begin);
             return true;
         case Shape::map:
+            if (!is_object && !s.judged) break;  // JsonUtils takes no [key, value] pairs
             if (is_object) {
                 push(slot, FrameMode::map, begin);
             } else {

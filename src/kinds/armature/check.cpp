@@ -9,7 +9,7 @@
 namespace armlint::armature {
 
 FileCheck check(Source& source, const json::LenientReading* lenient, const CheckOptions& options) {
-    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
+    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}, {}};
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<Handler> walker(stream, grammar(), out.sink, options.build_armature,
                                  options.forge);

@@ -39,16 +39,17 @@ FileRules model_errors(const FileRules* policy = nullptr) {
 FileCheck check(Source& source, const json::LenientReading* lenient, const CheckOptions& options) {
     DiagnosticSink errors(model_errors(), 1);
     json::ChunkedStream stream(source, options.chunk_size);
-    json::Walker<Handler> walker(stream, grammar(), errors);
+    json::Walker<Handler> walker(stream, grammar(), errors, options.build_model_geometry);
     walker.set_max_depth(options.max_depth);
     walker.set_lenient(lenient);
     walker.run(stream);
     FileCheck out{
-        DiagnosticSink(model_errors(&options.rules), options.max_diagnostics), {}, {}, {}};
+        DiagnosticSink(model_errors(&options.rules), options.max_diagnostics), {}, {}, {}, {}};
     out.facts.kind = FileKind::block_model;
     out.facts.syntax_ok = walker.syntax_ok();
     out.facts.read_to_end = walker.read_to_end();
     ModelFacts& facts = out.facts.of.emplace<ModelFacts>(walker.handler().take_facts());
+    out.model_geometry = walker.handler().take_geometry();
     Tally tally;
     std::vector<Diagnostic> found = take_in_file_order(errors, tally);
     if (facts.problem.empty() && !found.empty()) {

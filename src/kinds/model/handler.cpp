@@ -5,6 +5,7 @@
 namespace armlint::model {
 
 void Handler::field(json::Frame& frame, const Field& field, bool) {
+    if (geometry_) geometry_->field(field);
     if (node_of(frame.node) != Node::root) return;
     const Span key = Span::string_token(walker_.offset());
     if (node_of(field.value) == Node::elements) {
@@ -18,8 +19,17 @@ void Handler::field(json::Frame& frame, const Field& field, bool) {
     }
 }
 
+void Handler::open(json::Frame& frame) {
+    if (!geometry_) return;
+    const json::Frame* list = walker_.parent_of_top();
+    geometry_->open(frame, list != nullptr ? list->count : 0);
+}
+
 void Handler::scalar(NodeId slot, const json::Scalar& value) {
-    if (node_of(slot) != Node::parent) return;
+    if (node_of(slot) != Node::parent) {
+        if (geometry_) geometry_->scalar(slot, value);
+        return;
+    }
     facts_.parent_span = value.span;
     if (value.kind == json::JsonKind::string) {
         facts_.parent = valid_utf8(value.text);  // as Gson decodes it
@@ -31,6 +41,12 @@ void Handler::scalar(NodeId slot, const json::Scalar& value) {
 
 void Handler::close(const json::Frame& frame) {
     if (node_of(frame.node) == Node::elements) facts_.element_count = frame.count;
+    if (geometry_) geometry_->close(frame);
+}
+
+std::optional<ModelGeometry> Handler::take_geometry() {
+    if (!geometry_ || !geometry_->complete()) return std::nullopt;
+    return geometry_->take();
 }
 
 }  // namespace armlint::model

@@ -14,7 +14,7 @@ constexpr const char* kNotAnArmature =
 
 FileCheck check_machine(Source& source, const json::LenientReading* lenient,
                         const CheckOptions& options, std::optional<Span> found_in_armatures) {
-    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}};
+    FileCheck out{DiagnosticSink(options.rules, options.max_diagnostics), {}, {}, {}, {}};
     if (found_in_armatures) {
         out.sink.add(rule_diagnostic(RuleId::asm_file, *found_in_armatures, kNotAnArmature));
     }
