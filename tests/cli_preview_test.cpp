@@ -440,8 +440,15 @@ TEST(PreviewCli, TheModelMustBeFound) {
     const auto given = run_armlint({"preview", "samples/good/fan.json", "--model", model});
     EXPECT_EQ(given.exit_code, 0) << given.err;
     EXPECT_NE(given.out.find("<g data-element=\"0\""), std::string::npos);
+    // A model that cannot be read is refused where the checker's diagnostic points, in its words.
     const std::string broken = pack.write("broken.json", "{\"elements\": [");
-    EXPECT_EQ(run_armlint({"preview", "samples/good/fan.json", "--model", broken}).exit_code, 2);
+    const auto refused = run_armlint({"preview", "samples/good/fan.json", "--model", broken});
+    EXPECT_EQ(refused.exit_code, 2);
+    EXPECT_NE(
+        refused.err.find(broken + ":1:15: the file ends inside the elements list: its `[` is never "
+                                  "closed"),
+        std::string::npos)
+        << refused.err;
 }
 
 TEST(PreviewCli, BadInputIsAUsageErrorOrRefused) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "armlint/check.hpp"
+#include "render/model_resolve.hpp"
 
 namespace armlint {
 namespace {
@@ -36,6 +37,26 @@ std::array<float, 3> vec(float x, float y, float z) {
     return {x, y, z};
 }
 
+// An element's box and its own rotation (which it must have).
+struct Box {
+    std::string name;
+    std::array<float, 3> from, to;
+    bool shade;
+    ElementRotation rotation;
+};
+
+void expect_box(const ModelElement& e, const Box& want) {
+    EXPECT_EQ(e.name, want.name);
+    EXPECT_EQ(e.from, want.from);
+    EXPECT_EQ(e.to, want.to);
+    EXPECT_EQ(e.shade, want.shade);
+    ASSERT_TRUE(e.rotation);
+    EXPECT_EQ(e.rotation->origin, want.rotation.origin);
+    EXPECT_EQ(e.rotation->axis, want.rotation.axis);
+    EXPECT_EQ(e.rotation->angle, want.rotation.angle);
+    EXPECT_EQ(e.rotation->rescale, want.rotation.rescale);
+}
+
 TEST(ModelGeometry, AnElementWithRotationFacesAndUvIsReadWhole) {
     const ModelGeometry model = geometry_of(R"({
       "textures": {"a": "demo:blocks/x", "b": "#a"},
@@ -46,15 +67,7 @@ TEST(ModelGeometry, AnElementWithRotationFacesAndUvIsReadWhole) {
                   "north": {"texture": "a"}}}]})");
     ASSERT_EQ(model.elements.size(), 1u);
     const ModelElement& e = model.elements[0];
-    EXPECT_EQ(e.name, "lid");
-    EXPECT_EQ(e.from, vec(1, 2.5f, 3));
-    EXPECT_EQ(e.to, vec(15, 8, 13));
-    EXPECT_FALSE(e.shade);
-    ASSERT_TRUE(e.rotation);
-    EXPECT_EQ(e.rotation->origin, vec(8, 0, 8));
-    EXPECT_EQ(e.rotation->axis, 2);
-    EXPECT_EQ(e.rotation->angle, -22.5f);
-    EXPECT_TRUE(e.rotation->rescale);
+    expect_box(e, {"lid", vec(1, 2.5f, 3), vec(15, 8, 13), false, {vec(8, 0, 8), 2, -22.5f, true}});
     const auto& up = e.faces[static_cast<std::size_t>(Facing::up)];
     ASSERT_TRUE(up);
     EXPECT_EQ(up->texture, "b");  // without its '#'
@@ -75,14 +88,8 @@ TEST(ModelGeometry, AnElementWithRotationFacesAndUvIsReadWhole) {
 TEST(ModelGeometry, MissingKeysTakeVanillasDefaults) {
     const ModelGeometry model = geometry_of(R"({"elements": [{"rotation": {}}]})");
     ASSERT_EQ(model.elements.size(), 1u);
-    const ModelElement& e = model.elements[0];
-    EXPECT_EQ(e.from, vec(0, 0, 0));
-    EXPECT_EQ(e.to, vec(16, 16, 16));
-    EXPECT_TRUE(e.shade);
-    ASSERT_TRUE(e.rotation);
-    EXPECT_EQ(e.rotation->origin, vec(8, 8, 8));
-    EXPECT_EQ(e.rotation->axis, 1);
-    EXPECT_EQ(e.rotation->angle, 0);
+    expect_box(model.elements[0],
+               {"", vec(0, 0, 0), vec(16, 16, 16), true, {vec(8, 8, 8), 1, 0, false}});
 }
 
 // Every float is Float.parseFloat of the literal (JsonUtils.getFloat through Gson's
@@ -112,15 +119,7 @@ TEST(ModelGeometry, ValuesOfAnotherKindLeaveTheDefault) {
                   "down": {"rotation": -90}, "west": 5, "front": {"texture": "#z"}}}]})");
     ASSERT_EQ(model.elements.size(), 1u);
     const ModelElement& e = model.elements[0];
-    EXPECT_EQ(e.name, "");
-    EXPECT_EQ(e.from, vec(0, 0, 0));
-    EXPECT_EQ(e.to, vec(16, 16, 16));
-    EXPECT_TRUE(e.shade);
-    ASSERT_TRUE(e.rotation);
-    EXPECT_EQ(e.rotation->origin, vec(8, 8, 8));
-    EXPECT_EQ(e.rotation->axis, 1);
-    EXPECT_EQ(e.rotation->angle, 0);
-    EXPECT_FALSE(e.rotation->rescale);
+    expect_box(e, {"", vec(0, 0, 0), vec(16, 16, 16), true, ElementRotation{}});
     const auto& up = e.faces[static_cast<std::size_t>(Facing::up)];
     ASSERT_TRUE(up);
     EXPECT_EQ(up->texture, "");
@@ -196,6 +195,30 @@ TEST(ModelGeometry, ReadingItAddsNoFindingToTheModel) {
     ASSERT_EQ(wrong.diagnostics.size(), 2u);
     EXPECT_EQ(wrong.diagnostics[0].rule, RuleId::null_value);
     EXPECT_EQ(wrong.diagnostics[1].rule, RuleId::wrong_kind);
+}
+
+// A model that cannot be read is named with the line and column of the checker's diagnostic,
+// in its words, for the model itself and for a parent.
+TEST(ModelGeometry, AnUnreadableModelSaysWhereInTheCheckersWords) {
+    const render::ReadFile files = [](const std::string& path) -> std::optional<std::string> {
+        if (path == "p/assets/demo/models/x.json") return R"({"parent": "demo:y"})";
+        if (path == "p/assets/demo/models/y.json") return "{\n  \"elements\": [";
+        if (path == "p/assets/demo/models/z.json") return "[]";
+        return std::nullopt;
+    };
+    const render::ModelResolution child =
+        render::resolve_model("p/assets/demo/models/x.json", "p/", files);
+    ASSERT_TRUE(child.model);
+    const std::vector<std::string> notes{
+        "parent p/assets/demo/models/y.json:2:16: the file ends inside the elements list: its `[` "
+        "is never closed"};
+    EXPECT_EQ(child.model->notes, notes);
+    EXPECT_EQ(
+        render::resolve_model("p/assets/demo/models/y.json", "p/", files).error,
+        "p/assets/demo/models/y.json:2:16: the file ends inside the elements list: its `[` is "
+        "never closed");
+    EXPECT_EQ(render::resolve_model("p/assets/demo/models/z.json", "p/", files).error,
+              "p/assets/demo/models/z.json:1:1: the top-level value is an array, not an object");
 }
 
 }  // namespace

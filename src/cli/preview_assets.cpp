@@ -74,7 +74,7 @@ struct TextureLoader {
     }
 
     void assign_faces() {
-        for (const render::ModelElement& element : assets.model.elements) {
+        for (const ModelElement& element : assets.model.elements) {
             std::array<int, 6> faces{-1, -1, -1, -1, -1, -1};
             for (std::size_t f = 0; f < 6; ++f) {
                 if (!element.faces[f]) continue;

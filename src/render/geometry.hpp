@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "armlint/block_model.hpp"
 #include "armlint/evaluate.hpp"
-#include "render/model_geometry.hpp"
 
 namespace armlint::render {
 

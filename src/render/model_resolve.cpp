@@ -1,8 +1,11 @@
 #include "render/model_resolve.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <utility>
 
+#include "armlint/check.hpp"
 #include "pack/parent_chain.hpp"
 #include "pack/resource_location.hpp"
 
@@ -13,8 +16,44 @@ namespace {
 // Vanilla follows at most as many parents as there are; a cycle is a load error there. Bound it.
 constexpr std::size_t kMaxParents = 64;
 
+// One model file as pictures need it: its parent and its geometry.
+struct ModelFile {
+    std::optional<std::string> parent;
+    ModelGeometry geometry;
+};
+
+struct ModelRead {
+    std::optional<ModelFile> model;
+    std::string error;  // why there is none: `path:line:column: message`
+};
+
+// A model file read by the model kind's walker, as `check` reads it. It is drawn unless its
+// top-level object cannot be read to its end; the error says why, in the checker's words.
+ModelRead read_model(const std::string& path, std::string bytes) {
+    MemorySource source(path, std::move(bytes));
+    CheckOptions options;
+    options.build_model_geometry = true;
+    FileCheck check = check_file(source, FileKind::block_model, options);
+    if (check.model_geometry) {
+        return {ModelFile{check.facts.model().parent, std::move(*check.model_geometry)}, ""};
+    }
+    Tally tally;
+    std::vector<Diagnostic> found = take_in_file_order(check.sink, tally);
+    // What stopped the reading (the other errors, a trailing comma, say, do not).
+    const auto stop = std::find_if(found.begin(), found.end(), [](const Diagnostic& d) {
+        return d.rule == RuleId::not_json || d.rule == RuleId::empty_document ||
+               d.rule == RuleId::top_level_not_object;
+    });
+    if (stop == found.end()) return {std::nullopt, path + ": cannot be read as a model"};
+    std::vector<Diagnostic> reason{std::move(*stop)};
+    locate(source, reason);
+    const Position at = reason.front().location.start;
+    return {std::nullopt,
+            fmt::format("{}:{}:{}: {}", path, at.line, at.column, reason.front().message)};
+}
+
 void merge_textures(ResolvedModel& resolved, const ModelFile& file) {
-    for (const auto& [variable, value] : file.textures) {
+    for (const auto& [variable, value] : file.geometry.textures) {
         const bool known = std::any_of(resolved.textures.begin(), resolved.textures.end(),
                                        [&](const auto& entry) { return entry.first == variable; });
         if (!known) resolved.textures.emplace_back(variable, value);  // the child's wins
@@ -59,15 +98,15 @@ struct PictureWalk {
 
     bool read(const std::string& path) {
         if (std::exchange(at_model, false)) return true;  // resolve_model has read the model
-        ModelParse parsed = parse_model(found_bytes);
+        ModelRead parsed = read_model(path, std::move(found_bytes));
         if (!parsed.model) {
-            resolved.notes.push_back("parent " + path + ": " + parsed.error);
+            resolved.notes.push_back("parent " + parsed.error);
             return false;
         }
         resolved.chain.push_back(path);
         merge_textures(resolved, *parsed.model);
-        if (resolved.elements_file.empty() && !parsed.model->elements.empty()) {
-            resolved.elements = parsed.model->elements;
+        if (resolved.elements_file.empty() && !parsed.model->geometry.elements.empty()) {
+            resolved.elements = parsed.model->geometry.elements;
             resolved.elements_file = path;
         }
         file = std::move(*parsed.model);
@@ -129,15 +168,15 @@ ModelResolution resolve_model(const std::string& model_path, const std::string& 
                               const std::vector<std::string>& other_roots) {
     const std::optional<std::string> bytes = read_file(model_path);
     if (!bytes) return {std::nullopt, "cannot read " + model_path};
-    ModelParse parsed = parse_model(*bytes);
-    if (!parsed.model) return {std::nullopt, model_path + ": " + parsed.error};
+    ModelRead parsed = read_model(model_path, *bytes);
+    if (!parsed.model) return {std::nullopt, parsed.error};
     ResolvedModel resolved;
     resolved.chain.push_back(model_path);
-    for (const std::string& problem : parsed.model->problems)
+    for (const std::string& problem : parsed.model->geometry.problems)
         resolved.notes.push_back(model_path + ": " + problem);
     merge_textures(resolved, *parsed.model);
-    if (!parsed.model->elements.empty()) {
-        resolved.elements = parsed.model->elements;
+    if (!parsed.model->geometry.elements.empty()) {
+        resolved.elements = parsed.model->geometry.elements;
         resolved.elements_file = model_path;
     }
     follow_parents(resolved, std::move(*parsed.model), pack_root, other_roots, read_file);

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "render/model_geometry.hpp"
+#include "armlint/block_model.hpp"
 
 namespace armlint::render {
 

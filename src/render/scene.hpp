@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
+#include "armlint/block_model.hpp"
 #include "armlint/evaluate.hpp"
 #include "render/geometry.hpp"
-#include "render/model_geometry.hpp"
 
 namespace armlint::render {
 
