@@ -1,7 +1,7 @@
-// The parts of a vanilla block/item model JSON that drawing needs: elements (boxes, their own
-// rotation, faces with texture variable, UV and UV rotation), `parent` and `textures`. Read with a
-// RapidJSON document, leniently (comments, trailing commas, a BOM): this is for pictures, not a
-// check. Pure: the caller reads the files.
+// What pictures draw of a block or item model (`armlint preview`, `sample --elements`): its
+// elements (boxes, their own rotation, faces with texture variable, UV and UV rotation) and its
+// texture variables. The model kind's walker reads them when CheckOptions::build_model_geometry
+// asks (src/kinds/model/geometry.cpp); its `parent` is in ModelFacts.
 #pragma once
 
 #include <array>
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace armlint::render {
+namespace armlint {
 
 // Vanilla's EnumFacing order.
 enum class Facing : std::uint8_t { down, up, north, south, west, east };
@@ -42,18 +42,10 @@ struct ModelElement {
     bool shade = true;
 };
 
-struct ModelFile {
-    std::optional<std::string> parent;
+struct ModelGeometry {
     std::vector<ModelElement> elements;  // empty when the key is missing or `[]`
     std::vector<std::pair<std::string, std::string>> textures;  // file order
     std::vector<std::string> problems;  // what vanilla would reject, for a warning
 };
 
-struct ModelParse {
-    std::optional<ModelFile> model;
-    std::string error;  // why there is no model
-};
-
-ModelParse parse_model(std::string_view json);
-
-}  // namespace armlint::render
+}  // namespace armlint
