@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "support/checking.hpp"
+#include "support/compass.hpp"
 #include "support/process.hpp"
 #include "support/temp_pack.hpp"
 
@@ -360,21 +361,8 @@ TEST(PreviewCli, VanillaTexturesComeFromTheAssetsFolders) {
               "--assets DIR)");
 }
 
-struct Compass {
-    std::string direction;
-    double x = 0, y = 0;
-};
-
-std::vector<Compass> compass_labels(const std::string& svg) {
-    std::vector<Compass> out;
-    const std::regex label(
-        R"re(<text class="compass[^"]*" data-direction="([^"]+)" x="(-?[0-9.]+)" y="(-?[0-9.]+)")re");
-    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label);
-         it != std::sregex_iterator(); ++it) {
-        out.push_back({(*it)[1], std::stod((*it)[2]), std::stod((*it)[3])});
-    }
-    return out;
-}
+using testing::compass_labels;
+using Compass = testing::CompassLabel;
 
 // Every view names all four directions, inside the picture and above the legend: across the
 // screen beside the floor's edges, and for front and side where the camera is and looks.

@@ -7,6 +7,7 @@
 
 #include "render/model_resolve.hpp"
 #include "render/preview_svg.hpp"
+#include "support/compass.hpp"
 
 namespace armlint::render {
 namespace {
@@ -80,20 +81,10 @@ TEST(PreviewResolve, AMissingParentLeavesTheElementsUnknown) {
     EXPECT_NE(own.model->notes[0].find("it contributes nothing here"), std::string::npos);
 }
 
-struct Label {
-    std::string direction;
-    double x, y;
-};
+using Label = testing::CompassLabel;
 
 std::vector<Label> compass(const std::string& svg) {
-    std::vector<Label> out;
-    const std::regex label(
-        R"re(<text class="compass[^"]*" data-direction="([^"]+)" x="(-?[0-9.]+)" y="(-?[0-9.]+)")re");
-    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label);
-         it != std::sregex_iterator(); ++it) {
-        out.push_back({(*it)[1], std::stod((*it)[2]), std::stod((*it)[3])});
-    }
-    return out;
+    return testing::compass_labels(svg);
 }
 
 double svg_size(const std::string& svg, const std::string& name) {

@@ -115,12 +115,9 @@ Givens qr_givens(float a1, float a2) {
 
 // One rotation of stepJacobi on the symmetric m, in the plane (i, j): a quaternion about the
 // third axis k (Forge negates the y one), applied as m = tᵀ·(m·t).
-void jacobi_rotation(Matrix3& m, Quat& ret, std::size_t i, std::size_t j, std::size_t k) {
-    const float off_ij = m[i * 3 + j], off_ji = m[j * 3 + i];
-    if (!(off_ij * off_ij + off_ji * off_ji > kEps)) return;
-    const Givens p = approx_givens(m[i * 3 + i], 0.5f * (off_ij + off_ji), m[j * 3 + j]);
+// The quaternion of a Givens rotation about axis k (Forge negates y), and its component along k.
+Quat givens_quat(const Givens& p, std::size_t k, float& axis) {
     Quat qt;
-    float axis = 0;  // the quaternion's component along k
     if (k == 2) {
         qt = {0, 0, p.sh, p.ch};
         axis = qt.z;
@@ -131,14 +128,31 @@ void jacobi_rotation(Matrix3& m, Quat& ret, std::size_t i, std::size_t j, std::s
         qt = {p.sh, 0, 0, p.ch};
         axis = qt.x;
     }
-    ret = mul(ret, qt);
+    return qt;
+}
+
+// The rotation matrix of `qt` in the (i, j) plane about k. Forge writes its off-diagonal term
+// with the sign `below` for m[j][i] about z and x (the opposite about y, for its negated y).
+Matrix3 givens_matrix(const Quat& qt, float axis, std::size_t i, std::size_t j, std::size_t k,
+                      float below) {
     Matrix3 t = identity3();
     t[i * 3 + i] = qt.w * qt.w - axis * axis;
     t[j * 3 + j] = t[i * 3 + i];
-    // Forge writes m10 = 2zw and m21 = 2xw, but m20 = -2yw for its negated y.
-    t[j * 3 + i] = k == 1 ? -2.0f * axis * qt.w : 2.0f * axis * qt.w;
+    t[j * 3 + i] = k == 1 ? -below * 2.0f * axis * qt.w : below * 2.0f * axis * qt.w;
     t[i * 3 + j] = -t[j * 3 + i];
     t[k * 3 + k] = qt.w * qt.w + axis * axis;
+    return t;
+}
+
+void jacobi_rotation(Matrix3& m, Quat& ret, std::size_t i, std::size_t j, std::size_t k) {
+    const float off_ij = m[i * 3 + j], off_ji = m[j * 3 + i];
+    if (!(off_ij * off_ij + off_ji * off_ji > kEps)) return;
+    const Givens p = approx_givens(m[i * 3 + i], 0.5f * (off_ij + off_ji), m[j * 3 + j]);
+    float axis = 0;  // the quaternion's component along k
+    const Quat qt = givens_quat(p, k, axis);
+    ret = mul(ret, qt);
+    // Forge writes m10 = 2zw and m21 = 2xw, but m20 = -2yw for its negated y.
+    Matrix3 t = givens_matrix(qt, axis, i, j, k, 1.0f);
     m = mul3(m, t);
     t = transpose3(t);
     m = mul3(t, m);
@@ -155,26 +169,11 @@ Quat step_jacobi(Matrix3& m) {
 // One QR Givens step of svdDecompose: zeroes b[j][i] against b[i][i], about axis k.
 void qr_rotation(Matrix3& b, Quat& u, float& ul, std::size_t i, std::size_t j, std::size_t k) {
     const Givens p = qr_givens(b[i * 3 + i], b[j * 3 + i]);
-    Quat qt;
     float axis = 0;
-    if (k == 2) {
-        qt = {0, 0, p.sh, p.ch};
-        axis = qt.z;
-    } else if (k == 1) {
-        qt = {0, -p.sh, 0, p.ch};
-        axis = qt.y;
-    } else {
-        qt = {p.sh, 0, 0, p.ch};
-        axis = qt.x;
-    }
+    const Quat qt = givens_quat(p, k, axis);
     u = mul(u, qt);
-    Matrix3 t = identity3();
-    t[i * 3 + i] = qt.w * qt.w - axis * axis;
-    t[j * 3 + j] = t[i * 3 + i];
     // m10 = -2zw, m20 = 2yw (y negated), m21 = -2xw.
-    t[j * 3 + i] = k == 1 ? 2.0f * axis * qt.w : -2.0f * axis * qt.w;
-    t[i * 3 + j] = -t[j * 3 + i];
-    t[k * 3 + k] = qt.w * qt.w + axis * axis;
+    const Matrix3 t = givens_matrix(qt, axis, i, j, k, -1.0f);
     ul *= t[k * 3 + k];
     b = mul3(t, b);
 }
