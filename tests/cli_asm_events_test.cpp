@@ -73,7 +73,8 @@ TEST(AsmEvents, SampleThrowsWhereCheckReportsTheTriggerEvent) {
               std::string::npos)
         << run.err;
     // Named like every other command's errors.
-    EXPECT_NE(run.err.find("armlint: Forge throws IllegalArgumentException: no transition"), std::string::npos)
+    EXPECT_NE(run.err.find("armlint: Forge throws IllegalArgumentException: no transition"),
+              std::string::npos)
         << run.err;
     EXPECT_EQ(run.err.find("\nerror: "), std::string::npos) << run.err;
 }

@@ -1,6 +1,6 @@
 // The rules armlint knows. Their codes, names, severities and documentation live in one table
-// (src/core/rules.cpp); everything that prints a rule (diagnostics, `armlint rules`, `explain`, SARIF,
-// the README's rule list) reads that table.
+// (src/core/rules.cpp); everything that prints a rule (diagnostics, `armlint rules`, `explain`,
+// SARIF, the README's rule list) reads that table.
 #pragma once
 
 #include <cstdint>

@@ -70,7 +70,8 @@ struct StateMachine {
 
 // The parameters the mod's code must supply (a `#name` the file's `parameters` do not define)
 // that `value` or the clip tree `clip` reads, following the file's parameters and `#clip`
-// references; appended to `out` once each, in order of first use (src/kinds/state_machine/parameters_from_code.cpp).
+// references; appended to `out` once each, in order of first use
+// (src/kinds/state_machine/parameters_from_code.cpp).
 void add_code_parameters(const TimeValue& value, const StateMachine& machine,
                          std::vector<std::string>& out);
 void add_code_parameters(const ClipNode& clip, const StateMachine& machine,

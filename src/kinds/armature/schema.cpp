@@ -1,6 +1,6 @@
 // `armlint schema`: the grammar table written out as JSON Schema draft-07, node by node. Every
-// fact comes from src/kinds/armature/grammar.cpp; this file only decides how each fact is spelled in JSON
-// Schema and in the editor extensions VS Code (markdownDescription, enumDescriptions,
+// fact comes from src/kinds/armature/grammar.cpp; this file only decides how each fact is spelled
+// in JSON Schema and in the editor extensions VS Code (markdownDescription, enumDescriptions,
 // defaultSnippets, patternErrorMessage) and JetBrains IDEs (x-intellij-enum-metadata) read.
 //
 // The rule for every constraint: the schema may reject a file only where armlint reports an
