@@ -224,6 +224,14 @@ TEST(Paths, AChangedModelReportsItsArmatureAndTheAsmsThatPlayIt) {
     EXPECT_NE(clip.out.find("asms/block/press.json:1:35: error[A715]"), std::string::npos)
         << clip.out;
     EXPECT_EQ(clip.out.find("unrelated.json"), std::string::npos) << clip.out;
+    // An ASM kept under armatures/ (as Solar's are) is found by its first keys, and brought too.
+    dir.write(
+        "assets/mod/armatures/kept_asm.json",
+        R"({"parameters": {}, "clips": {"s": "mod:block/press@push"}, "states": ["s"], "transitions": {}, "start_state": "s"})");
+    const auto kept = run("assets/mod/armatures/block/press.json", "");
+    EXPECT_NE(kept.out.find("armatures/kept_asm.json:1:35: error[A715]"), std::string::npos)
+        << kept.out;
+    EXPECT_EQ(kept.out.find("other.json"), std::string::npos) << kept.out;
 }
 
 TEST(Paths, AModelThatIsNotJsonIsReportedOnTheModel) {

@@ -60,7 +60,8 @@ bool chain_reaches(PackIndex& index, PackEntry* model, const std::set<const Pack
 }  // namespace
 
 std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEntry*>& named,
-                                      const ReadFile& read_quietly) {
+                                      const ReadFile& read_quietly,
+                                      const IsStateMachine& is_state_machine) {
     std::set<const PackEntry*> taken(named.begin(), named.end());
     std::set<std::string> trees;
     std::set<const PackEntry*> named_models;
@@ -92,6 +93,7 @@ std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEn
         if (targets.empty()) continue;
         for (PackEntry* s : files) {
             if (is_model(*s) || taken.count(s)) continue;
+            if (s->facts == nullptr && !is_state_machine(*s)) continue;
             const FileFacts* facts = read_quietly(*s);
             if (facts == nullptr || facts->kind != FileKind::state_machine) continue;
             for (const StateMachineFacts::ModelClip& clip : facts->state_machine().model_clips) {

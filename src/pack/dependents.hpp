@@ -7,6 +7,7 @@
 // An ASM's own references (armatures and models it needs) are read by the ASM rules anyway.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "pack/pack_index.hpp"
@@ -14,9 +15,15 @@
 
 namespace armlint::pack {
 
+// Whether a file's content is an animation state machine, judged from its first keys only (an
+// ASM may sit under armatures/, as Solar's do), without checking it.
+using IsStateMachine = std::function<bool(PackEntry& file)>;
+
 // `named`: the index entries of the named files. `read_quietly` reads a file's facts for this
-// question only. The result holds no named file and no file twice.
+// question only; `is_state_machine` keeps it from reading every armature of a pack to find the
+// few ASMs among them. The result holds no named file and no file twice.
 std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEntry*>& named,
-                                      const ReadFile& read_quietly);
+                                      const ReadFile& read_quietly,
+                                      const IsStateMachine& is_state_machine);
 
 }  // namespace armlint::pack

@@ -35,10 +35,24 @@ std::string absolute_folder(const std::string& path) {
 
 }  // namespace
 
-std::string display_of(const std::string& absolute) {
+namespace {
+
+// The working folder with a trailing '/', or empty when it cannot be told.
+std::string working_folder() {
     std::error_code ec;
     const std::string cwd = fs::current_path(ec).generic_string() + "/";
-    return printable(!ec && absolute.starts_with(cwd) ? absolute.substr(cwd.size()) : absolute);
+    return ec ? std::string() : cwd;
+}
+
+std::string display_from(const std::string& absolute, const std::string& cwd) {
+    return printable(!cwd.empty() && absolute.starts_with(cwd) ? absolute.substr(cwd.size())
+                                                               : absolute);
+}
+
+}  // namespace
+
+std::string display_of(const std::string& absolute) {
+    return display_from(absolute, working_folder());
 }
 
 std::string tree_of(const std::string& path, const AssetFile& asset, bool in_archive) {
@@ -114,6 +128,7 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
     std::error_code ec;
     const auto options = fs::directory_options::skip_permission_denied;
     const FileKind kind = kind_of_folder(folder);
+    const std::string cwd = working_folder();  // once for the folder, not once per file
     for (fs::recursive_directory_iterator it(root, options, ec), end; !ec && it != end;
          it.increment(ec)) {
         std::error_code type_ec;
@@ -124,7 +139,7 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
         if (by_location_.count(key(tree, folder, asset->location.domain, asset->location.path))) {
             continue;
         }
-        add(sources_.add_file(path, display_of(path)), kind, path);
+        add(sources_.add_file(path, display_from(path, cwd)), kind, path);
     }
 }
 

@@ -306,7 +306,8 @@ class Run {
         for (const std::string& tree : trees)
             index_.list_tree(tree);
         std::vector<Checked*> dependents;
-        for (pack::PackEntry* e : pack::dependents_of(index_, named, read_quietly())) {
+        for (pack::PackEntry* e :
+             pack::dependents_of(index_, named, read_quietly(), is_state_machine())) {
             dependents.push_back(&promote(*e));
         }
         check_all(sources_, options_, dependents);
@@ -321,6 +322,17 @@ class Run {
         return add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
                     Placement::kind_folder, false},
                    reported);
+    }
+
+    // Whether a file not read yet holds an ASM, from its first keys (kinds/sniff_kind.hpp).
+    pack::IsStateMachine is_state_machine() {
+        return [this](pack::PackEntry& e) {
+            std::string error;
+            std::unique_ptr<Source> source = sources_.open(e.id, error);
+            if (!source) return true;  // read it, so that its problem is said where it belongs
+            return judge_kind(*source, e.kind, Placement::kind_folder).kind ==
+                   FileKind::state_machine;
+        };
     }
 
     // A file's facts for another file's question, reading it now, quietly, if it was not read.
