@@ -74,6 +74,19 @@ TEST(FuzzRegression, EveryInputGivesTheSameDiagnosticsAtEveryChunkSize) {
     EXPECT_GT(inputs, 0u);
 }
 
+// Finding (fuzz smoke, all three JSON targets): a form feed where a value starts ends a
+// literal without being blank, so the lenient reader read an empty literal there forever, a
+// patch each time, until memory ran out. Gson reads an empty literal as a syntax error.
+TEST(FuzzRegression, AFormFeedWhereAValueStartsIsASyntaxError) {
+    for (FileKind kind : {FileKind::armature, FileKind::state_machine}) {
+        const Found found = check_bytes("{\"joints\": [\f\f], \"clips\": {}}", kind, 64 * 1024);
+        const bool at_the_form_feed = std::any_of(
+            found.diagnostics.begin(), found.diagnostics.end(),
+            [](const auto& d) { return d.rule == RuleId::not_json && d.span.begin == 12; });
+        EXPECT_TRUE(at_the_form_feed) << describe(found);
+    }
+}
+
 // Finding: at the end of the input (an empty file, a file cut short) the diagnostic's span was
 // one byte past the end of the file.
 TEST(FuzzRegression, AtTheEndOfTheInputTheSpanIsEmpty) {

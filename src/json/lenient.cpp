@@ -346,6 +346,9 @@ class Lexer {
             ++pos_;
         }
         const std::size_t end = pos_;
+        // A byte that ends a literal without being blank (a form feed): Gson reads an empty
+        // literal there, which is a syntax error. Stop, rather than read nothing forever.
+        if (text.empty()) return false;
         const bool name = naming();
         if (!name) {
             std::string lower = text;
