@@ -48,15 +48,15 @@ TEST(Conventions, MinusZeroAndZeroFireAtTheSameInstant) {
     CheckOptions build;
     build.build_armature = true;
     const auto model = check_text(with_events(R"({"-0": "a", "0": "b"})"), build);
-    ASSERT_TRUE(model.result.armature.has_value());
-    EXPECT_EQ(model.result.armature->clips[0].events.size(), 2u);
+    ASSERT_TRUE(model.check.armature.has_value());
+    EXPECT_EQ(model.check.armature->clips[0].events.size(), 2u);
     // "0" and "0.0" are one Float key: one event, the later text.
     const auto same = check_text(with_events(R"({"0": "a", "0.0": "b"})"), build);
     ASSERT_EQ(same.with_code("E505").size(), 1u);
     EXPECT_NE(same.with_code("E505")[0]->message.find("same float"), std::string::npos);
-    ASSERT_TRUE(same.result.armature.has_value());
-    ASSERT_EQ(same.result.armature->clips[0].events.size(), 1u);
-    EXPECT_EQ(same.result.armature->clips[0].events[0].text, "b");
+    ASSERT_TRUE(same.check.armature.has_value());
+    ASSERT_EQ(same.check.armature->clips[0].events.size(), 1u);
+    EXPECT_EQ(same.check.armature->clips[0].events[0].text, "b");
 }
 
 TEST(Conventions, ThreeTimesAtOneInstantAreReportedOncePerKey) {

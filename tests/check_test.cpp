@@ -72,8 +72,8 @@ TEST(Check, PairArrayMapsLoadLikeObjects) {
     CheckOptions build;
     build.build_armature = true;
     const auto checked = check_text(pairs, build);
-    ASSERT_TRUE(checked.result.armature.has_value());
-    const Armature& a = *checked.result.armature;
+    ASSERT_TRUE(checked.check.armature.has_value());
+    const Armature& a = *checked.check.armature;
     ASSERT_EQ(a.joints.size(), 1u);
     EXPECT_EQ(a.joints[0].name, "lid");
     ASSERT_EQ(a.clips[0].joint_clips.size(), 1u);
@@ -177,7 +177,7 @@ TEST(Check, LoopStringsAndNull) {
             check_text(with_clip(std::string(R"("loop": )") + value +
                                  R"(, "joint_clips": {"lid": [)" + kTrack + R"(]}, "events": {})"),
                        build);
-        return checked.result.armature ? checked.result.armature->clips[0].loop : false;
+        return checked.check.armature ? checked.check.armature->clips[0].loop : false;
     };
     EXPECT_TRUE(loop("\"TRUE\""));
     EXPECT_FALSE(loop("\"yes\""));
@@ -285,8 +285,8 @@ TEST(Check, EventTextsAreCoercedLikeGson) {
                              R"(]}, "events": {"0.1": 1.50, "0.2": -0, "0.3": true, "0.4": 1e2})"),
                    build);
     EXPECT_EQ(checked.with_code("E506").size(), 4u);
-    ASSERT_TRUE(checked.result.armature);
-    const auto& events = checked.result.armature->clips[0].events;
+    ASSERT_TRUE(checked.check.armature);
+    const auto& events = checked.check.armature->clips[0].events;
     ASSERT_EQ(events.size(), 4u);
     EXPECT_EQ(events[0].text, "1.50");
     EXPECT_EQ(events[1].text, "0");
@@ -311,7 +311,7 @@ TEST(Check, CollapsedEventTextsFollowForgesKeyOrder) {
             R"({"joints": {"lid": {"0": [1]}}, "clips": {"c": {"loop": true, "joint_clips": {"lid": [{"variable": "offset_x", "type": "uniform", "interpolation": "linear", "samples": [0, 1]}]}, "events": )" +
                 events + "}}}",
             build);
-        const auto& clip_events = checked.result.armature->clips[0].events;
+        const auto& clip_events = checked.check.armature->clips[0].events;
         return clip_events.size() == 1 ? clip_events[0].text : std::string("?");
     };
     EXPECT_EQ(text_of(R"({"0.5": "A", "0.50": "B"})"), "B");

@@ -33,15 +33,18 @@ std::string quoted_samples(std::size_t samples, std::size_t error_every) {
 }
 
 struct Counted {
-    CheckResult result;
+    std::vector<Diagnostic> diagnostics;  // in file order
+    Tally tally;
     std::uint64_t messages = 0;  // formatted during the check
 };
 
 Counted check_counting(const std::string& json, const CheckOptions& options = {}) {
     MemorySource source("test.json", json);
     const std::uint64_t before = messages_formatted_on_this_thread();
-    Counted out{check_source(source, options), 0};
+    FileCheck check = check_source(source, options);
+    Counted out;
     out.messages = messages_formatted_on_this_thread() - before;
+    out.diagnostics = take_in_file_order(check.sink, out.tally);
     return out;
 }
 
@@ -56,16 +59,16 @@ TEST(DiagnosticCost, TenMillionCappedDiagnosticsFormatOnlyTheKeptMessages) {
     const std::size_t error_every = 1000000;  // 10 errors (1 under the sanitizers), past the cap
     const std::size_t errors = samples / error_every;
     const Counted c = check_counting(quoted_samples(samples, error_every));
-    EXPECT_EQ(c.result.tally.warnings, samples - errors);
-    EXPECT_EQ(c.result.tally.errors, errors);
-    EXPECT_EQ(c.result.tally.not_shown, samples - errors - kDefaultDiagnosticCap);
-    ASSERT_EQ(c.result.diagnostics.size(), kDefaultDiagnosticCap + errors);
+    EXPECT_EQ(c.tally.warnings, samples - errors);
+    EXPECT_EQ(c.tally.errors, errors);
+    EXPECT_EQ(c.tally.not_shown, samples - errors - kDefaultDiagnosticCap);
+    ASSERT_EQ(c.diagnostics.size(), kDefaultDiagnosticCap + errors);
     // The cap's warnings and every error: not the ten million found.
     EXPECT_EQ(c.messages, kDefaultDiagnosticCap + errors);
-    EXPECT_EQ(c.result.diagnostics.back().rule, RuleId::invalid_number);
-    EXPECT_EQ(c.result.diagnostics.back().message, R"(`"x"` is not a number)");
-    EXPECT_EQ(c.result.diagnostics.front().message, "the number `1` is written as a string");
-    EXPECT_EQ(c.result.diagnostics.front().pointer, "/clips/c/joint_clips/j/0/samples/0");
+    EXPECT_EQ(c.diagnostics.back().rule, RuleId::invalid_number);
+    EXPECT_EQ(c.diagnostics.back().message, R"(`"x"` is not a number)");
+    EXPECT_EQ(c.diagnostics.front().message, "the number `1` is written as a string");
+    EXPECT_EQ(c.diagnostics.front().pointer, "/clips/c/joint_clips/j/0/samples/0");
 }
 
 TEST(DiagnosticCost, AnIgnoredRuleNeverFormatsItsMessage) {
@@ -74,8 +77,8 @@ TEST(DiagnosticCost, AnIgnoredRuleNeverFormatsItsMessage) {
     CheckOptions options;
     options.rules = rules_of(policy);
     const Counted c = check_counting(quoted_samples(5000, 1000), options);
-    EXPECT_EQ(c.result.tally.warnings, 0u);  // an ignored rule is not counted either
-    EXPECT_EQ(c.result.tally.errors, 5u);
+    EXPECT_EQ(c.tally.warnings, 0u);  // an ignored rule is not counted either
+    EXPECT_EQ(c.tally.errors, 5u);
     EXPECT_EQ(c.messages, 5u);
 }
 
@@ -85,7 +88,7 @@ TEST(DiagnosticCost, ASelectionFormatsOnlyTheSelectedRules) {
     CheckOptions options;
     options.rules = rules_of(policy);
     const Counted c = check_counting(quoted_samples(5000, 1000), options);
-    EXPECT_EQ(c.result.tally.total(), 5u);
+    EXPECT_EQ(c.tally.total(), 5u);
     EXPECT_EQ(c.messages, 5u);
 }
 
@@ -95,7 +98,7 @@ TEST(DiagnosticCost, BelowTheShownSeverityIsCountedButNeverFormatted) {
     CheckOptions options;
     options.rules = rules_of(policy);
     const Counted c = check_counting(quoted_samples(5000, 1000), options);
-    EXPECT_EQ(c.result.tally.warnings, 4995u);
+    EXPECT_EQ(c.tally.warnings, 4995u);
     EXPECT_EQ(c.messages, 5u);
 }
 
@@ -103,8 +106,8 @@ TEST(DiagnosticCost, ACapOfZeroFormatsOnlyErrors) {
     CheckOptions options;
     options.max_diagnostics = 0;
     const Counted c = check_counting(quoted_samples(5000, 1000), options);
-    EXPECT_EQ(c.result.tally.warnings, 4995u);
-    EXPECT_EQ(c.result.tally.not_shown, 4995u);
+    EXPECT_EQ(c.tally.warnings, 4995u);
+    EXPECT_EQ(c.tally.not_shown, 4995u);
     EXPECT_EQ(c.messages, 5u);
 }
 
@@ -121,15 +124,15 @@ TEST(DiagnosticCost, AnIgnoredDeferredDiagnosticIsNeverFormatted) {
     const std::string json = "{\"joints\": {" + joints + R"(}, "clips": {"c": {"joint_clips": {)" +
                              tracks + R"(}, "events": {}, "loop": false}}})";
     const Counted reported = check_counting(json);
-    EXPECT_EQ(reported.result.tally.errors, 50u);  // V408 for each track
+    EXPECT_EQ(reported.tally.errors, 50u);  // V408 for each track
     Policy policy;
     policy.turn_off({RuleId::single_sample_linear});
     CheckOptions options;
     options.rules = rules_of(policy);
     const Counted ignored = check_counting(json, options);
-    EXPECT_EQ(ignored.result.tally.errors, 0u);
+    EXPECT_EQ(ignored.tally.errors, 0u);
     EXPECT_EQ(reported.messages - ignored.messages, 50u);
-    EXPECT_EQ(ignored.messages, ignored.result.diagnostics.size());
+    EXPECT_EQ(ignored.messages, ignored.diagnostics.size());
 }
 
 }  // namespace

@@ -31,9 +31,9 @@ Demo demo(ClipNode spinning) {
     CheckOptions options;
     options.build_armature = true;
     Checked checked = testing::check_file(kArmature, options);
-    EXPECT_TRUE(checked.result.armature) << checked.describe();
+    EXPECT_TRUE(checked.check.armature) << checked.describe();
     Demo d;
-    if (checked.result.armature) d.armature = *checked.result.armature;
+    if (checked.check.armature) d.armature = *checked.check.armature;
     d.machine.parameters = {{"cycle_length", number(1)}};
     d.machine.clips = {{"spinning", std::move(spinning)}};
     d.machine.states = {"spinning"};

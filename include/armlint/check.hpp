@@ -53,17 +53,8 @@ struct FileCheck {
 // machine is reported as such (rule S011).
 FileCheck check_file(Source& source, FileKind kind, const CheckOptions& options = {});
 
-struct CheckResult {
-    std::vector<Diagnostic> diagnostics;  // kept, in file order, without discarded ones
-    Tally tally;                          // everything the policy kept, capped or not
-    bool syntax_ok = false;               // the whole file was read as JSON
-    std::optional<Armature> armature;     // when requested and the file was read to the end
-    FileFacts facts;
-    bool has_errors() const { return tally.errors > 0; }
-};
-
-// check_file for an armature, with its diagnostics taken out of the sink in file order.
-CheckResult check_source(Source& source, const CheckOptions& options = {});
+// check_file for a file under armatures/: an ASM there is checked as an ASM (S011).
+FileCheck check_source(Source& source, const CheckOptions& options = {});
 
 // The kept diagnostics of a sink, in file order (by the offset each points at).
 std::vector<Diagnostic> take_in_file_order(DiagnosticSink& sink, Tally& tally);

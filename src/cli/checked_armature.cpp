@@ -18,7 +18,7 @@ std::optional<Armature> checked_armature(Source& source, const std::string& name
                                          int& exit_status, bool* state_machine) {
     CheckOptions options;
     options.build_armature = true;
-    CheckResult checked = check_source(source, options);
+    FileCheck checked = check_source(source, options);
     if (const std::string problem = source.read_problem(); !problem.empty()) {
         print_error("cannot read " + name + ": " + problem);
         exit_status = kExitUsage;
@@ -35,12 +35,11 @@ std::optional<Armature> checked_armature(Source& source, const std::string& name
         exit_status = kExitUsage;
         return std::nullopt;
     }
-    if (checked.has_errors() || !checked.armature) {
-        locate(source, checked.diagnostics);
+    if (checked.sink.has_errors() || !checked.armature) {
         std::vector<FileReport> reports(1);
         reports[0].path = name;
-        reports[0].diagnostics = std::move(checked.diagnostics);
-        reports[0].tally = std::move(checked.tally);
+        reports[0].diagnostics = take_in_file_order(checked.sink, reports[0].tally);
+        locate(source, reports[0].diagnostics);
         ReportOptions report;
         report.color = use_color("auto", STDERR_FILENO);
         std::fputs(render_text(reports, report).c_str(), stderr);

@@ -41,8 +41,8 @@ ModelArmatures::Entry ModelArmatures::load(const std::string& location) const {
     }
     CheckOptions options;
     options.build_armature = true;
-    CheckResult checked = check_source(*source, options);
-    if (checked.has_errors() || !checked.armature) {
+    FileCheck checked = check_source(*source, options);
+    if (checked.sink.has_errors() || !checked.armature) {
         entry.missing = "the armature " + files->armature +
                         " has errors (see armlint check); armlint does not play it";
         return entry;

@@ -34,19 +34,13 @@ std::vector<Diagnostic> take_in_file_order(DiagnosticSink& sink, Tally& tally) {
     return diagnostics;
 }
 
-CheckResult check_source(Source& source, const CheckOptions& options) {
+FileCheck check_source(Source& source, const CheckOptions& options) {
     // Judged as a file under armatures/ is: an ASM's content is checked as an ASM (S011) in one
     // walk, not first as a broken armature.
     const KindVerdict verdict = judge_kind(source, FileKind::armature, Placement::kind_folder);
     CheckOptions judged = options;
     judged.kept_in_other_folder = verdict.kept_in_other_folder;
-    FileCheck file = check_file(source, verdict.kind.value_or(FileKind::armature), judged);
-    CheckResult result;
-    result.diagnostics = take_in_file_order(file.sink, result.tally);
-    result.syntax_ok = file.facts.syntax_ok;
-    result.armature = std::move(file.armature);
-    result.facts = std::move(file.facts);
-    return result;
+    return check_file(source, verdict.kind.value_or(FileKind::armature), judged);
 }
 
 std::string_view file_kind_name(FileKind kind) {

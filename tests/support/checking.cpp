@@ -44,9 +44,9 @@ CheckOptions options_for_examples(RuleId rule) {
 Checked check_text(const std::string& json, CheckOptions options) {
     MemorySource source("test.json", json);
     Checked checked;
-    checked.result = check_source(source, options);
-    locate(source, checked.result.diagnostics);
-    checked.diagnostics = std::move(checked.result.diagnostics);
+    checked.check = check_source(source, options);
+    checked.diagnostics = take_in_file_order(checked.check.sink, checked.tally);
+    locate(source, checked.diagnostics);
     return checked;
 }
 

@@ -15,8 +15,9 @@ void PrintTo(const Rule& rule, std::ostream* os);
 namespace armlint::testing {
 
 struct Checked {
-    std::vector<Diagnostic> diagnostics;
-    CheckResult result;  // diagnostics moved out into `diagnostics`, located
+    std::vector<Diagnostic> diagnostics;  // in file order, located
+    Tally tally;
+    FileCheck check;  // its sink emptied into `diagnostics`
     // The diagnostics with the given rule code.
     std::vector<const Diagnostic*> with_code(std::string_view code) const;
     std::size_t count(Severity severity) const;
