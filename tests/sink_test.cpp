@@ -124,5 +124,28 @@ TEST(Sink, DiscardingReachesDiagnosticsBelowTheShownSeverity) {
     EXPECT_EQ(tally.hidden(), 0u);
 }
 
+// The cross-file rules run again after reading what they asked for (pack/pipeline.cpp): what a
+// run added is taken back whole, kept and counted alike, and what came before stays.
+TEST(Sink, RewindTakesBackEverythingSinceTheMark) {
+    DiagnosticSink sink({}, 2);
+    ask(sink, RuleId::number_as_string);
+    const DiagnosticSink::Mark mark = sink.mark();
+    for (int i = 0; i < 5; ++i)
+        ask(sink, RuleId::number_as_string);  // one kept, four over the cap
+    ask(sink, RuleId::unknown_variable);
+    EXPECT_TRUE(sink.has_errors());
+    sink.rewind(mark);
+    EXPECT_FALSE(sink.has_errors());
+    EXPECT_EQ(sink.kept_count(), 1u);
+    // The cap is free again for what the next run finds.
+    EXPECT_TRUE(ask(sink, RuleId::number_as_string));
+    Tally tally;
+    const auto kept = sink.take_diagnostics(tally);
+    EXPECT_EQ(kept.size(), 2u);
+    EXPECT_EQ(tally.warnings, 2u);
+    EXPECT_EQ(tally.errors, 0u);
+    EXPECT_EQ(tally.not_shown, 0u);
+}
+
 }  // namespace
 }  // namespace armlint

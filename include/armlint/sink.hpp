@@ -98,6 +98,9 @@ class DiagnosticSink {
     // Forge never binds a value that a later duplicate key replaces: its value diagnostics
     // (RuleKind::value) between the two marks are discarded and no longer counted.
     void discard_values(Mark from, Mark to);
+    // Takes back every diagnostic kept or counted since `to`, as if they had never been made:
+    // the cross-file rules run again when a run asked for a file not read yet.
+    void rewind(Mark to);
 
     std::size_t kept_count() const { return kept_.size(); }
     Diagnostic& kept(std::size_t i) { return kept_[i]; }

@@ -126,6 +126,26 @@ void DiagnosticSink::discard_counted(std::uint64_t from, std::uint64_t to) {
     }
 }
 
+void DiagnosticSink::rewind(Mark to) {
+    for (std::size_t i = to.kept; i < kept_.size(); ++i) {
+        const Diagnostic& d = kept_[i];
+        if (d.discarded) continue;
+        --kept_live_;
+        if (d.severity == Severity::error) --kept_errors_;
+        --per_rule_[static_cast<std::size_t>(d.rule)];
+    }
+    kept_.erase(kept_.begin() + static_cast<std::ptrdiff_t>(std::min(to.kept, kept_.size())),
+                kept_.end());
+    while (counted_total_ > to.counted) {
+        CountedRun& run = counted_.back();
+        const std::uint64_t dropped = std::min(run.length, counted_total_ - to.counted);
+        if (!run.discarded) per_rule_[static_cast<std::size_t>(run.rule)] -= dropped;
+        run.length -= dropped;
+        counted_total_ -= dropped;
+        if (run.length == 0) counted_.pop_back();
+    }
+}
+
 bool DiagnosticSink::has_errors() const {
     for (const Rule& r : all_rules()) {
         if (per_rule_[static_cast<std::size_t>(r.id)] > 0 &&

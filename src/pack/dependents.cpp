@@ -32,7 +32,7 @@ bool is_armature_file(const PackEntry& e) {
 struct ReachWalk {
     PackIndex& index;
     const std::set<const PackEntry*>& wanted;
-    const ReadFile& read_facts;
+    const FactsOf& read_facts;
     const FileFacts* facts = nullptr;  // of the model read last
     bool reached = false;
 
@@ -50,7 +50,7 @@ struct ReachWalk {
 };
 
 bool chain_reaches(PackIndex& index, PackEntry* model, const std::set<const PackEntry*>& wanted,
-                   const ReadFile& read) {
+                   const FactsOf& read) {
     ReachWalk walk{.index = index, .wanted = wanted, .read_facts = read};
     PackEntry* last = nullptr;
     follow_parent_chain(model, walk, last);
@@ -60,7 +60,7 @@ bool chain_reaches(PackIndex& index, PackEntry* model, const std::set<const Pack
 }  // namespace
 
 std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEntry*>& named,
-                                      const ReadFile& read_quietly,
+                                      const FactsOf& read_quietly,
                                       const IsStateMachine& is_state_machine) {
     std::set<const PackEntry*> taken(named.begin(), named.end());
     std::set<std::string> trees;

@@ -23,7 +23,7 @@ using IsStateMachine = std::function<bool(PackEntry& file)>;
 // question only; `is_state_machine` keeps it from reading every armature of a pack to find the
 // few ASMs among them. The result holds no named file and no file twice.
 std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEntry*>& named,
-                                      const ReadFile& read_quietly,
+                                      const FactsOf& read_quietly,
                                       const IsStateMachine& is_state_machine);
 
 }  // namespace armlint::pack

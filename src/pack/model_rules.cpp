@@ -141,7 +141,7 @@ namespace {
 // empty (vanilla takes an empty list as none), else its parent's.
 struct ElementCountWalk {
     PackIndex& index;
-    const ReadModel& read_facts;
+    const FactsOf& read_facts;
     ElementCount& out;
     const FileFacts* facts = nullptr;  // of the model read last
 
@@ -169,9 +169,9 @@ struct ElementCountWalk {
 
 }  // namespace
 
-ElementCount count_elements(PackIndex& index, PackEntry& model, const ReadModel& read) {
+ElementCount count_elements(PackIndex& index, PackEntry& model, const FactsOf& facts_of) {
     ElementCount out;
-    ElementCountWalk walk{.index = index, .read_facts = read, .out = out};
+    ElementCountWalk walk{.index = index, .read_facts = facts_of, .out = out};
     PackEntry* last = nullptr;
     switch (follow_parent_chain(&model, walk, last)) {
         case ChainEnd::done:
@@ -194,7 +194,7 @@ ElementCount count_elements(PackIndex& index, PackEntry& model, const ReadModel&
     return out;
 }
 
-void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of) {
+void check_models(PackIndex& index, const FactsOf& read, const SinkOf& sink_of) {
     std::set<const PackEntry*> cycles_reported;
     for (PackEntry* armature : index.entries_of(FileKind::armature)) {
         const FileFacts* facts = armature->facts;

@@ -22,10 +22,8 @@ struct ElementCount {
     std::vector<const PackEntry*> chain;    // from the armature's model up, as followed
 };
 
-// Follows the chain from `model`; `read` returns a model's facts (reading it first if needed),
-// or nullptr when it cannot be read at all.
-using ReadModel = std::function<const FileFacts*(PackEntry& model)>;
-ElementCount count_elements(PackIndex& index, PackEntry& model, const ReadModel& read);
+// Follows the chain from `model`, over the models' facts.
+ElementCount count_elements(PackIndex& index, PackEntry& model, const FactsOf& facts_of);
 
 // The parent `model` names, in its tree or an --assets folder; nullptr when it is outside them
 // (or is `builtin/`).
@@ -34,6 +32,6 @@ PackEntry* parent_of(PackIndex& index, const PackEntry& model, const FileFacts& 
 using SinkOf = std::function<DiagnosticSink&(FileId)>;
 
 // Runs M601-M606 for every armature of the index that was read.
-void check_models(PackIndex& index, const ReadModel& read, const SinkOf& sink_of);
+void check_models(PackIndex& index, const FactsOf& facts_of, const SinkOf& sink_of);
 
 }  // namespace armlint::pack

@@ -98,10 +98,15 @@ PackEntry* PackIndex::find(const std::string& tree, std::string_view folder,
     if (tree.find("!/") == std::string::npos) {
         // A file a walk did not list (an explicit-file run): ask the disk once.
         const std::string path = asset_path({tree, std::string(folder), location}, ".json");
-        std::error_code ec;
+        // A path asked about and not found is not asked again (one stat per file).
         if (listed_.count(tree + std::string(folder) + "/" + location.domain) == 0 &&
-            fs::is_regular_file(path, ec)) {
-            return add(sources_.add_file(path, display_of(path)), kind_of_folder(folder), path);
+            not_on_disk_.insert(path).second) {
+            ++disk_reads_;
+            std::error_code ec;
+            if (fs::is_regular_file(path, ec)) {
+                not_on_disk_.erase(path);
+                return add(sources_.add_file(path, display_of(path)), kind_of_folder(folder), path);
+            }
         }
     }
     return nullptr;
@@ -124,6 +129,7 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
     const std::string id = tree + std::string(folder) + "/" + std::string(domain);
     if (listed_[id]) return;
     listed_[id] = true;
+    ++disk_reads_;
     const fs::path root = asset_folder_path(tree, domain, folder);
     std::error_code ec;
     const auto options = fs::directory_options::skip_permission_denied;
@@ -145,6 +151,7 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
 
 void PackIndex::list_tree(const std::string& tree) {
     if (tree.find("!/") != std::string::npos || !listed_trees_.insert(tree).second) return;
+    ++disk_reads_;
     std::error_code ec;
     for (fs::directory_iterator it(tree + "assets", ec), end; !ec && it != end; it.increment(ec)) {
         std::error_code type_ec;

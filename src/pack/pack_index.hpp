@@ -4,6 +4,7 @@
 // a file Forge finds. The cross-file rules run on this index and the files' facts alone.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -28,6 +29,9 @@ struct PackEntry {
     // not wanted, and the pack rules do not judge it.
     bool quiet = false;
 };
+
+// A file's facts, for a rule's question about it; nullptr when it was not read (or cannot be).
+using FactsOf = std::function<const FileFacts*(PackEntry& file)>;
 
 // A related location in another file of the pack (a cross-file diagnostic's second place).
 inline Related related_in(const PackEntry& file, Span span, std::string message) {
@@ -61,6 +65,9 @@ class PackIndex {
     // Indexes every armature, ASM and model of a disk tree, in every namespace (once).
     void list_tree(const std::string& tree);
     PackEntry* entry(FileId id);
+    // How many times the index has asked the disk (a folder listed, a path looked up): the
+    // pipeline runs the cross-file rules again until a run asks nothing new of it.
+    std::size_t disk_reads() const { return disk_reads_; }
 
   private:
     using Key = std::string;  // tree + '\n' + folder + '\n' + domain + '\n' + path
@@ -73,6 +80,8 @@ class PackIndex {
     std::map<FileId, PackEntry*> by_id_;
     std::map<std::string, bool> listed_;  // disk folders already listed
     std::set<std::string> listed_trees_;
+    std::set<std::string> not_on_disk_;  // paths looked up and not found
+    std::size_t disk_reads_ = 0;
     std::vector<std::string> extra_trees_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -31,7 +32,7 @@ struct FixedFile {
 };
 
 // One file's check, kept from phase 1 to phase 3.
-struct Checked {
+struct TrackedFile {
     Input input;
     std::unique_ptr<FileCheck> check;  // nullptr: unreadable
     std::string read_error;
@@ -98,7 +99,7 @@ std::optional<FixedFile> fix_file(Source& source, FileKind kind, const CheckOpti
 
 // Reads and checks one file (its diagnostics are placed at the end, in finish()). With --fix,
 // the file is fixed first and what is checked is what the fix leaves.
-void check_one(const SourceManager& sources, const RunOptions& options, Checked& c) {
+void check_one(const SourceManager& sources, const RunOptions& options, TrackedFile& c) {
     std::string error;
     std::unique_ptr<Source> source = sources.open(c.input.id, error);
     if (!source) {
@@ -152,7 +153,7 @@ void check_one(const SourceManager& sources, const RunOptions& options, Checked&
 }
 
 void check_all(const SourceManager& sources, const RunOptions& options,
-               std::vector<Checked*>& files) {
+               std::vector<TrackedFile*>& files) {
     std::atomic<std::size_t> done{0};
     parallel_for(files.size(), options.jobs, [&](std::size_t i) {
         check_one(sources, options, *files[i]);
@@ -163,7 +164,7 @@ void check_all(const SourceManager& sources, const RunOptions& options,
 
 // Phase 3 for one file: its report, with every diagnostic the sink kept (phase 1's and phase
 // 2's) placed at its line and column in one read of the file.
-FileReport finish(const SourceManager& sources, const RunOptions& options, Checked& c) {
+FileReport finish(const SourceManager& sources, const RunOptions& options, TrackedFile& c) {
     const Severity lowest_shown = options.lowest_shown;
     FileReport report;
     report.path = c.input.display;
@@ -218,7 +219,7 @@ class Run {
                                     sources_, options_.stdin_bytes);
         for (const std::string& dir : options_.asset_folders)
             index_.add_asset_folder(dir);
-        std::vector<Checked*> batch;
+        std::vector<TrackedFile*> batch;
         for (Input& input : result.discovery.inputs)
             batch.push_back(&add(std::move(input), true));
         result.discovery.inputs.clear();
@@ -229,15 +230,16 @@ class Run {
             index_.add(file.id, file.kind, file.path);
         result.discovery.context.clear();
         check_all(sources_, options_, batch);  // phase 1
-        for (Checked* c : batch)
+        for (TrackedFile* c : batch)
             index_facts(*c);
         bring_dependents(batch);
-        read_needed_models();  // phase 2
-        const pack::SinkOf sink_of = [&](FileId id) -> DiagnosticSink& {
-            return checked_[id]->check->sink;
-        };
-        pack::check_models(index_, read_model(), sink_of);
-        pack::check_state_machines(index_, read_file(), sink_of);
+        read_needed_models();  // phase 2: the cross-file rules, on facts only
+        run_on_facts(Asked::model, [this](const pack::FactsOf& facts_of) {
+            pack::check_models(index_, facts_of, sink_of());
+        });
+        run_on_facts(Asked::quietly, [this](const pack::FactsOf& facts_of) {
+            pack::check_state_machines(index_, facts_of, sink_of());
+        });
         summary_.skipped = result.discovery.skipped;
         for (auto& [id, c] : checked_) {  // phase 3
             if (c->skipped) {
@@ -269,16 +271,16 @@ class Run {
     }
 
   private:
-    Checked& add(Input input, bool reported) {
-        auto c = std::make_unique<Checked>();
+    TrackedFile& add(Input input, bool reported) {
+        auto c = std::make_unique<TrackedFile>();
         c->input = std::move(input);
         c->reported = reported;
-        Checked& ref = *c;
+        TrackedFile& ref = *c;
         checked_[ref.input.id] = std::move(c);
         return ref;
     }
 
-    void index_facts(Checked& c) {
+    void index_facts(TrackedFile& c) {
         if (!c.check) return;
         const FileFacts& facts = c.check->facts;
         if (!c.quiet) count(facts.kind);
@@ -292,10 +294,10 @@ class Run {
 
     // A named file brings its pack: the files whose verdict depends on it are checked and
     // reported with it (pack/dependents.hpp), the rest of the pack is read quietly, as needed.
-    void bring_dependents(const std::vector<Checked*>& batch) {
+    void bring_dependents(const std::vector<TrackedFile*>& batch) {
         std::vector<pack::PackEntry*> named;
         std::set<std::string> trees;
-        for (Checked* c : batch) {
+        for (TrackedFile* c : batch) {
             if (!c->input.named || !c->check) continue;
             if (pack::PackEntry* e = index_.entry(c->input.id)) {
                 named.push_back(e);
@@ -305,18 +307,18 @@ class Run {
         if (named.empty()) return;
         for (const std::string& tree : trees)
             index_.list_tree(tree);
-        std::vector<Checked*> dependents;
+        std::vector<TrackedFile*> dependents;
         for (pack::PackEntry* e :
              pack::dependents_of(index_, named, read_quietly(), is_state_machine())) {
             dependents.push_back(&promote(*e));
         }
         check_all(sources_, options_, dependents);
-        for (Checked* c : dependents)
+        for (TrackedFile* c : dependents)
             index_facts(*c);
     }
 
     // A file read quietly (or not yet) that is now reported: it is checked again, in full.
-    Checked& promote(pack::PackEntry& e, bool reported = true) {
+    TrackedFile& promote(pack::PackEntry& e, bool reported = true) {
         e.facts = nullptr;
         e.quiet = false;
         return add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
@@ -336,13 +338,13 @@ class Run {
     }
 
     // A file's facts for another file's question, reading it now, quietly, if it was not read.
-    pack::ReadFile read_quietly() {
+    pack::FactsOf read_quietly() {
         return [this](pack::PackEntry& e) -> const FileFacts* {
             if (e.facts != nullptr) return e.facts;
             if (checked_.count(e.id)) return nullptr;  // read before, and unreadable
-            Checked& c = add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
-                              Placement::kind_folder, false},
-                             false);
+            TrackedFile& c = add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
+                                  Placement::kind_folder, false},
+                                 false);
             c.quiet = true;
             check_one(sources_, options_, c);
             index_facts(c);
@@ -362,7 +364,7 @@ class Run {
             }
         }
         for (int generation = 0; !wanted.empty() && generation < 64; ++generation) {
-            std::vector<Checked*> batch;
+            std::vector<TrackedFile*> batch;
             for (pack::PackEntry* m : wanted) {
                 if (m->quiet) {  // read for the dependents: now its findings count
                     batch.push_back(&promote(*m, false));
@@ -375,7 +377,7 @@ class Run {
             }
             check_all(sources_, options_, batch);
             wanted.clear();
-            for (Checked* c : batch) {
+            for (TrackedFile* c : batch) {
                 index_facts(*c);
                 pack::PackEntry* m = index_.entry(c->input.id);
                 if (!c->check || m == nullptr) continue;
@@ -390,37 +392,55 @@ class Run {
         }
     }
 
-    // A model's facts for the rules, reading it now if the batches above did not.
-    pack::ReadModel read_model() {
-        return [this](pack::PackEntry& m) -> const FileFacts* {
-            if (m.facts != nullptr) return m.facts;
-            if (checked_.count(m.id)) return nullptr;  // read before, and unreadable
-            Checked& c = add(
-                {m.id, FileKind::block_model, sources_.display(m.id), sources_.path(m.id)}, false);
-            check_one(sources_, options_, c);
-            index_facts(c);
-            return m.facts;
-        };
+    pack::SinkOf sink_of() {
+        return [this](FileId id) -> DiagnosticSink& { return checked_[id]->check->sink; };
     }
 
-    // Any file's facts for the ASM rules (an armature a `<model>@<clip>` names), reading it now,
-    // quietly, if it was not checked.
-    pack::ReadFile read_file() {
-        return [this](pack::PackEntry& e) -> const FileFacts* {
-            if (e.facts != nullptr) return e.facts;
-            if (checked_.count(e.id)) return nullptr;
-            Checked& c = add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id)}, false);
-            c.quiet = true;
-            check_one(sources_, options_, c);
-            index_facts(c);
-            return e.facts;
-        };
+    // How a file the cross-file rules ask for is read: a model, whose own findings count (it
+    // is reported when it has any), or any file, quietly, for an ASM's question.
+    enum class Asked { model, quietly };
+
+    // The cross-file rules ask for files that may not have been read yet (the parent of a
+    // model, the armature an ASM names). So they run over the facts already read, noting the
+    // files they asked for in vain and whether they asked the disk for a folder or a path;
+    // then those files are read, in parallel, the run's findings are taken back, and the
+    // rules run again, until a run asks for nothing new. The run that stands did no I/O.
+    void run_on_facts(Asked how, const std::function<void(const pack::FactsOf&)>& rules) {
+        for (;;) {
+            std::vector<std::pair<DiagnosticSink*, DiagnosticSink::Mark>> marks;
+            for (auto& [id, c] : checked_) {
+                if (c->check) marks.emplace_back(&c->check->sink, c->check->sink.mark());
+            }
+            std::vector<pack::PackEntry*> missing;
+            std::set<FileId> asked;
+            const std::size_t disk_reads = index_.disk_reads();
+            rules([&](pack::PackEntry& e) -> const FileFacts* {
+                if (e.facts != nullptr) return e.facts;
+                // Read before and unreadable (nullptr), or to be read now.
+                if (!checked_.count(e.id) && asked.insert(e.id).second) missing.push_back(&e);
+                return nullptr;
+            });
+            if (missing.empty() && index_.disk_reads() == disk_reads) return;
+            for (auto& [sink, mark] : marks)
+                sink->rewind(mark);
+            std::vector<TrackedFile*> batch;
+            for (pack::PackEntry* e : missing) {
+                const FileKind kind = how == Asked::model ? FileKind::block_model : e->kind;
+                TrackedFile& c =
+                    add({e->id, kind, sources_.display(e->id), sources_.path(e->id)}, false);
+                c.quiet = how == Asked::quietly;
+                batch.push_back(&c);
+            }
+            check_all(sources_, options_, batch);
+            for (TrackedFile* c : batch)
+                index_facts(*c);
+        }
     }
 
     const RunOptions& options_;
     SourceManager sources_;
     pack::PackIndex index_;
-    std::map<FileId, std::unique_ptr<Checked>> checked_;
+    std::map<FileId, std::unique_ptr<TrackedFile>> checked_;
     PackSummary summary_;
 };
 

@@ -1,8 +1,10 @@
 // A whole `armlint check` run, in three phases:
 //   1. in parallel, per file: classify, check, collect the diagnostics and the file's facts;
-//   2. sequentially: the pack index on the facts, reading the models armatures need (in
-//      parallel batches), and the cross-file rules;
-//   3. placing what phase 2 added (it may point into other files) and one report per file.
+//   2. sequentially: the pack index on the facts, and the cross-file rules on facts only. The
+//      files they need and phase 1 did not read (each armature's model and its parents, the
+//      armatures an ASM names) are read first, in parallel batches: a rules run that asks for
+//      a file not read yet is taken back, the file is read, and the rules run again;
+//   3. placing every diagnostic (it may point into other files) and one report per file.
 // No printing and no exit statuses: the CLI renders the result.
 #pragma once
 

@@ -19,7 +19,7 @@ std::string written(const StateMachineFacts::ModelClip& ref) {
 // is only when Forge would play the clip through it.
 enum class Reach { plays, unreachable_namespace, no_model, no_clip };
 
-Reach reach_of(PackIndex& index, const ReadFile& read, const std::string& tree,
+Reach reach_of(PackIndex& index, const FactsOf& read, const std::string& tree,
                const ResourceLocation& loc, const std::string& clip) {
     // 1.12.2 keeps a namespace only from two letters: no text names a one-letter one.
     if (parse_resource_location(loc.domain + ":" + loc.path).domain != loc.domain) {
@@ -40,7 +40,7 @@ Reach reach_of(PackIndex& index, const ReadFile& read, const std::string& tree,
 
 // The help for the location the modder probably meant, `loc` (an armature that exists), once
 // checked against the pack: "did you mean" when it plays, else what it still lacks.
-std::string offer(PackIndex& index, const ReadFile& read, const std::string& tree,
+std::string offer(PackIndex& index, const FactsOf& read, const std::string& tree,
                   const ResourceLocation& loc, const std::string& clip,
                   const std::string& mistakes) {
     const std::string meant =
@@ -73,7 +73,7 @@ std::string offer(PackIndex& index, const ReadFile& read, const std::string& tre
 // The location the modder probably meant, when the written one misses by a known mistake: a
 // leading '/', a `.json` suffix, upper-case letters in the file name, a one-letter or wrong
 // namespace. Every suggestion is checked against the pack (offer). Empty when none fits.
-std::string near_miss(PackIndex& index, const ReadFile& read, const std::string& tree,
+std::string near_miss(PackIndex& index, const FactsOf& read, const std::string& tree,
                       const ResourceLocation& loc, const std::string& written_location,
                       const std::string& own_domain, const std::string& clip) {
     std::string path = loc.path;
@@ -122,7 +122,7 @@ std::string near_miss(PackIndex& index, const ReadFile& read, const std::string&
 
 class StateMachineRules {
   public:
-    StateMachineRules(PackIndex& index, const ReadFile& read, const SinkOf& sink_of)
+    StateMachineRules(PackIndex& index, const FactsOf& read, const SinkOf& sink_of)
         : index_(index), read_(read), sink_of_(sink_of) {}
 
     void check(const PackEntry& machine) {
@@ -344,13 +344,13 @@ class StateMachineRules {
     }
 
     PackIndex& index_;
-    const ReadFile& read_;
+    const FactsOf& read_;
     const SinkOf& sink_of_;
 };
 
 }  // namespace
 
-void check_state_machines(PackIndex& index, const ReadFile& read, const SinkOf& sink_of) {
+void check_state_machines(PackIndex& index, const FactsOf& read, const SinkOf& sink_of) {
     StateMachineRules rules(index, read, sink_of);
     for (FileKind kind : {FileKind::armature, FileKind::state_machine}) {
         for (PackEntry* e : index.entries_of(kind)) {

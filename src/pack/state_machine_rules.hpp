@@ -10,10 +10,7 @@
 
 namespace armlint::pack {
 
-// A file's facts for the rules, reading it first if needed; nullptr when it cannot be read.
-using ReadFile = std::function<const FileFacts*(PackEntry& file)>;
-
 // Runs A715-A717 for every state machine of the index that was read.
-void check_state_machines(PackIndex& index, const ReadFile& read, const SinkOf& sink_of);
+void check_state_machines(PackIndex& index, const FactsOf& facts_of, const SinkOf& sink_of);
 
 }  // namespace armlint::pack
