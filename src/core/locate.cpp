@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "armlint/check.hpp"
 #include "json/token_start.hpp"
@@ -19,6 +22,48 @@ constexpr std::size_t kWindowBytes = 200;  // bytes of a line shown at most
 bool is_continuation(char c) {
     return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
 }
+
+// The source, read through a few cached blocks: every diagnostic looks back from its token and
+// copies its line, and those reads cluster, so a file is read about once however many
+// diagnostics it has (not once per diagnostic), with memory bounded on a huge file.
+class BlockCache final : public Source {
+  public:
+    explicit BlockCache(Source& inner) : Source(inner.name()), inner_(inner) {}
+    std::size_t read_at(std::size_t offset, char* buffer, std::size_t size) override {
+        std::size_t copied = 0;
+        while (copied < size) {
+            const std::string& block = block_at((offset + copied) / kBlock);
+            const std::size_t in_block = (offset + copied) % kBlock;
+            if (in_block >= block.size()) break;
+            const std::size_t n = std::min(size - copied, block.size() - in_block);
+            std::memcpy(buffer + copied, block.data() + in_block, n);
+            copied += n;
+        }
+        return copied;
+    }
+
+  private:
+    static constexpr std::size_t kBlock = 1 << 16;
+    static constexpr std::size_t kBlocksKept = 8;
+    const std::string& block_at(std::size_t index) {
+        for (auto& [i, bytes] : blocks_) {
+            if (i == index) return bytes;
+        }
+        if (blocks_.size() == kBlocksKept) blocks_.erase(blocks_.begin());
+        std::string bytes(kBlock, '\0');
+        std::size_t n = 0;
+        while (n < kBlock) {
+            const std::size_t got =
+                inner_.read_at(index * kBlock + n, bytes.data() + n, kBlock - n);
+            if (got == 0) break;
+            n += got;
+        }
+        bytes.resize(n);
+        return blocks_.emplace_back(index, std::move(bytes)).second;
+    }
+    Source& inner_;
+    std::vector<std::pair<std::size_t, std::string>> blocks_;  // oldest first
+};
 
 std::string read_range(Source& source, std::size_t begin, std::size_t end) {
     std::string bytes(end - begin, '\0');
@@ -125,7 +170,8 @@ void fill_excerpt(Source& source, std::size_t begin, const Placed& at, Location&
 
 }  // namespace
 
-void locate(Source& source, std::vector<Diagnostic>& diagnostics) {
+void locate(Source& file, std::vector<Diagnostic>& diagnostics) {
+    BlockCache source(file);
     std::vector<std::size_t> targets;
     for (Diagnostic& d : diagnostics) {
         resolve_begin(source, d.span);
