@@ -175,8 +175,9 @@ TEST(FuzzRegression, ConfigurationErrorsArePrintable) {
 
 // Finding: RapidJSON 1.1.0's full-precision conversion reads a zero written with a large exponent
 // (`0e-45`) through __builtin_clzll(0), which is undefined, and the Release build got
-// 1.8189894e-12 for it. armlint now takes every number as its text and converts it itself
-// (std::from_chars), as Java does: a zero, of the sign written.
+// 1.8189894e-12 for it. armlint reads numbers at RapidJSON's normal precision, and converts a
+// literal with an exponent again from its text (std::from_chars), as Java does: a zero, of the
+// sign written.
 TEST(FuzzRegression, ZeroWithALargeExponentIsZero) {
     const auto run = run_armlint({"sample", "--at", "0,0.25,0.5", "--format", "csv",
                                   fuzz_data("sample-zero-with-exponent.json")});
@@ -242,8 +243,9 @@ TEST(FuzzRegression, TrailingCommaBeforeALongCommentIsFoundAtEveryChunkSize) {
 
 // Finding: a message that quotes a number as written (`the weight `555...` is outside [0, 1]`)
 // read it back from the chunks the stream still held, so a number longer than a chunk was quoted
-// cut short, at a length that depended on the chunk size. RapidJSON now hands over every number
-// as its text, and the message quotes all of it.
+// cut short, at a length that depended on the chunk size. The walker now reads a number's text
+// back from wherever it is (the chunks held, or the source again), and the message quotes all
+// of it.
 TEST(FuzzRegression, LongNumbersAreQuotedTheSameAtEveryChunkSize) {
     const std::string bytes = testing::read_file(fuzz_data("check-long-number-quoted.json"));
     const Found reference = check_bytes(bytes, FileKind::armature, 64 * 1024);

@@ -80,7 +80,7 @@ std::optional<std::string> decode_string(const std::string& strict) {
     rapidjson::MemoryStream stream(strict.data(), strict.size());
     rapidjson::Reader reader;
     StringCatcher catcher;
-    if (reader.Parse<kReaderFlags>(stream, catcher).IsError()) return std::nullopt;
+    if (reader.Parse<kTextNumberReaderFlags>(stream, catcher).IsError()) return std::nullopt;
     return catcher.text;
 }
 
@@ -89,7 +89,8 @@ bool too_big_for_reader(const std::string& number) {
     rapidjson::MemoryStream stream(number.data(), number.size());
     rapidjson::Reader reader;
     rapidjson::BaseReaderHandler<> ignore;
-    return reader.Parse<kReaderFlags>(stream, ignore).Code() == rapidjson::kParseErrorNumberTooBig;
+    return reader.Parse<kTextNumberReaderFlags>(stream, ignore).Code() ==
+           rapidjson::kParseErrorNumberTooBig;
 }
 
 std::string quoted(std::string_view text) {

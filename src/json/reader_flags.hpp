@@ -1,9 +1,8 @@
 // The RapidJSON reader settings every pass over a JSON file of a pack uses: iterative (no
-// recursion, so no stack overflow on deep input), Gson's tolerated extras (comments, trailing
-// commas, NaN/Infinity) so the checker can report them and read on, and every number handed
-// over as its text: armlint converts it as Gson does (gson_number_value, correctly rounded by
-// std::from_chars), and a message can quote it as written, however long. (RapidJSON 1.1.0's own
-// full-precision conversion reads `0e-45` as 1.8e-12, through __builtin_clzll(0).)
+// recursion, so no stack overflow on deep input), and Gson's tolerated extras (comments, trailing
+// commas, NaN/Infinity) so the checker can report them and read on. RapidJSON converts the
+// numbers itself, at its normal precision: the walker keeps that value where it is provably
+// Gson's and converts the literal's bytes again where it may not be (json/walker.hpp).
 #pragma once
 
 #include <rapidjson/reader.h>
@@ -11,13 +10,15 @@
 namespace armlint::json {
 
 inline constexpr unsigned kReaderFlags =
-    rapidjson::kParseIterativeFlag | rapidjson::kParseNumbersAsStringsFlag |
-    rapidjson::kParseCommentsFlag | rapidjson::kParseTrailingCommasFlag |
-    rapidjson::kParseNanAndInfFlag;
+    rapidjson::kParseIterativeFlag | rapidjson::kParseCommentsFlag |
+    rapidjson::kParseTrailingCommasFlag | rapidjson::kParseNanAndInfFlag;
 
-// The benchmark's floor, a bare pass: the same settings, but RapidJSON converts the numbers
-// itself (full precision), as any reader of the file has to.
-inline constexpr unsigned kBareReaderFlags =
-    (kReaderFlags & ~rapidjson::kParseNumbersAsStringsFlag) | rapidjson::kParseFullPrecisionFlag;
+// The same, with every number handed over as its text, for the lenient reading's small probes
+// (json/lenient.cpp), which judge a token by what RapidJSON makes of its text.
+inline constexpr unsigned kTextNumberReaderFlags =
+    kReaderFlags | rapidjson::kParseNumbersAsStringsFlag;
+
+// The benchmark's floor, a bare pass: iterative, nothing else (bench/measure.cpp).
+inline constexpr unsigned kBareReaderFlags = rapidjson::kParseIterativeFlag;
 
 }  // namespace armlint::json

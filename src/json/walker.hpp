@@ -75,25 +75,31 @@ class Walker : public WalkerCore {
         end_token();
         return true;
     }
-    // kReaderFlags asks for every number as its text (NaN and Infinity too): armlint converts it
-    // the way Gson does, and the text is at hand for any message that quotes it, however long.
-    bool RawNumber(const char* str, unsigned length, bool) {
-        std::string_view text(str, length);
+    // RapidJSON converts each number itself (kReaderFlags). An integer's value is exact, and so
+    // is a short decimal's of moderate size (rounded_once); any other literal is converted again
+    // from its bytes, as Gson does (gson_number_value), so every value is Gson's, to the bit.
+    bool Uint(unsigned u) { return integer(static_cast<double>(u)); }
+    bool Uint64(std::uint64_t u) { return integer(static_cast<double>(u)); }
+    bool Int64(std::int64_t i) { return integer(static_cast<double>(i)); }
+    // Gson reads an integer that fits in a long as that long: `-0` is +0.0 there too.
+    bool Int(int i) { return integer(static_cast<double>(i)); }
+    bool Double(double d) {
         if (const LenientToken* token = lenient_token()) [[unlikely]] {
-            // A one-byte unquoted string, or a number too big for RapidJSON (Gson: Infinity).
-            if (token->is_string) return string_value(token->text);
-            // Its span is exact: such a number may be longer than the locator looks back.
-            return number_slow(gson_number_value(token->text), token->text,
-                               Span::exact_range(token->begin, token->end));
+            return lenient_number(*token);
         }
-        return number(gson_number_value(text), text);
+        if (rounded_once(d)) [[likely]] {
+            if (fast_number(d)) [[likely]] {
+                return true;
+            }
+            return number_slow(d, number_literal(), Span::scalar_token(offset()));
+        }
+        const std::string_view text = number_literal();
+        const double value = gson_number_value(text);
+        if (fast_number(value)) return true;
+        return number_slow(value, text, Span::scalar_token(offset()));
     }
-    // RapidJSON's number parser names these too; with kReaderFlags it never calls them.
-    bool Int(int) { return false; }
-    bool Uint(unsigned) { return false; }
-    bool Int64(std::int64_t) { return false; }
-    bool Uint64(std::uint64_t) { return false; }
-    bool Double(double) { return false; }
+    // Only with kParseNumbersAsStringsFlag, which kReaderFlags leaves out.
+    bool RawNumber(const char*, unsigned, bool) { return false; }
     bool String(const char* str, unsigned length, bool) {
         std::string_view text(str, length);
         if (const LenientToken* token = lenient_token()) [[unlikely]] {
@@ -140,20 +146,39 @@ class Walker : public WalkerCore {
     }
 
   private:
-    // The hot path of a big file: a number in `samples`. Not inlined into RapidJSON's number
-    // parser, whose own inlining (of the whitespace skipper) is worth more.
-    [[gnu::noinline]] bool number(double value, std::string_view text) {
-        if (!frames().empty() && !slashes_pending()) [[likely]] {
-            Frame& frame = top();
-            if (frame.fast_numbers && value >= frame.fast_lowest && value <= frame.fast_highest)
-                [[likely]] {
-                ++frame.count;
-                handler_.list_number(frame, value);
-                end_token();
-                return true;
-            }
+    // An integer literal: its text is needed only off the fast path.
+    [[gnu::noinline]] bool integer(double value) {
+        if (const LenientToken* token = lenient_token()) [[unlikely]] {
+            return lenient_number(*token);
         }
-        return number_slow(value, text, Span::scalar_token(offset()));
+        if (fast_number(value)) [[likely]] {
+            return true;
+        }
+        return number_slow(value, number_literal(), Span::scalar_token(offset()));
+    }
+
+    // A token the lenient reading patched: a one-byte unquoted string, or a number too big for
+    // RapidJSON (Gson: Infinity). Its span is exact: such a number may be longer than the
+    // locator looks back.
+    [[gnu::noinline]] bool lenient_number(const LenientToken& token) {
+        if (token.is_string) return string_value(token.text);
+        return number_slow(gson_number_value(token.text), token.text,
+                           Span::exact_range(token.begin, token.end));
+    }
+
+    // The hot path of a big file: an in-range number in `samples`.
+    bool fast_number(double value) {
+        if (frames().empty() || slashes_pending()) [[unlikely]] {
+            return false;
+        }
+        Frame& frame = top();
+        if (!frame.fast_numbers || !(value >= frame.fast_lowest && value <= frame.fast_highest)) {
+            return false;
+        }
+        ++frame.count;
+        handler_.list_number(frame, value);
+        end_token();
+        return true;
     }
 
     [[gnu::noinline]] bool number_slow(double value, std::string_view text, Span span) {

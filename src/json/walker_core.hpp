@@ -101,6 +101,31 @@ class WalkerCore {
         return lenient_token_at(stream_.Tell());
     }
     void end_token() { last_token_end_ = stream_.Tell(); }
+    // The literal of the number RapidJSON has just read: the number bytes back from where it
+    // ended (never before the last token's end), in the stream's chunk or copied out of it.
+    std::string_view number_literal() {
+        const std::size_t end = stream_.Tell();
+        std::size_t begin = end;
+        char c = 0;
+        while (begin > last_token_end_ && stream_.byte_at(begin - 1, c) && is_number_byte(c))
+            --begin;
+        if (const char* bytes = stream_.bytes_in_active(begin, end)) return {bytes, end - begin};
+        number_bytes_.clear();
+        for (std::size_t at = begin; at < end && stream_.byte_at(at, c); ++at)
+            number_bytes_ += c;
+        return number_bytes_;
+    }
+    // Whether RapidJSON's value of the decimal it has just read is the correctly rounded one,
+    // Gson's Double.parseDouble. RapidJSON computes s * 10^p (or s / 10^-p) from the literal's
+    // digits s and its power of ten p, and rounds that once when s < 2^53 and |p| <= 22, where
+    // both are exact doubles. A decimal literal of at most 16 bytes has a point or an exponent,
+    // so at most 15 digits: s < 10^15. Then |p| > 22 would make its size at least 10^23 or
+    // below 10^15 * 10^-23 = 10^-8: a value between those (or zero) had |p| <= 22.
+    bool rounded_once(double value) const {
+        const double size = value < 0 ? -value : value;
+        return stream_.Tell() - last_token_end_ <= 16 &&
+               (size == 0 || (size >= 1e-8 && size < 1e23));
+    }
     bool slashes_pending() const { return stream_.has_pending_slashes(); }
     void after_bracket() { last_token_end_ = bracket_end(); }
     Slot next_slot(JsonKind kind, Span span);
@@ -131,6 +156,12 @@ class WalkerCore {
     void rewrite_pair_key(JsonKind kind, std::string_view text, Span span);
 
   private:
+    // The bytes of a number literal: digits, sign, point, exponent, NaN and (-)Infinity.
+    static bool is_number_byte(char c) {
+        return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E' ||
+               c == 'N' || c == 'a' || c == 'I' || c == 'n' || c == 'f' || c == 'i' || c == 't' ||
+               c == 'y';
+    }
     void push(NodeId node, FrameMode mode, std::size_t begin);
     void check_depth();
     void set_key(Frame& frame, std::string_view key);
@@ -187,6 +218,7 @@ class WalkerCore {
     // too: whether a number takes the fast path depends on the '/' bytes loaded so far, so on the
     // chunk size, and the diagnostics must not.
     std::size_t last_token_end_ = 0;
+    std::string number_bytes_;            // a number literal that is not in the stream's chunk
     std::size_t comment_gap_ = SIZE_MAX;  // token end before the last reported comment
     std::size_t max_depth_ = kDefaultMaxDepth;
     bool nesting_reported_ = false;

@@ -146,7 +146,10 @@ void Handler::end_samples(const json::Frame& frame) {
 
 void Handler::end_track() {
     ++clip_.track_count;
-    animated_joints_.insert(current_joint_clip_name_);
+    // Looked up first: a joint animated before (nearly every track's) costs no allocation.
+    if (!animated_joints_.contains(current_joint_clip_name_)) {
+        animated_joints_.insert(current_joint_clip_name_);
+    }
     if (track_.variable) {
         const auto v = static_cast<std::size_t>(*track_.variable);
         if (track_list_.variables & bit(*track_.variable)) {
