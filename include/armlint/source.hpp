@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace armlint {
@@ -62,11 +63,17 @@ class FileSource final : public Source {
         std::uint64_t size = 0;
         std::int64_t seconds = 0;
         std::int64_t nanoseconds = 0;
+        bool regular = false;  // a regular file: its size is what a read finds
     };
+    // A regular file up to this size is read whole, once, on its first read: the sniff of its
+    // kind, its check and the placing of its diagnostics then cost one pread in all.
+    static constexpr std::uint64_t kReadWholeBelow = 1 << 16;
     FileSource(std::string name, int fd) : Source(std::move(name)), fd_(fd) {}
     Version version() const;
+    std::size_t read_from_disk(std::size_t offset, char* buffer, std::size_t size);
     int fd_;
     Version opened_;
+    std::optional<std::string> whole_;  // a small file's bytes, once read
     bool failed_ = false;
     std::string error_;
 };

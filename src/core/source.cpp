@@ -32,7 +32,8 @@ std::unique_ptr<FileSource> FileSource::open(const std::string& path, std::strin
 FileSource::Version FileSource::version() const {
     struct stat st {};
     if (::fstat(fd_, &st) != 0) return {};
-    return {static_cast<std::uint64_t>(st.st_size), st.st_mtim.tv_sec, st.st_mtim.tv_nsec};
+    return {static_cast<std::uint64_t>(st.st_size), st.st_mtim.tv_sec, st.st_mtim.tv_nsec,
+            S_ISREG(st.st_mode)};
 }
 
 bool FileSource::changed() const {
@@ -51,6 +52,33 @@ FileSource::~FileSource() {
 }
 
 std::size_t FileSource::read_at(std::size_t offset, char* buffer, std::size_t size) {
+    if (opened_.regular && opened_.size < kReadWholeBelow) {
+        if (!whole_) {
+            // One byte more than the size opened: a file that grew since is read as it is now,
+            // and read_problem() says it changed.
+            // A regular file's pread returns all it asks for up to the end, so one call does.
+            std::string bytes(opened_.size + 1, '\0');
+            ssize_t n;
+            do {
+                n = ::pread(fd_, bytes.data(), bytes.size(), 0);
+            } while (n < 0 && errno == EINTR);
+            if (n < 0) {
+                failed_ = true;
+                error_ = std::strerror(errno);
+                n = 0;
+            }
+            bytes.resize(static_cast<std::size_t>(n));
+            whole_ = std::move(bytes);
+        }
+        if (offset >= whole_->size()) return 0;
+        const std::size_t n = std::min(size, whole_->size() - offset);
+        std::memcpy(buffer, whole_->data() + offset, n);
+        return n;
+    }
+    return read_from_disk(offset, buffer, size);
+}
+
+std::size_t FileSource::read_from_disk(std::size_t offset, char* buffer, std::size_t size) {
     std::size_t done = 0;
     while (done < size) {
         ssize_t n = ::pread(fd_, buffer + done, size - done, static_cast<off_t>(offset + done));

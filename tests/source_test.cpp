@@ -1,0 +1,51 @@
+// Where a file's bytes come from (core/source.cpp): a small regular file is read whole on its
+// first read, so every later reader (the sniff, the check, the locator) sees those bytes; a big
+// one is read where asked; either way a file rewritten meanwhile is said to have changed.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "armlint/source.hpp"
+#include "support/temp_dir.hpp"
+
+namespace armlint {
+namespace {
+
+std::string read_all(Source& source) {
+    std::string out;
+    char chunk[7];
+    for (std::size_t n; (n = source.read_at(out.size(), chunk, sizeof chunk)) > 0;)
+        out.append(chunk, n);
+    return out;
+}
+
+TEST(FileSource, ASmallFileIsOneSnapshotAndAChangeIsSaid) {
+    testing::TempDir dir("source-small");
+    const std::string path = dir.write("a.json", R"({"joints": {}, "clips": {}})");
+    std::string error;
+    auto source = FileSource::open(path, error);
+    ASSERT_TRUE(source) << error;
+    EXPECT_EQ(read_all(*source), R"({"joints": {}, "clips": {}})");
+    EXPECT_EQ(source->read_problem(), "");
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << R"({"other": 1})";
+    // The bytes the check read are the ones placed, and the run says the file changed.
+    EXPECT_EQ(read_all(*source), R"({"joints": {}, "clips": {}})");
+    EXPECT_EQ(source->read_problem(), "the file changed while it was read");
+}
+
+TEST(FileSource, ABigFileIsReadWhereAsked) {
+    testing::TempDir dir("source-big");
+    const std::string text(200000, ' ');
+    const std::string path = dir.write("big.json", text + "{}");
+    std::string error;
+    auto source = FileSource::open(path, error);
+    ASSERT_TRUE(source) << error;
+    char end[4] = {};
+    EXPECT_EQ(source->read_at(text.size(), end, sizeof end), 2u);
+    EXPECT_EQ(std::string(end, 2), "{}");
+    EXPECT_EQ(read_all(*source).size(), text.size() + 2);
+}
+
+}  // namespace
+}  // namespace armlint
