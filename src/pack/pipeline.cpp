@@ -307,6 +307,7 @@ class Run {
         if (named.empty()) return;
         for (const std::string& tree : trees)
             index_.list_tree(tree);
+        answer_dependents_questions(named, trees);
         std::vector<TrackedFile*> dependents;
         for (pack::PackEntry* e :
              pack::dependents_of(index_, named, read_quietly(), is_state_machine())) {
@@ -326,9 +327,53 @@ class Run {
                    reported);
     }
 
+    // dependents_of asks of each file of the named files' trees what it is: an ASM (judged from
+    // its first keys), and, when a model is named, whether an armature's model chain reaches it
+    // (the armature read quietly). Those questions are answered here first, in parallel; the
+    // few ASMs found are read as they are asked for.
+    void answer_dependents_questions(const std::vector<pack::PackEntry*>& named,
+                                     const std::set<std::string>& trees) {
+        const bool model_named = std::any_of(named.begin(), named.end(),
+                                             [](auto* e) { return e->asset.folder == "models"; });
+        std::vector<TrackedFile*> armatures;
+        std::vector<pack::PackEntry*> unread;
+        for (const std::string& tree : trees) {
+            for (pack::PackEntry* e : index_.entries_in(tree)) {
+                if (e->facts != nullptr || checked_.count(e->id) || e->asset.folder == "models") {
+                    continue;
+                }
+                if (model_named && e->asset.folder == "armatures") {
+                    TrackedFile& c = add({e->id, e->kind, sources_.display(e->id),
+                                          sources_.path(e->id), Placement::kind_folder, false},
+                                         false);
+                    c.quiet = true;
+                    armatures.push_back(&c);
+                } else {
+                    unread.push_back(e);
+                }
+            }
+        }
+        check_all(sources_, options_, armatures);
+        for (TrackedFile* c : armatures)
+            index_facts(*c);
+        std::vector<char> asm_content(unread.size(), 0);
+        parallel_for(unread.size(), options_.jobs,
+                     [&](std::size_t i) { asm_content[i] = holds_state_machine(*unread[i]); });
+        for (std::size_t i = 0; i < unread.size(); ++i)
+            sniffed_[unread[i]->id] = asm_content[i] != 0;
+    }
+
+    bool holds_state_machine(const pack::PackEntry& e) const {
+        std::string error;
+        std::unique_ptr<Source> source = sources_.open(e.id, error);
+        if (!source) return true;  // read it, so that its problem is said where it belongs
+        return judge_kind(*source, e.kind, Placement::kind_folder).kind == FileKind::state_machine;
+    }
+
     // Whether a file not read yet holds an ASM, from its first keys (kinds/sniff_kind.hpp).
     pack::IsStateMachine is_state_machine() {
         return [this](pack::PackEntry& e) {
+            if (auto it = sniffed_.find(e.id); it != sniffed_.end()) return it->second;
             std::string error;
             std::unique_ptr<Source> source = sources_.open(e.id, error);
             if (!source) return true;  // read it, so that its problem is said where it belongs
@@ -441,6 +486,7 @@ class Run {
     SourceManager sources_;
     pack::PackIndex index_;
     std::map<FileId, std::unique_ptr<TrackedFile>> checked_;
+    std::map<FileId, bool> sniffed_;  // files judged ASM or not from their first keys
     PackSummary summary_;
 };
 
