@@ -80,11 +80,13 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/sample/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/fix/*.cpp)
 if(ARMLINT_FUZZ)
-  # The fuzz targets draw no pictures: the renderers (read only by the CLI) are left out.
-  list(FILTER ARMLINT_LIBRARY_SOURCES EXCLUDE REGEX "/src/render/")
+  # The fuzz targets draw no pictures: the picture renderers (read only by the CLI) are left
+  # out; the sample documents (src/render/sample) are what fuzz_sample checks.
+  list(FILTER ARMLINT_LIBRARY_SOURCES EXCLUDE REGEX "/src/render/[^/]+$")
 endif()
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
 # The files that instantiate RapidJSON's reader with a kind's walker (each kind's check.cpp):

@@ -1,4 +1,4 @@
-#include "render_state_blend.hpp"
+#include "render/sample/state_blend.hpp"
 
 #include <fmt/format.h>
 

@@ -8,13 +8,13 @@
 //    "state_after":…}]}
 // with "error":{"kind":…,"message":…} on whatever failed, as in the armature sample. A state
 // that blends (slerp) has "plays":null, "armature":null and a "blend" member instead
-// (render_state_blend.hpp); its CSV rows are the joints' matrix entries.
+// (state_blend.hpp); its CSV rows are the joints' matrix entries.
 #include <utility>
 
 #include "armlint/float_format.hpp"
 #include "armlint/state_sample_report.hpp"
 #include "armlint/utf8.hpp"
-#include "render_state_blend.hpp"
+#include "render/sample/state_blend.hpp"
 #include "report/escape.hpp"
 #include "text_table.hpp"
 
