@@ -1,11 +1,8 @@
 // `armlint sample FILE`: dry-run clips exactly as Forge evaluates them.
-#include <unistd.h>
-
-#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <set>
-#include <thread>
 
 #include <filesystem>
 
@@ -20,7 +17,7 @@
 #include "cli/sample_elements.hpp"
 #include "cli/sample_list.hpp"
 #include "cli/sample_state_machine.hpp"
-#include "cli/terminal.hpp"
+#include "cli/sample_stream.hpp"
 #include "cli/usage.hpp"
 #include "pack/input_path.hpp"
 
@@ -33,7 +30,7 @@ struct SampleSettings {
     std::string stdin_filename = "<stdin>";
     std::vector<std::string> clips;
     std::vector<std::string> times;  // "0.25,0.5" pieces, parsed as float32
-    int steps = 8;
+    std::int64_t steps = 8;          // wide, so that a huge N gets the message naming the maximum
     std::vector<std::string> joints;
     bool matrix = false;
     bool elements = false;
@@ -96,9 +93,13 @@ bool build_request(const SampleSettings& s, SampleRequest& request) {
     }
     if (s.times.empty()) {
         if (s.steps < 1) return print_error("--steps must be at least 1"), false;
-        for (int i = 0; i < s.steps; ++i) {
-            request.times.push_back(static_cast<float>(i) / static_cast<float>(s.steps));
+        if (s.steps > kMaxSampleSteps) {
+            print_error("--steps must be at most " + std::to_string(kMaxSampleSteps) +
+                        " (2^24): above it, the step numbers i of t = i/N are no longer exact "
+                        "in float32, Forge's time type");
+            return false;
         }
+        request.steps = static_cast<std::uint32_t>(s.steps);
     }
     for (const std::string& p : s.polls) {
         const auto colon = p.find(':');
@@ -108,79 +109,6 @@ bool build_request(const SampleSettings& s, SampleRequest& request) {
         request.poll_windows.push_back({*from, *to});
     }
     return true;
-}
-
-// Every evaluation that would throw (or hang) in Forge in `report`, as messages.
-void collect_eval_errors(const SampleReport& report, std::set<std::string>& messages) {
-    for (const ClipSample& clip : report.clips) {
-        if (clip.error) messages.insert(clip.error->message());
-        for (const TimeSample& t : clip.samples) {
-            for (const JointSample& j : t.joints) {
-                if (j.error) messages.insert(j.error->message());
-            }
-            for (const ElementSample& e : t.elements) {
-                if (e.error) messages.insert(e.error->message());
-            }
-        }
-        for (const PollSample& p : clip.polls) {
-            if (p.error) messages.insert(p.error->message());
-        }
-    }
-}
-
-// Evaluates and prints one clip at a time, so memory stays bounded however many clips, joints
-// and times are asked for. Returns the evaluation errors met.
-std::set<std::string> stream_report(const Armature& armature, const std::string& file,
-                                    const SampleRequest& request, SampleFormat format,
-                                    unsigned jobs) {
-    const std::size_t width = terminal_width(STDOUT_FILENO);
-    std::vector<std::string> clips = request.clips;
-    if (clips.empty()) {
-        for (const Clip& clip : armature.clips)
-            clips.push_back(clip.name);
-    }
-    SampleReport header;
-    header.file = file;
-    header.with_matrix = request.with_matrix;
-    header.with_elements = request.with_elements;
-    header.with_events = !request.poll_windows.empty();
-    header.table_width = width;
-    std::string out;
-    render_sample_piece(out, header, format, SamplePiece::begin, true);
-    std::set<std::string> errors;
-    // Clips are independent: evaluate and render `jobs` of them at a time on threads, then
-    // print them in order.
-    const std::size_t batch = std::max(1u, jobs == 0 ? std::thread::hardware_concurrency() : jobs);
-    std::vector<std::string> pieces(batch);
-    std::vector<std::set<std::string>> batch_errors(batch);
-    for (std::size_t first = 0; first < clips.size(); first += batch) {
-        const std::size_t count = std::min(batch, clips.size() - first);
-        auto work = [&](std::size_t k) {
-            SampleRequest one = request;
-            one.clips.assign(1, clips[first + k]);
-            SampleReport report = sample_armature(armature, file, one);
-            report.table_width = width;
-            pieces[k].clear();
-            render_sample_piece(pieces[k], report, format, SamplePiece::clips, first + k == 0);
-            collect_eval_errors(report, batch_errors[k]);
-        };
-        std::vector<std::thread> threads;
-        for (std::size_t k = 1; k < count; ++k)
-            threads.emplace_back(work, k);
-        work(0);
-        for (std::thread& t : threads)
-            t.join();
-        write_stdout(out);
-        out.clear();
-        for (std::size_t k = 0; k < count; ++k) {
-            write_stdout(pieces[k]);
-            errors.merge(batch_errors[k]);
-            batch_errors[k].clear();
-        }
-    }
-    render_sample_piece(out, SampleReport{}, format, SamplePiece::end, false);
-    write_stdout(out);
-    return errors;
 }
 
 // The file to sample, read like `check` reads it: `-` is standard input. A directory is a
@@ -223,6 +151,12 @@ int run_state_machine_sample(Source& source, const SampleSettings& s, const std:
     settings.format = sample_format(s);
     settings.list = s.list;
     if (!build_request(s, settings.request)) return kExitUsage;
+    // A state is sampled whole (not streamed): its times as a list.
+    std::vector<float> times;
+    for (std::size_t i = 0; i < request_time_count(settings.request); ++i)
+        times.push_back(request_time(settings.request, i));
+    settings.request.times = std::move(times);
+    settings.request.steps = 0;
     return run_sample_state_machine(source, settings);
 }
 
@@ -249,11 +183,13 @@ int run_sample(const SampleSettings& s) {
         elements = model_elements(s.file == "-" ? s.stdin_filename : s.file);
         request.model_elements = elements.count;
     }
-    const auto errors = stream_report(*armature, name, request, sample_format(s), s.jobs);
+    const StreamResult result = stream_sample(*armature, name, request, sample_format(s), s.jobs);
+    // A reader that stopped early (`| head`) asked for no more: no notes, no errors, exit 0.
+    if (result.reader_gone) return kExitClean;
     if (s.elements) note_element_indices(*armature, elements);
-    for (const std::string& m : errors)
+    for (const std::string& m : result.errors)
         print_error(m);
-    return errors.empty() ? kExitClean : kExitErrors;
+    return result.errors.empty() ? kExitClean : kExitErrors;
 }
 
 }  // namespace
@@ -278,7 +214,8 @@ Runner add_sample_command(CLI::App& app) {
                     "ASM only: parameters the mod's code supplies, e.g. click_time=2.5");
     add_list_option(cmd, "--at", s->times, "T[,T...]", "Times to sample, e.g. 0,0.25,0.5");
     cmd->add_option("--steps", s->steps,
-                    "Without --at: sample t = 0, 1/N, ..., (N-1)/N (default: 8)")
+                    "Without --at: sample t = 0, 1/N, ..., (N-1)/N (default: 8; at most " +
+                        std::to_string(kMaxSampleSteps) + ")")
         ->option_text("N");
     add_list_option(cmd, "--joint", s->joints, "NAME[,NAME...]",
                     "Joints to show; default: every joint");

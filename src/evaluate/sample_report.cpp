@@ -50,14 +50,15 @@ std::vector<ElementSample> sample_elements(const Armature& armature, const Clip&
 }
 
 TimeSample sample_time(const Armature& armature, const Clip& clip, float t,
-                       const SampleRequest& request) {
+                       const SampleRequest& request, TimeParts parts) {
     TimeSample sample;
     sample.t = t;
+    const bool with_matrix = request.with_matrix && parts == TimeParts::all;
     for (const JointClip& joint_clip : clip.joint_clips) {
         if (!wanted(request.joints, joint_clip.joint)) continue;
-        sample.joints.push_back(sample_joint(clip, joint_clip, t, request.with_matrix));
+        sample.joints.push_back(sample_joint(clip, joint_clip, t, with_matrix));
     }
-    if (request.with_elements)
+    if (request.with_elements && parts == TimeParts::all)
         sample.elements = sample_elements(armature, clip, t, request.model_elements);
     return sample;
 }
@@ -74,32 +75,88 @@ PollSample sample_poll(const Clip& clip, PollWindow window) {
     return poll;
 }
 
-ClipSample sample_clip(const Armature& armature, const Clip& clip, const SampleRequest& request) {
+// Everything of the clip but its times: the polls are few (one per --poll window).
+ClipSample clip_header(const Clip& clip, const SampleRequest& request) {
     ClipSample result;
     result.name = clip.name;
     result.loop = clip.loop;
     // A clip whose initialisation throws fails on every apply and poll alike.
     result.error = clip_init_error(clip);
     if (result.error) return result;
-    for (float t : request.times)
-        result.samples.push_back(sample_time(armature, clip, t, request));
     for (PollWindow window : request.poll_windows)
         result.polls.push_back(sample_poll(clip, window));
     return result;
 }
 
-ClipSample unknown_clip(const std::string& name) {
+ClipSample unknown_clip(std::string_view name) {
     ClipSample result;
-    result.name = name;
+    result.name = std::string(name);
     EvalError error;
     error.kind = EvalErrorKind::unknown_clip;
-    error.clip = name;
+    error.clip = result.name;
     error.detail = "the armature has no such clip (Forge logs an error and uses the identity clip)";
     result.error = error;
     return result;
 }
 
+bool no_times(TimeParts, const TimeSampleSink&) {
+    return true;
+}
+
+ClipStream stream_of(const Armature& armature, const Clip& clip, const SampleRequest& request) {
+    ClipStream stream{clip_header(clip, request), no_times};
+    if (stream.header.error) return stream;
+    stream.for_each_time = [&armature, &clip, &request](TimeParts parts,
+                                                        const TimeSampleSink& sink) {
+        const std::size_t count = request_time_count(request);
+        for (std::size_t i = 0; i < count; ++i) {
+            if (!sink(sample_time(armature, clip, request_time(request, i), request, parts))) {
+                return false;
+            }
+        }
+        return true;
+    };
+    return stream;
+}
+
+ClipSample collected(ClipStream stream) {
+    ClipSample clip = std::move(stream.header);
+    stream.for_each_time(TimeParts::all, [&clip](const TimeSample& sample) {
+        clip.samples.push_back(sample);
+        return true;
+    });
+    return clip;
+}
+
 }  // namespace
+
+std::size_t request_time_count(const SampleRequest& request) {
+    return request.times.empty() ? request.steps : request.times.size();
+}
+
+float request_time(const SampleRequest& request, std::size_t i) {
+    if (!request.times.empty()) return request.times[i];
+    return static_cast<float>(i) / static_cast<float>(request.steps);
+}
+
+ClipStream stream_clip(const Armature& armature, std::string_view name,
+                       const SampleRequest& request) {
+    auto clip = std::find_if(armature.clips.begin(), armature.clips.end(),
+                             [&](const Clip& c) { return c.name == name; });
+    if (clip == armature.clips.end()) return {unknown_clip(name), no_times};
+    return stream_of(armature, *clip, request);
+}
+
+ClipStream stored_clip(const ClipSample& clip) {
+    ClipStream stream{ClipSample{clip.name, clip.loop, clip.error, {}, clip.polls}, {}};
+    stream.for_each_time = [&clip](TimeParts, const TimeSampleSink& sink) {
+        for (const TimeSample& sample : clip.samples) {
+            if (!sink(sample)) return false;
+        }
+        return true;
+    };
+    return stream;
+}
 
 SampleReport sample_armature(const Armature& armature, std::string_view file,
                              const SampleRequest& request) {
@@ -109,43 +166,12 @@ SampleReport sample_armature(const Armature& armature, std::string_view file,
     report.with_elements = request.with_elements;
     report.with_events = !request.poll_windows.empty();
     if (request.clips.empty()) {
-        for (const Clip& clip : armature.clips) {
-            report.clips.push_back(sample_clip(armature, clip, request));
-        }
-        return report;
+        for (const Clip& clip : armature.clips)
+            report.clips.push_back(collected(stream_of(armature, clip, request)));
     }
-    for (const std::string& name : request.clips) {
-        auto clip = std::find_if(armature.clips.begin(), armature.clips.end(),
-                                 [&](const Clip& c) { return c.name == name; });
-        report.clips.push_back(clip == armature.clips.end()
-                                   ? unknown_clip(name)
-                                   : sample_clip(armature, *clip, request));
-    }
+    for (const std::string& name : request.clips)
+        report.clips.push_back(collected(stream_clip(armature, name, request)));
     return report;
-}
-
-void render_sample_piece(std::string& out, const SampleReport& report, SampleFormat format,
-                         SamplePiece piece, bool first_clip) {
-    switch (format) {
-        case SampleFormat::table:
-            return render_sample_table_piece(out, report, piece);
-        case SampleFormat::csv:
-            return render_sample_csv_piece(out, report, piece);
-        case SampleFormat::json:
-            return render_sample_json_piece(out, report, piece, first_clip);
-    }
-}
-
-std::string render_sample(const SampleReport& report, SampleFormat format) {
-    switch (format) {
-        case SampleFormat::table:
-            return render_sample_table(report);
-        case SampleFormat::csv:
-            return render_sample_csv(report);
-        case SampleFormat::json:
-            return render_sample_json(report);
-    }
-    return render_sample_table(report);
 }
 
 }  // namespace armlint

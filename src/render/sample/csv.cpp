@@ -17,9 +17,10 @@
 
 #include "armlint/float_format.hpp"
 #include "armlint/sample_report.hpp"
+#include "render/sample/buffered_output.hpp"
 #include "report/escape.hpp"
 
-namespace armlint {
+namespace armlint::render {
 
 namespace {
 
@@ -81,24 +82,17 @@ void add_poll(std::string& out, const std::string& clip, const PollSample& poll)
 
 }  // namespace
 
-void render_sample_csv_piece(std::string& out, const SampleReport& report, SamplePiece piece) {
-    if (piece == SamplePiece::begin) out += "clip,t,joint,variable,value\n";
-    if (piece != SamplePiece::clips) return;
-    for (const ClipSample& clip : report.clips) {
-        if (clip.error) add_error(out, clip.name, "", "", *clip.error);
-        for (const TimeSample& sample : clip.samples)
-            add_sample(out, clip.name, sample);
-        for (const PollSample& poll : clip.polls)
-            add_poll(out, clip.name, poll);
-    }
+bool render_csv_clip(BufferedOutput& out, const ClipStream& clip) {
+    const ClipSample& header = clip.header;
+    if (header.error) add_error(out.text(), header.name, "", "", *header.error);
+    const bool read = clip.for_each_time(TimeParts::all, [&](const TimeSample& sample) {
+        add_sample(out.text(), header.name, sample);
+        return out.keep_going();
+    });
+    if (!read) return false;
+    for (const PollSample& poll : header.polls)
+        add_poll(out.text(), header.name, poll);
+    return true;
 }
 
-std::string render_sample_csv(const SampleReport& report) {
-    std::string out;
-    for (SamplePiece piece : {SamplePiece::begin, SamplePiece::clips, SamplePiece::end}) {
-        render_sample_csv_piece(out, report, piece);
-    }
-    return out;
-}
-
-}  // namespace armlint
+}  // namespace armlint::render

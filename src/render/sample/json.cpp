@@ -12,9 +12,10 @@
 
 #include "armlint/float_format.hpp"
 #include "armlint/sample_report.hpp"
+#include "render/sample/buffered_output.hpp"
 #include "report/escape.hpp"
 
-namespace armlint {
+namespace armlint::render {
 
 namespace {
 
@@ -115,58 +116,38 @@ void json_poll(std::string& out, const PollSample& poll) {
     out += '}';
 }
 
-void json_clip(std::string& out, const ClipSample& clip, const SampleReport& report) {
-    out += "{\"name\":";
-    json_string(out, clip.name);
-    out += ",\"loop\":";
-    out += clip.loop ? "true" : "false";
-    out += ",\"samples\":[";
-    for (std::size_t i = 0; i < clip.samples.size(); ++i) {
-        if (i > 0) out += ',';
-        json_sample(out, clip.samples[i], report);
-    }
-    out += ']';
-    if (report.with_events) {
-        out += ",\"events\":[";
-        for (std::size_t i = 0; i < clip.polls.size(); ++i) {
-            if (i > 0) out += ',';
-            json_poll(out, clip.polls[i]);
-        }
-        out += ']';
-    }
-    if (clip.error) json_error(out, *clip.error);
-    out += '}';
-}
-
 }  // namespace
 
-void render_sample_json_piece(std::string& out, const SampleReport& report, SamplePiece piece,
-                              bool first_clip) {
-    switch (piece) {
-        case SamplePiece::begin:
-            out += "{\"file\":";
-            json_string(out, report.file);
-            out += ",\"clips\":[";
-            return;
-        case SamplePiece::clips:
-            for (const ClipSample& clip : report.clips) {
-                if (!first_clip) out += ',';
-                first_clip = false;
-                json_clip(out, clip, report);
-            }
-            return;
-        case SamplePiece::end:
-            out += "]}\n";
-            return;
+bool render_json_clip(BufferedOutput& out, const ClipStream& clip, const SampleReport& report,
+                      bool first_clip) {
+    const ClipSample& header = clip.header;
+    std::string& text = out.text();
+    if (!first_clip) text += ',';
+    text += "{\"name\":";
+    json_string(text, header.name);
+    text += ",\"loop\":";
+    text += header.loop ? "true" : "false";
+    text += ",\"samples\":[";
+    bool first_sample = true;
+    const bool read = clip.for_each_time(TimeParts::all, [&](const TimeSample& sample) {
+        if (!first_sample) text += ',';
+        first_sample = false;
+        json_sample(text, sample, report);
+        return out.keep_going();
+    });
+    if (!read) return false;
+    text += ']';
+    if (report.with_events) {
+        text += ",\"events\":[";
+        for (std::size_t i = 0; i < header.polls.size(); ++i) {
+            if (i > 0) text += ',';
+            json_poll(text, header.polls[i]);
+        }
+        text += ']';
     }
+    if (header.error) json_error(text, *header.error);
+    text += '}';
+    return true;
 }
 
-std::string render_sample_json(const SampleReport& report) {
-    std::string out;
-    for (SamplePiece piece : {SamplePiece::begin, SamplePiece::clips, SamplePiece::end}) {
-        render_sample_json_piece(out, report, piece, true);
-    }
-    return out;
-}
-
-}  // namespace armlint
+}  // namespace armlint::render

@@ -4,8 +4,8 @@
 
 #include "armlint/float_format.hpp"
 #include "armlint/utf8.hpp"
+#include "render/sample/text_table.hpp"
 #include "report/escape.hpp"
-#include "text_table.hpp"
 
 namespace armlint {
 

@@ -1,5 +1,6 @@
 // The blended pose of `armlint sample ASM --state` for a state whose tree reaches a slerp: each
-// joint's matrix at each time, as a table, CSV rows or a JSON member (internal to src/render/sample).
+// joint's matrix at each time, as a table, CSV rows or a JSON member (internal to
+// src/render/sample).
 #pragma once
 
 #include <string>

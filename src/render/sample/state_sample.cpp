@@ -14,9 +14,10 @@
 #include "armlint/float_format.hpp"
 #include "armlint/state_sample_report.hpp"
 #include "armlint/utf8.hpp"
+#include "render/sample/buffered_output.hpp"
 #include "render/sample/state_blend.hpp"
+#include "render/sample/text_table.hpp"
 #include "report/escape.hpp"
-#include "text_table.hpp"
 
 namespace armlint {
 
@@ -243,7 +244,11 @@ std::string render_csv(const StateSampleReport& report) {
         if (p.poll.error) csv_row(out, clip, to, "poll" + window, "error", p.poll.error->message());
     }
     render_blend_csv(out, report);
-    if (report.armature) render_sample_csv_piece(out, *report.armature, SamplePiece::clips);
+    if (report.armature) {
+        render::StringOutput into(out);
+        for (const ClipSample& clip : report.armature->clips)
+            render_sample_clip(into, stored_clip(clip), *report.armature, SampleFormat::csv, false);
+    }
     return out;
 }
 

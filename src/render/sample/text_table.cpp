@@ -1,4 +1,4 @@
-#include "text_table.hpp"
+#include "render/sample/text_table.hpp"
 
 #include <algorithm>
 
@@ -7,6 +7,8 @@ namespace armlint {
 namespace {
 
 constexpr std::size_t kGap = 2;
+
+}  // namespace
 
 // Columns on screen: one per code point (cells are printable() text, so no control characters;
 // wide CJK characters are rare in armature names and counted as one).
@@ -17,21 +19,29 @@ std::size_t display_width(const std::string& text) {
     return width;
 }
 
-std::vector<std::size_t> column_widths(const TextTable& table) {
+std::vector<std::size_t> header_widths(const std::vector<TextColumn>& columns) {
     std::vector<std::size_t> widths;
-    for (const TextColumn& column : table.columns)
+    for (const TextColumn& column : columns)
         widths.push_back(display_width(column.header));
-    for (const auto& row : table.rows) {
-        for (std::size_t i = 0; i < row.size() && i < widths.size(); ++i) {
-            widths[i] = std::max(widths[i], display_width(row[i]));
-        }
-    }
     return widths;
 }
 
-std::string render_line(const TextTable& table, const std::vector<std::size_t>& widths,
-                        const std::vector<std::size_t>& shown,
-                        const std::vector<std::string>& cells) {
+void widen(std::vector<std::size_t>& widths, const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size() && i < widths.size(); ++i)
+        widths[i] = std::max(widths[i], display_width(cells[i]));
+}
+
+std::vector<std::string> header_cells(const std::vector<TextColumn>& columns) {
+    std::vector<std::string> headers;
+    for (const TextColumn& column : columns)
+        headers.push_back(column.header);
+    return headers;
+}
+
+std::string table_line(const std::vector<TextColumn>& columns,
+                       const std::vector<std::size_t>& widths,
+                       const std::vector<std::size_t>& shown,
+                       const std::vector<std::string>& cells) {
     std::string line;
     for (std::size_t n = 0; n < shown.size(); ++n) {
         std::size_t column = shown[n];
@@ -39,14 +49,14 @@ std::string render_line(const TextTable& table, const std::vector<std::size_t>& 
         const std::size_t cell_width = display_width(cell);
         std::string padding(widths[column] - std::min(widths[column], cell_width), ' ');
         if (n > 0) line += std::string(kGap, ' ');
-        line += table.columns[column].right_aligned ? padding + cell : cell + padding;
+        line += columns[column].right_aligned ? padding + cell : cell + padding;
     }
     line.erase(line.find_last_not_of(' ') + 1);
     return line + "\n";
 }
 
 // Greedy split of the non-key columns into groups that fit the width with the key columns.
-std::vector<std::vector<std::size_t>> split_columns(const std::vector<std::size_t>& widths,
+std::vector<std::vector<std::size_t>> column_groups(const std::vector<std::size_t>& widths,
                                                     std::size_t key_columns,
                                                     std::size_t max_width) {
     std::vector<std::size_t> keys;
@@ -73,20 +83,18 @@ std::vector<std::vector<std::size_t>> split_columns(const std::vector<std::size_
     return groups;
 }
 
-}  // namespace
-
 std::string render_text_table(const TextTable& table, std::size_t key_columns,
                               std::size_t max_width) {
-    std::vector<std::size_t> widths = column_widths(table);
-    std::vector<std::string> headers;
-    for (const TextColumn& column : table.columns)
-        headers.push_back(column.header);
+    std::vector<std::size_t> widths = header_widths(table.columns);
+    for (const auto& row : table.rows)
+        widen(widths, row);
+    const std::vector<std::string> headers = header_cells(table.columns);
     std::string out;
-    for (const auto& shown : split_columns(widths, key_columns, max_width)) {
+    for (const auto& shown : column_groups(widths, key_columns, max_width)) {
         if (!out.empty()) out += "\n";
-        out += render_line(table, widths, shown, headers);
+        out += table_line(table.columns, widths, shown, headers);
         for (const auto& row : table.rows)
-            out += render_line(table, widths, shown, row);
+            out += table_line(table.columns, widths, shown, row);
     }
     return out;
 }
