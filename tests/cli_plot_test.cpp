@@ -7,6 +7,7 @@
 #include "armlint/utf8.hpp"
 #include "support/checking.hpp"
 #include "support/process.hpp"
+#include "support/temp_dir.hpp"
 #include "support/temp_pack.hpp"
 
 namespace armlint {
@@ -232,6 +233,29 @@ TEST(PlotCli, EventsThatNeverFireAreMarked) {
     EXPECT_NE(run.out.find(R"(<g class="event" data-event="swung" data-time="1">)"),
               std::string::npos);
     EXPECT_EQ(run.out.find("swung @ 1 (never fires)"), std::string::npos);
+}
+
+// A clip of 200,000 samples draws in under 1 MB (a few points per pixel column), its extremes
+// and its events still there.
+TEST(PlotCli, ADenseClipDrawsASmallPicture) {
+    std::string samples;
+    for (int i = 0; i < 200'000; ++i) {
+        const int value = i == 123'457 ? 7000 : (i * 7919) % 1000;
+        samples += (i == 0 ? "" : ",") + std::to_string(value / 1000.0).substr(0, 5);
+    }
+    testing::TempDir dir("plot-dense");
+    const std::string file =
+        dir.write("long.json", R"({"joints": {"arm": {"0": [1]}}, "clips": {"long": {"loop": true,
+  "joint_clips": {"arm": [{"variable": "offset_x", "type": "uniform", "interpolation": "linear",
+  "samples": [)" + samples + R"(]}]}, "events": {"0.5": "half"}}}})");
+    const auto run = run_armlint({"plot", file});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_LT(run.out.size(), 1'000'000u);
+    EXPECT_NE(run.out.find(R"(data-sample="123457")"), std::string::npos);
+    EXPECT_NE(run.out.find(R"(data-value="7")"), std::string::npos);
+    EXPECT_NE(run.out.find(R"(<g class="event" data-event="half" data-time="0.5")"),
+              std::string::npos);
+    EXPECT_EQ(count_of(run.out, "<path class=\"curve\""), 1u);
 }
 
 }  // namespace

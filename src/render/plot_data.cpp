@@ -184,6 +184,9 @@ PlotClip plot_clip(const Clip& clip, const std::vector<std::string>& joints) {
     out.error = clip_init_error(clip);
     if (out.error) return out;
     out.events = stored_events(clip);
+    std::vector<double> event_times;
+    for (const StoredEvent& event : out.events)
+        event_times.push_back(event.time);
     Clip stored{clip.name, clip.loop, {}, {}};
     for (const StoredEvent& event : out.events)
         stored.events.push_back(Event{event.time, event.text});
@@ -199,6 +202,7 @@ PlotClip plot_clip(const Clip& clip, const std::vector<std::string>& joints) {
             for (const Track& track : joint_clip.tracks) {
                 if (variable_group(track.variable) == chart.group) {
                     chart.curves.push_back(trace_curve(joint_clip.joint, track, clip.loop));
+                    decimate_curve(chart.curves.back(), kPlotColumns, event_times);
                 }
             }
             if (chart.curves.empty()) continue;

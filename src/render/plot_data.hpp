@@ -60,6 +60,17 @@ struct PlotClip {
 // One variable's curve over [0, 1) and at t = 1.
 PlotCurve trace_curve(const std::string& joint, const Track& track, bool loop);
 
+// The plot's width in pixels, t = 0 to 1 (plot_svg.cpp draws it so).
+inline constexpr std::size_t kPlotColumns = 600;
+
+// A curve of more points than its pixels can show (over four a column), thinned to what they
+// do show: pieces that the picture joins anyway become one, and in each of `columns` columns
+// over t in [0, 1) a piece keeps its first, last, lowest and highest point there (the min/max
+// envelope, so the same pixels are drawn), as well as the points on either side of each of
+// `event_times`. A column's sample dots keep their lowest and highest. Every point kept
+// is a traced point, exact; an ordinary clip's curves are left as traced.
+void decimate_curve(PlotCurve& curve, std::size_t columns, const std::vector<double>& event_times);
+
 // The charts of one clip; `joints` filters (empty: every joint clip).
 PlotClip plot_clip(const Clip& clip, const std::vector<std::string>& joints);
 

@@ -12,7 +12,7 @@ namespace armlint::render {
 
 namespace {
 
-constexpr double kWidth = 820, kLeft = 70, kPlotWidth = 600;
+constexpr double kWidth = 820, kLeft = 70, kPlotWidth = static_cast<double>(kPlotColumns);
 constexpr double kTitleHeight = 34, kHeaderHeight = 64, kChartHeight = 128, kPlotTop = 22,
                  kPlotHeight = 80, kClipGap = 18;
 
