@@ -1,5 +1,5 @@
 // armlint_bench [--large-mb 100] [--pack-files 2000] [--dir /tmp/armlint-bench] [--runs 3]
-//               [--armlint PATH]
+//               [--armlint PATH] [--only sample]
 //
 // Generates (or reuses) the inputs, then measures in one run and on the same bytes: the bare
 // RapidJSON SAX pass, armlint's checker in-process and the whole `armlint check` process, and
@@ -20,6 +20,7 @@
 
 #include "generate.hpp"
 #include "measure.hpp"
+#include "stream.hpp"
 
 namespace armlint::bench {
 namespace {
@@ -30,12 +31,13 @@ struct Settings {
     std::string dir = "/tmp/armlint-bench";
     int runs = 3;
     std::string armlint = ARMLINT_BINARY;
+    std::string only;  // "sample": the sample and plot rows alone (stream.hpp)
 };
 
 [[noreturn]] void usage(const char* message) {
     std::fprintf(stderr,
                  "armlint_bench: %s\nusage: armlint_bench [--large-mb N] [--pack-files N] "
-                 "[--dir DIR] [--runs N] [--armlint PATH]\n",
+                 "[--dir DIR] [--runs N] [--armlint PATH] [--only sample]\n",
                  message);
     std::exit(2);
 }
@@ -57,6 +59,8 @@ Settings parse(int argc, char** argv) {
             s.runs = std::atoi(value);
         } else if (arg == "--armlint") {
             s.armlint = value;
+        } else if (arg == "--only" && std::string_view(value) == "sample") {
+            s.only = value;
         } else {
             usage("unknown option");
         }
@@ -121,6 +125,12 @@ int run(Settings s) {
     s.dir = std::filesystem::absolute(s.dir).lexically_normal().string();
     fmt::print("armlint_bench: {} CPUs ({}), load average {}\n", sysconf(_SC_NPROCESSORS_ONLN),
                first_line_of("/proc/cpuinfo", "model name"), load_average());
+    if (s.only == "sample") {
+        const int failed = run_stream_rows(s.armlint, s.dir + "/stream", s.runs);
+        fmt::print("{} of {} targets failed; load average at the end {}\n", failed, kStreamTargets,
+                   load_average());
+        return failed == 0 ? 0 : 1;
+    }
     const double gen_start = now_seconds();
     const Inputs in =
         prepare_inputs(s.dir, static_cast<std::uint64_t>(s.large_mb * 1e6), s.pack_files);
@@ -254,7 +264,9 @@ int run(Settings s) {
                       "<= 5 ms", one.seconds <= 0.005);
     fmt::print("  also: in-process check / bare pass time: large {:.2f}, pack {:.2f}\n",
                large_check.seconds / large_bare.seconds, pack_check.seconds / pack_bare.seconds);
-    fmt::print("{} of 6 targets failed; load average at the end {}\n", failed, load_average());
+    failed += run_stream_rows(s.armlint, s.dir + "/stream", s.runs);
+    fmt::print("{} of {} targets failed; load average at the end {}\n", failed, 6 + kStreamTargets,
+               load_average());
     return failed == 0 ? 0 : 1;
 }
 

@@ -7,8 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <memory>
 
 #include "armlint/check.hpp"
@@ -110,6 +112,37 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
         execv(args[0], args.data());
         _exit(127);
     }
+    return wait_for(pid, start);
+}
+
+ProcessResult run_until_lines(const std::vector<std::string>& argv, const std::string& cwd,
+                              int lines) {
+    std::vector<char*> args;
+    for (const std::string& a : argv)
+        args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    int out[2];
+    if (pipe(out) != 0) return {};
+    shrink_before_fork();
+    const double start = now_seconds();
+    const pid_t pid = fork();
+    if (pid < 0) return {};
+    if (pid == 0) {
+        if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
+        dup2(out[1], STDOUT_FILENO);
+        close(out[0]), close(out[1]);
+        signal(SIGPIPE, SIG_DFL);
+        execv(args[0], args.data());
+        _exit(127);
+    }
+    close(out[1]);
+    char buffer[4096];
+    for (int seen = 0; seen < lines;) {
+        const ssize_t n = read(out[0], buffer, sizeof buffer);
+        if (n <= 0) break;
+        seen += static_cast<int>(std::count(buffer, buffer + n, '\n'));
+    }
+    close(out[0]);
     return wait_for(pid, start);
 }
 

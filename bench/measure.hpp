@@ -34,6 +34,10 @@ struct ProcessResult {
 // /dev/null.
 ProcessResult run_process(const std::vector<std::string>& argv, const std::string& cwd,
                           bool hide_stderr = false);
+// Runs `argv` as `argv | head -N` would: standard output a pipe, closed once `lines` lines have
+// been read from it, SIGPIPE at its default action (as a shell leaves it).
+ProcessResult run_until_lines(const std::vector<std::string>& argv, const std::string& cwd,
+                              int lines);
 // Runs `body` in a forked child (no exec); its exit code is body's return value.
 ProcessResult run_in_child(const std::function<int()>& body);
 
