@@ -60,6 +60,8 @@ class OrderedOutput {
 
     bool still_read() {
         if (gone_.load() || out_.still_read()) return !gone_.load();
+        // Under the lock, so that a clip about to wait for its turn sees it.
+        std::lock_guard lock(mutex_);
         gone_ = true;
         turn_.notify_all();
         return false;
