@@ -1,11 +1,11 @@
-#include "render_state_blend.hpp"
+#include "render/sample/state_blend.hpp"
 
 #include <fmt/format.h>
 
 #include "armlint/float_format.hpp"
 #include "armlint/utf8.hpp"
+#include "render/sample/text_table.hpp"
 #include "report/escape.hpp"
-#include "text_table.hpp"
 
 namespace armlint {
 
