@@ -325,7 +325,11 @@ class DirectoryWalk {
         if (git_ && git_->ignores(real)) return;
         const std::string display = display_of(rest);
         std::error_code ec;
-        const fs::file_status status = entry.status(ec);
+        // The listing's own file type for a plain entry (no stat); a link's target is stat'ed.
+        const fs::file_status status =
+            link ? entry.status(ec)
+                 : fs::file_status(entry.is_regular_file(ec) ? fs::file_type::regular
+                                                             : fs::file_type::unknown);
         if (link && (ec || !fs::exists(status))) {
             out_.unreadable.push_back({display, status_problem(entry.path(), ec), false});
         } else if (fs::is_regular_file(status)) {
