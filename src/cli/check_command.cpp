@@ -212,104 +212,102 @@ int run_check_command(const CheckSettings& settings) {
     return outcome.status;
 }
 
-void add_output_options(CLI::App* cmd, CheckSettings& s) {
-    cmd->add_option("--format", s.formats,
-                    "Output format: " + format_names() +
-                        " (default: text). Repeatable: FORMAT=PATH writes that report to PATH, "
-                        "at most one goes to standard output")
-        ->option_text("FORMAT[=PATH]")
-        ->allow_extra_args(false)
-        ->check(CLI::Validator([](std::string& value) { return check_format_value(value); },
-                               "FORMAT[=PATH]"));
-    cmd->add_option("--color", s.color,
-                    "Colour text and concise output: auto (a terminal; FORCE_COLOR, "
-                    "CLICOLOR_FORCE, NO_COLOR and TERM=dumb are honoured), always or never")
-        ->option_text("auto|always|never")
-        ->check(CLI::IsMember({"auto", "always", "never"}));
-    cmd->add_flag("-q,--quiet", s.quiet, "Print only the diagnostics, no summary line");
-    cmd->add_flag("--statistics", s.statistics,
-                  "Print the number of diagnostics per rule, at their configured severity");
+void add_output_options(Command& cmd, CheckSettings& s) {
+    cmd.option("--format", s.formats,
+               "Output format: " + format_names() +
+                   " (default: text). Repeatable: FORMAT=PATH writes that report to PATH, "
+                   "at most one goes to standard output")
+        .text("FORMAT[=PATH]")
+        .one_value_each()
+        .check({[](std::string& value) { return check_format_value(value); }, "FORMAT[=PATH]"});
+    cmd.option("--color", s.color,
+               "Colour text and concise output: auto (a terminal; FORCE_COLOR, "
+               "CLICOLOR_FORCE, NO_COLOR and TERM=dumb are honoured), always or never")
+        .text("auto|always|never")
+        .one_of({"auto", "always", "never"});
+    cmd.flag("-q,--quiet", s.quiet, "Print only the diagnostics, no summary line");
+    cmd.flag("--statistics", s.statistics,
+             "Print the number of diagnostics per rule, at their configured severity");
 }
 
-void add_fix_options(CLI::App* cmd, CheckSettings& s) {
-    cmd->add_flag("--fix", s.fix,
-                  "Apply the safe fixes to the files in place (atomically; archive members are "
-                  "never changed; with - the fixed text goes to standard output), then report "
-                  "what is left");
-    cmd->add_flag("--diff", s.diff,
-                  "Print the fixes as a unified diff (for patch -p0 or git apply -p0) and change "
-                  "nothing; exit 1 when there is something to fix");
-    cmd->add_flag("--unsafe-fixes", s.unsafe_fixes,
-                  "With --fix or --diff, apply the unsafe fixes too (renaming a name to the one "
-                  "it is closest to, clamping a weight)");
+void add_fix_options(Command& cmd, CheckSettings& s) {
+    cmd.flag("--fix", s.fix,
+             "Apply the safe fixes to the files in place (atomically; archive members are "
+             "never changed; with - the fixed text goes to standard output), then report "
+             "what is left");
+    cmd.flag("--diff", s.diff,
+             "Print the fixes as a unified diff (for patch -p0 or git apply -p0) and change "
+             "nothing; exit 1 when there is something to fix");
+    cmd.flag("--unsafe-fixes", s.unsafe_fixes,
+             "With --fix or --diff, apply the unsafe fixes too (renaming a name to the one "
+             "it is closest to, clamping a weight)");
 }
 
-void add_rule_options(CLI::App* cmd, CheckSettings& s) {
+void add_rule_options(Command& cmd, CheckSettings& s) {
     add_list_option(cmd, "--select", s.select, "CODE[,CODE...]",
                     "Only these rules: codes (V401), names (unknown-variable), prefixes (V, V4) "
                     "or ALL");
     add_list_option(cmd, "--ignore", s.ignore, "CODE[,CODE...]",
                     "Not these rules (codes, names or prefixes)");
-    cmd->add_option("--severity", s.severity,
-                    "The lowest severity reported (default: warning); lower ones are counted "
-                    "in the summary, not shown")
-        ->option_text("error|warning|info")
-        ->check(CLI::IsMember({"error", "warning", "info"}));
-    cmd->add_option("--fail-on", s.fail_on, "Exit 1 on errors (default) or also on warnings")
-        ->option_text("error|warning")
-        ->check(CLI::IsMember({"error", "warning"}));
-    cmd->add_option("--max-warnings", s.max_warnings, "Exit 1 when there are more than N warnings")
-        ->option_text("N")
-        ->check(non_negative_integer());
-    cmd->add_flag("--exit-zero", s.exit_zero,
-                  "Exit 0 even when there are errors (usage errors and unreadable paths still "
-                  "exit 2)");
+    cmd.option("--severity", s.severity,
+               "The lowest severity reported (default: warning); lower ones are counted "
+               "in the summary, not shown")
+        .text("error|warning|info")
+        .one_of({"error", "warning", "info"});
+    cmd.option("--fail-on", s.fail_on, "Exit 1 on errors (default) or also on warnings")
+        .text("error|warning")
+        .one_of({"error", "warning"});
+    cmd.option("--max-warnings", s.max_warnings, "Exit 1 when there are more than N warnings")
+        .text("N")
+        .check(non_negative_integer());
+    cmd.flag("--exit-zero", s.exit_zero,
+             "Exit 0 even when there are errors (usage errors and unreadable paths still "
+             "exit 2)");
 }
 
-void add_input_options(CLI::App* cmd, CheckSettings& s) {
-    cmd->add_option("--stdin-filename", s.stdin_filename,
-                    "The name standard input (-) gets in messages")
-        ->option_text("NAME");
-    cmd->add_option("-j,--jobs", s.jobs,
-                    "Check N files at a time; 0 (the default) means one per core; the output is "
-                    "the same for every N")
-        ->option_text("N")
-        ->check(CLI::Range(0u, 1024u));
-    cmd->add_option("--config", s.config_path,
-                    "Read this configuration file instead of the nearest armlint.toml")
-        ->option_text("PATH");
-    cmd->add_flag("--no-config", s.no_config, "Read no configuration file");
-    cmd->add_flag("--show-settings", s.show_settings,
-                  "Print the configuration file used and every resolved setting, then exit "
-                  "without checking");
-    cmd->add_flag("--no-ignore", s.no_ignore,
-                  "Also walk what git ignores, hidden folders and build output (build/, out/, "
-                  "bin/, run/)");
-    cmd->add_flag("--force-exclude", s.force_exclude,
-                  "Apply exclude globs and ignore rules to files named on the command line too");
+void add_input_options(Command& cmd, CheckSettings& s) {
+    cmd.option("--stdin-filename", s.stdin_filename, "The name standard input (-) gets in messages")
+        .text("NAME");
+    cmd.option("-j,--jobs", s.jobs,
+               "Check N files at a time; 0 (the default) means one per core; the output is "
+               "the same for every N")
+        .text("N")
+        .in_range(0u, 1024u);
+    cmd.option("--config", s.config_path,
+               "Read this configuration file instead of the nearest armlint.toml")
+        .text("PATH");
+    cmd.flag("--no-config", s.no_config, "Read no configuration file");
+    cmd.flag("--show-settings", s.show_settings,
+             "Print the configuration file used and every resolved setting, then exit "
+             "without checking");
+    cmd.flag("--no-ignore", s.no_ignore,
+             "Also walk what git ignores, hidden folders and build output (build/, out/, "
+             "bin/, run/)");
+    cmd.flag("--force-exclude", s.force_exclude,
+             "Apply exclude globs and ignore rules to files named on the command line too");
 }
 
-void add_pack_options(CLI::App* cmd, CheckSettings& s) {
-    cmd->add_option("--assets", s.asset_folders,
-                    "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
-                    "outside the pack are looked up; repeatable")
-        ->option_text("DIR")
-        ->allow_extra_args(false)
-        ->check(CLI::ExistingDirectory);
-    cmd->add_option("--forge", s.forge,
-                    "The Minecraft version whose Forge the files are for (default 1.12.2; "
-                    "configuration key `forge`)")
-        ->option_text("1.10|1.11|1.11.2|1.12|1.12.2")
-        ->check(CLI::IsMember({"1.10", "1.10.2", "1.11", "1.11.2", "1.12", "1.12.1", "1.12.2"}));
-    cmd->add_option("--max-file-size", s.max_file_size,
-                    "The largest archive member (or standard input) read, in bytes (default 64 "
-                    "MiB); larger ones are reported, not read")
-        ->option_text("BYTES");
-    cmd->add_option("--max-depth", s.max_depth,
-                    "The deepest nesting under `joints` and `clips` accepted (default 1000); "
-                    "deeper values are reported (S008)")
-        ->option_text("N")
-        ->check(CLI::Range(std::size_t{1}, std::numeric_limits<std::size_t>::max() / 2));
+void add_pack_options(Command& cmd, CheckSettings& s) {
+    cmd.option("--assets", s.asset_folders,
+               "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
+               "outside the pack are looked up; repeatable")
+        .text("DIR")
+        .one_value_each()
+        .existing_directory();
+    cmd.option("--forge", s.forge,
+               "The Minecraft version whose Forge the files are for (default 1.12.2; "
+               "configuration key `forge`)")
+        .text("1.10|1.11|1.11.2|1.12|1.12.2")
+        .one_of({"1.10", "1.10.2", "1.11", "1.11.2", "1.12", "1.12.1", "1.12.2"});
+    cmd.option("--max-file-size", s.max_file_size,
+               "The largest archive member (or standard input) read, in bytes (default 64 "
+               "MiB); larger ones are reported, not read")
+        .text("BYTES");
+    cmd.option("--max-depth", s.max_depth,
+               "The deepest nesting under `joints` and `clips` accepted (default 1000); "
+               "deeper values are reported (S008)")
+        .text("N")
+        .in_range(std::size_t{1}, std::numeric_limits<std::size_t>::max() / 2);
 }
 
 }  // namespace
@@ -323,30 +321,30 @@ void write_stdout(const std::string& text) {
     std::fflush(stdout);
 }
 
-Runner add_check_command(CLI::App& app) {
+Runner add_check_command(Parser& parser) {
     auto s = std::make_shared<CheckSettings>();
-    CLI::App* cmd = app.add_subcommand(
+    Command cmd = parser.add_command(
         "check",
         "Check armatures (armatures/), animation state machines (asms/) and the block models "
         "they use (models/) against the grammar and what Forge 1.12.2 does with them");
-    cmd->add_option("PATH", s->paths,
-                    "Files (an armature, an ASM or a model), directories (every *.json below an "
-                    "`armatures` or `asms` folder, with the models below `models` they need), "
-                    ".jar or .zip archives, or - for standard input; default: the current "
-                    "directory")
-        ->option_text("...");
+    cmd.option("PATH", s->paths,
+               "Files (an armature, an ASM or a model), directories (every *.json below an "
+               "`armatures` or `asms` folder, with the models below `models` they need), "
+               ".jar or .zip archives, or - for standard input; default: the current "
+               "directory")
+        .text("...");
     add_output_options(cmd, *s);
     add_fix_options(cmd, *s);
     add_rule_options(cmd, *s);
     add_input_options(cmd, *s);
     add_pack_options(cmd, *s);
     return [s, cmd](const CommandLine& args) {
-        for (const CLI::Option* opt : cmd->get_options()) {
-            if (opt->count() == 0) continue;
-            s->given.insert(opt->get_lnames().empty() ? opt->get_name()
-                                                      : "--" + opt->get_lnames().front());
+        const CommandFacts facts = cmd.facts();
+        for (const OptionFacts& opt : facts.options) {
+            if (opt.count == 0) continue;
+            s->given.insert(opt.long_names.empty() ? opt.name : "--" + opt.long_names.front());
         }
-        if (!paths_are_not_rule_codes(*cmd, args, s->paths)) return kExitUsage;
+        if (!paths_are_not_rule_codes(facts, args, s->paths)) return kExitUsage;
         return run_check_command(*s);
     };
 }

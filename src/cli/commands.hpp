@@ -1,10 +1,14 @@
-// The subcommands of the armlint binary. Each registers its options on the CLI11 app and returns
+// The subcommands of the armlint binary. Each registers its options on the parser and returns
 // the function that runs it; only this layer knows about argv, files, the environment and exit
 // codes.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/parser.hpp"
 
 namespace armlint::cli {
 
@@ -22,19 +26,19 @@ using Runner = std::function<int(const CommandLine& args)>;
 inline constexpr std::string_view kSummary =
     "validate, lint and dry-run Minecraft Forge armature files";
 
-Runner add_check_command(CLI::App& app);
-Runner add_rules_command(CLI::App& app);
-Runner add_explain_command(CLI::App& app);
-Runner add_sample_command(CLI::App& app);
-Runner add_schema_command(CLI::App& app);
-Runner add_plot_command(CLI::App& app);
-Runner add_preview_command(CLI::App& app);
-Runner add_help_command(CLI::App& app);
+Runner add_check_command(Parser& parser);
+Runner add_rules_command(Parser& parser);
+Runner add_explain_command(Parser& parser);
+Runner add_sample_command(Parser& parser);
+Runner add_schema_command(Parser& parser);
+Runner add_plot_command(Parser& parser);
+Runner add_preview_command(Parser& parser);
+Runner add_help_command(Parser& parser);
 // The build also runs these two, to make the man page and the completion scripts.
-Runner add_man_command(CLI::App& app);
-Runner add_completion_command(CLI::App& app);
+Runner add_man_command(Parser& parser);
+Runner add_completion_command(Parser& parser);
 // After every command is added: `armlint help`'s COMMAND lists them (the list is the app's).
-void name_help_topics(CLI::App& app);
+void name_help_topics(Parser& parser);
 
 // "armlint: <message>" on standard error, the message made printable.
 void print_error(const std::string& message);

@@ -1,4 +1,4 @@
-// `armlint completion bash|zsh|fish`: shell completion scripts made from the CLI11 commands
+// `armlint completion bash|zsh|fish`: shell completion scripts made from the commands
 // and options (completion_model.hpp), so they offer exactly what --help lists. The build runs
 // it and installs the output.
 #include <memory>
@@ -8,9 +8,9 @@
 
 namespace armlint::cli {
 
-Runner add_completion_command(CLI::App& app) {
+Runner add_completion_command(Parser& parser) {
     auto shell = std::make_shared<std::string>();
-    CLI::App* cmd = app.add_subcommand(
+    Command cmd = parser.add_command(
         "completion",
         "Print the shell completion script for bash, zsh or fish (e.g. source <(armlint "
         "completion bash))");
@@ -18,13 +18,10 @@ Runner add_completion_command(CLI::App& app) {
     std::string syntax;
     for (const std::string& s : shells)
         syntax += (syntax.empty() ? "" : "|") + s;
-    cmd->add_option("SHELL", *shell, "The shell: " + syntax)
-        ->option_text(syntax)
-        ->required()
-        ->check(CLI::IsMember(shells));
+    cmd.option("SHELL", *shell, "The shell: " + syntax).text(syntax).required().one_of(shells);
     // `shell` is captured to outlive the parse that writes into it.
-    return [&app, shell](const CommandLine&) {
-        const std::vector<CompletedCommand> commands = completed_commands(app);
+    return [&parser, shell](const CommandLine&) {
+        const std::vector<CompletedCommand> commands = completed_commands(parser.commands());
         write_stdout(*shell == "zsh"    ? zsh_completion(commands)
                      : *shell == "fish" ? fish_completion(commands)
                                         : bash_completion(commands));

@@ -28,11 +28,11 @@ std::vector<std::string> split_bars(const std::string& syntax) {
 }
 
 // What the value of `opt` completes to, from its syntax (`--help` shows the same).
-CompletedValue option_value(const CLI::Option& opt) {
+CompletedValue option_value(const OptionFacts& opt) {
     CompletedValue value;
-    value.list = opt.get_delimiter() == ',';
-    const std::string& syntax = opt.get_option_text();
-    const std::string name = opt.get_lnames().empty() ? "" : opt.get_lnames().front();
+    value.list = opt.comma_separated;
+    const std::string& syntax = opt.syntax;
+    const std::string name = opt.long_names.empty() ? "" : opt.long_names.front();
     if (name == "clip" || name == "joint" || name == "state") {
         value.kind = CompletedKind::names;
         value.names = name + "s";
@@ -55,16 +55,16 @@ CompletedValue option_value(const CLI::Option& opt) {
 }
 
 // What the positional arguments of `cmd` complete to.
-CompletedValue operand_value(const CLI::App& app, const CLI::App& cmd) {
+CompletedValue operand_value(const std::vector<CommandFacts>& commands, const CommandFacts& cmd) {
     CompletedValue value;
-    const std::string& name = cmd.get_name();
+    const std::string& name = cmd.name;
     if (name == "explain") {
         value.kind = CompletedKind::words;
         value.words = rule_words();
     } else if (name == "help") {
         value.kind = CompletedKind::words;
-        for (const CLI::App* sub : visible_commands(app))
-            value.words.push_back(sub->get_name());
+        for (const CommandFacts* sub : visible_commands(commands))
+            value.words.push_back(sub->name);
     } else if (name == "completion") {
         value.kind = CompletedKind::words;
         value.words.assign(std::begin(kShells), std::end(kShells));
@@ -83,34 +83,34 @@ std::string one_line(const std::string& text) {
 
 }  // namespace
 
-std::vector<CompletedCommand> completed_commands(const CLI::App& app) {
+std::vector<CompletedCommand> completed_commands(const std::vector<CommandFacts>& all) {
     std::vector<CompletedCommand> commands;
-    for (const CLI::App* cmd : visible_commands(app)) {
+    for (const CommandFacts* cmd : visible_commands(all)) {
         CompletedCommand command;
-        command.name = cmd->get_name();
-        command.description = one_line(cmd->get_description());
-        for (const CLI::Option* opt : cmd->get_options()) {
-            if (opt->get_positional()) {
+        command.name = cmd->name;
+        command.description = one_line(cmd->description);
+        for (const OptionFacts& opt : cmd->options) {
+            if (opt.positional) {
                 command.has_operands = true;
                 continue;
             }
             CompletedOption option;
-            for (const std::string& s : opt->get_snames())
+            for (const std::string& s : opt.short_names)
                 option.names.push_back("-" + s);
-            for (const std::string& l : opt->get_lnames())
+            for (const std::string& l : opt.long_names)
                 option.names.push_back("--" + l);
             if (option.names == std::vector<std::string>{"-h", "--help"}) continue;
-            option.description = one_line(opt->get_description());
-            option.takes_value = opt->get_expected_max() != 0;
-            option.repeatable = option.takes_value && opt->get_expected_max() > 1;
+            option.description = one_line(opt.description);
+            option.takes_value = opt.expected_max != 0;
+            option.repeatable = option.takes_value && opt.expected_max > 1;
             if (option.takes_value) {
-                option.value = option_value(*opt);
+                option.value = option_value(opt);
                 command.value_options.insert(command.value_options.end(), option.names.begin(),
                                              option.names.end());
             }
             command.options.push_back(std::move(option));
         }
-        if (command.has_operands) command.operands = operand_value(app, *cmd);
+        if (command.has_operands) command.operands = operand_value(all, *cmd);
         commands.push_back(std::move(command));
     }
     return commands;

@@ -1,13 +1,14 @@
-// What the shell completion scripts complete, read once from the CLI11 commands and options so
+// What the shell completion scripts complete, read once from the commands and options so
 // that every shell offers exactly what --help lists: each option's value is a fixed set of
 // words (its `a|b|c` syntax, the output formats, the rule codes), names read from the file on
 // the command line (`--clip`: `armlint sample FILE --list clips`), files, folders, or nothing
 // (a number, a time): only options whose value is a path complete file names.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+#include "cli/parser.hpp"
 
 namespace armlint::cli {
 
@@ -38,8 +39,8 @@ struct CompletedCommand {
     std::vector<std::string> value_options;
 };
 
-// The visible commands of `app`, in --help order.
-std::vector<CompletedCommand> completed_commands(const CLI::App& app);
+// The visible ones of `commands`, in --help order.
+std::vector<CompletedCommand> completed_commands(const std::vector<CommandFacts>& commands);
 
 // The shells `armlint completion` writes a script for.
 inline constexpr const char* kShells[] = {"bash", "zsh", "fish"};

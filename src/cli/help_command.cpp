@@ -6,35 +6,35 @@
 
 namespace armlint::cli {
 
-Runner add_help_command(CLI::App& app) {
+Runner add_help_command(Parser& parser) {
     auto command = std::make_shared<std::string>();
-    CLI::App* cmd = app.add_subcommand("help", "Print the help of armlint, or of one command");
+    Command cmd = parser.add_command("help", "Print the help of armlint, or of one command");
     // The commands it names are listed by name_help_topics, once they are all added.
-    cmd->add_option("COMMAND", *command, "The command")->option_text("(optional)");
-    return [&app, command](const CommandLine&) {
+    cmd.option("COMMAND", *command, "The command").text("(optional)");
+    return [&parser, command](const CommandLine&) {
         if (command->empty()) {
-            // app.help() would print the help of the command being run: this one.
-            write_stdout(
-                app.get_formatter()->make_help(&app, "armlint", CLI::AppFormatMode::Normal));
+            write_stdout(parser.help());
             return kExitClean;
         }
-        const CLI::App* sub = find_command(app, *command);
-        if (sub == nullptr || sub->get_group().empty()) {
-            reject_command_word(app, *command);
+        const std::vector<CommandFacts> commands = parser.commands();
+        const CommandFacts* sub = find_command(commands, *command);
+        if (sub == nullptr || !sub->visible) {
+            reject_command_word(commands, *command);
             return kExitUsage;
         }
-        write_stdout(sub->help("armlint"));
+        write_stdout(parser.command_help(*command));
         return kExitClean;
     };
 }
 
-void name_help_topics(CLI::App& app) {
+void name_help_topics(Parser& parser) {
     std::string names;
-    const std::vector<const CLI::App*> commands = visible_commands(app);
+    const std::vector<CommandFacts> all = parser.commands();
+    const std::vector<const CommandFacts*> commands = visible_commands(all);
     for (std::size_t i = 0; i < commands.size(); ++i) {
-        names += (i == 0 ? "" : i + 1 == commands.size() ? " or " : ", ") + commands[i]->get_name();
+        names += (i == 0 ? "" : i + 1 == commands.size() ? " or " : ", ") + commands[i]->name;
     }
-    app.get_subcommand("help")->get_option("COMMAND")->description("The command: " + names);
+    parser.find("help")->describe("COMMAND", "The command: " + names);
 }
 
 }  // namespace armlint::cli

@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 
 #include "armlint/version.hpp"
@@ -10,18 +11,46 @@ namespace {
 
 using namespace armlint::cli;
 
+struct CommandEntry {
+    const char* name;
+    Runner (*add)(Parser& parser);
+};
+
+// Every command, in the order --help lists them.
+constexpr CommandEntry kCommands[] = {
+    {"check", add_check_command},     {"sample", add_sample_command},
+    {"rules", add_rules_command},     {"explain", add_explain_command},
+    {"schema", add_schema_command},   {"plot", add_plot_command},
+    {"preview", add_preview_command}, {"help", add_help_command},
+    {"man", add_man_command},         {"completion", add_completion_command},
+};
+
+// The command whose options alone the command line needs: the one it names first, unless that
+// one describes the others (help, man, completion). nullptr: every command is needed (--help,
+// an unknown word, an option before any command, no command).
+const CommandEntry* only_command(int argc, char** argv) {
+    if (argc < 2) return nullptr;
+    for (const CommandEntry& entry : kCommands) {
+        if (std::strcmp(argv[1], entry.name) != 0) continue;
+        const bool describes_others = entry.add == add_help_command ||
+                                      entry.add == add_man_command ||
+                                      entry.add == add_completion_command;
+        return describes_others ? nullptr : &entry;
+    }
+    return nullptr;
+}
+
 // CLI11's message, and for extra arguments what the user probably meant.
-int usage_error(const CLI::App& app, const std::vector<std::string>& args,
-                const CLI::ParseError& e) {
-    std::string message = e.what();
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-        for (const CLI::App* sub : app.get_subcommands()) {
-            message += extras_hint(*sub, args, sub->remaining());
-        }
+int usage_error(const Parser& parser, const std::vector<std::string>& args,
+                const ParseOutcome& outcome) {
+    std::string message = outcome.error;
+    const std::vector<Command> commands = parser.selected();
+    if (outcome.unexpected_words) {
+        for (const Command& sub : commands)
+            message += extras_hint(sub.facts(), args, sub.remaining());
     }
     std::fprintf(stderr, "armlint: %s\n", message.c_str());
-    const auto commands = app.get_subcommands();
-    const std::string command = commands.empty() ? "" : " " + commands.front()->get_name();
+    const std::string command = commands.empty() ? "" : " " + commands.front().name();
     std::fprintf(stderr, "Run 'armlint help%s' for more information.\n", command.c_str());
     return kExitUsage;
 }
@@ -34,37 +63,25 @@ int main(int argc, char** argv) {
     // the same file keeps the same local time and lets the threads read jars without that
     // lock. Done first, before any thread exists (setenv is not thread-safe).
     if (std::getenv("TZ") == nullptr) setenv("TZ", ":/etc/localtime", 0);
-    CLI::App app{"armlint: " + std::string(kSummary), "armlint"};
-    app.set_version_flag("--version", "armlint " + std::string(armlint::kVersion));
-    app.require_subcommand(1);
-    std::map<const CLI::App*, Runner> runners;
-    auto add = [&](Runner run) { runners[app.get_subcommands({}).back()] = std::move(run); };
-    add(add_check_command(app));
-    add(add_sample_command(app));
-    add(add_rules_command(app));
-    add(add_explain_command(app));
-    add(add_schema_command(app));
-    add(add_plot_command(app));
-    add(add_preview_command(app));
-    add(add_help_command(app));
-    add(add_man_command(app));
-    add(add_completion_command(app));
-    name_help_topics(app);
-    std::vector<std::string> args(argv + 1, argv + argc);
-    if (auto status = reject_unknown_command(app, args)) return *status;
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        return usage_error(app, args, e);  // CLI11's own exit codes must not leak out
+    Parser parser("armlint: " + std::string(kSummary), "armlint " + std::string(armlint::kVersion));
+    // Start-up is most of a one-file run: only the named command's options are defined, and
+    // `armlint --version` alone defines none.
+    const bool version_only = argc == 2 && std::strcmp(argv[1], "--version") == 0;
+    std::map<std::string, Runner, std::less<>> runners;
+    if (const CommandEntry* only = only_command(argc, argv)) {
+        runners[only->name] = only->add(parser);
+    } else if (!version_only) {
+        for (const CommandEntry& entry : kCommands)
+            runners[entry.name] = entry.add(parser);
+        name_help_topics(parser);
     }
-    for (const CLI::App* sub : app.get_subcommands()) {
-        if (auto it = runners.find(sub); it != runners.end()) return it->second(args);
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (auto status = reject_unknown_command(parser.commands(), args)) return *status;
+    const ParseOutcome outcome = parser.parse(argc, argv);
+    if (outcome.exit_status) return *outcome.exit_status;
+    if (outcome.failed) return usage_error(parser, args, outcome);
+    for (const Command& sub : parser.selected()) {
+        if (auto it = runners.find(sub.name()); it != runners.end()) return it->second(args);
     }
     return kExitUsage;
 }

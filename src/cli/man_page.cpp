@@ -1,5 +1,5 @@
 // `armlint man`: the man page armlint.1, in roff, made from the same tables as --help
-// (the CLI11 commands and options) and `armlint rules` (the rule table). The build runs it, so
+// (the commands and options) and `armlint rules` (the rule table). The build runs it, so
 // the installed page always matches the binary.
 #include <fmt/format.h>
 
@@ -30,34 +30,33 @@ std::string roff(std::string_view text) {
     return out;
 }
 
-std::string option_names(const CLI::Option& opt) {
-    if (opt.get_positional()) return "";
+std::string joined_option_names(const OptionFacts& opt) {
+    if (opt.positional) return "";
     std::string names;
-    for (const std::string& s : opt.get_snames())
+    for (const std::string& s : opt.short_names)
         names += (names.empty() ? "" : ", ") + ("-" + s);
-    for (const std::string& l : opt.get_lnames())
+    for (const std::string& l : opt.long_names)
         names += (names.empty() ? "" : ", ") + ("--" + l);
     return names;
 }
 
-std::string command_section(const CLI::App& cmd) {
-    std::string out =
-        fmt::format(".SS \"armlint {}\"\n{}\n", cmd.get_name(), roff(cmd.get_description()));
-    for (const CLI::Option* opt : cmd.get_options()) {
-        const std::string names = option_names(*opt);
+std::string command_section(const CommandFacts& cmd) {
+    std::string out = fmt::format(".SS \"armlint {}\"\n{}\n", cmd.name, roff(cmd.description));
+    for (const OptionFacts& opt : cmd.options) {
+        const std::string names = joined_option_names(opt);
         if (names == "-h, --help") continue;
         // A positional is its name (`PATH...`); an option its names and the syntax of its value.
         std::string head;
-        if (opt->get_positional()) {
-            const bool many = opt->get_option_text() == "...";
-            head = "\\fI" + roff(opt->get_name()) + (many ? "..." : "") + "\\fR";
+        if (opt.positional) {
+            const bool many = opt.syntax == "...";
+            head = "\\fI" + roff(opt.name) + (many ? "..." : "") + "\\fR";
         } else {
             head = "\\fB" + roff(names) + "\\fR";
-            if (opt->get_expected_max() != 0 && !opt->get_option_text().empty()) {
-                head += " \\fI" + roff(opt->get_option_text()) + "\\fR";
+            if (opt.expected_max != 0 && !opt.syntax.empty()) {
+                head += " \\fI" + roff(opt.syntax) + "\\fR";
             }
         }
-        out += fmt::format(".TP\n{}\n{}\n", head, roff(opt->get_description()));
+        out += fmt::format(".TP\n{}\n{}\n", head, roff(opt.description));
     }
     return out;
 }
@@ -71,7 +70,7 @@ std::string rules_section() {
     return out + "'armlint explain CODE' prints the full text of a rule.\n";
 }
 
-std::string man_page(const CLI::App& app) {
+std::string man_page(const std::vector<CommandFacts>& commands) {
     std::string out =
         fmt::format(".TH ARMLINT 1 \"\" \"armlint {}\" \"User Commands\"\n", kVersion);
     out += ".SH NAME\narmlint \\- " + roff(kSummary) + "\n";
@@ -82,7 +81,7 @@ std::string man_page(const CLI::App& app) {
         "documented grammar and against what Forge actually does with them, and evaluates "
         "clips exactly as Forge does.\n";
     out += ".SH COMMANDS\n";
-    for (const CLI::App* cmd : visible_commands(app))
+    for (const CommandFacts* cmd : visible_commands(commands))
         out += command_section(*cmd);
     out += rules_section();
     out +=
@@ -105,10 +104,10 @@ std::string man_page(const CLI::App& app) {
 
 }  // namespace
 
-Runner add_man_command(CLI::App& app) {
-    app.add_subcommand("man", "Print the man page armlint.1 (roff; read it with man -l -)");
-    return [&app](const CommandLine&) {
-        write_stdout(man_page(app));
+Runner add_man_command(Parser& parser) {
+    parser.add_command("man", "Print the man page armlint.1 (roff; read it with man -l -)");
+    return [&parser](const CommandLine&) {
+        write_stdout(man_page(parser.commands()));
         return kExitClean;
     };
 }

@@ -88,11 +88,11 @@ int run_plot(const PlotSettings& s) {
 
 }  // namespace
 
-Runner add_plot_command(CLI::App& app) {
+Runner add_plot_command(Parser& parser) {
     auto s = std::make_shared<PlotSettings>();
-    CLI::App* cmd = app.add_subcommand(
+    Command cmd = parser.add_command(
         "plot", "Draw the curves of every animated variable of clips over one cycle (SVG, HTML)");
-    cmd->add_option("FILE", s->file, "The armature file")->option_text("REQUIRED")->required();
+    cmd.option("FILE", s->file, "The armature file").text("REQUIRED").required();
     add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
                     "Clips to plot; default: every clip");
     add_list_option(cmd, "--joint", s->joints, "NAME[,NAME...]",

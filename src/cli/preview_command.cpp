@@ -241,39 +241,38 @@ int run_preview(const PreviewSettings& s) {
 
 }  // namespace
 
-Runner add_preview_command(CLI::App& app) {
+Runner add_preview_command(Parser& parser) {
     auto s = std::make_shared<PreviewSettings>();
-    CLI::App* cmd = app.add_subcommand(
+    Command cmd = parser.add_command(
         "preview", "Draw the model moved by a clip, as Forge moves it (SVG frame, HTML player)");
-    cmd->add_option("ARMATURE", s->file, "The armature file")->option_text("REQUIRED")->required();
-    cmd->add_option("--model", s->model,
-                    "The model JSON (default: models/<P>.json for armatures/<P>.json)")
-        ->option_text("PATH");
-    cmd->add_option("--assets", s->asset_folders,
-                    "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
-                    "and textures outside the pack are looked up; repeatable")
-        ->option_text("DIR")
-        ->allow_extra_args(false)
-        ->check(CLI::ExistingDirectory);
+    cmd.option("ARMATURE", s->file, "The armature file").text("REQUIRED").required();
+    cmd.option("--model", s->model,
+               "The model JSON (default: models/<P>.json for armatures/<P>.json)")
+        .text("PATH");
+    cmd.option("--assets", s->asset_folders,
+               "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
+               "and textures outside the pack are looked up; repeatable")
+        .text("DIR")
+        .one_value_each()
+        .existing_directory();
     add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
                     "Clips to draw (default: SVG the first clip, HTML every clip); an SVG "
                     "frame shows one clip");
-    cmd->add_option("--at", s->at, "SVG: the clip time of the frame (default 0)")->option_text("T");
+    cmd.option("--at", s->at, "SVG: the clip time of the frame (default 0)").text("T");
     std::string views;
     for (std::string_view v : render::kViewNames)
         views += (views.empty() ? "" : "|") + std::string(v);
-    cmd->add_option("--view", s->view,
-                    "The camera: iso (default; from the north-west, 30 degrees above, the "
-                    "inventory's angle), front (from the north), side (from the east) or top "
-                    "(from above, north up)")
-        ->option_text(views)
-        ->check(CLI::IsMember(
-            std::vector<std::string>(render::kViewNames.begin(), render::kViewNames.end())));
-    cmd->add_option("--frames", s->frames, "HTML: frames per cycle, 1 to 1000 (default 60)")
-        ->option_text("N")
-        ->check(CLI::Range(1, 1000));
-    cmd->add_flag("--highlight-moving", s->highlight_moving,
-                  "Grey out the elements the clip never moves");
+    cmd.option("--view", s->view,
+               "The camera: iso (default; from the north-west, 30 degrees above, the "
+               "inventory's angle), front (from the north), side (from the east) or top "
+               "(from above, north up)")
+        .text(views)
+        .one_of(std::vector<std::string>(render::kViewNames.begin(), render::kViewNames.end()));
+    cmd.option("--frames", s->frames, "HTML: frames per cycle, 1 to 1000 (default 60)")
+        .text("N")
+        .in_range(1, 1000);
+    cmd.flag("--highlight-moving", s->highlight_moving,
+             "Grey out the elements the clip never moves");
     add_picture_output_options(cmd, s->format, s->output);
     return [s](const CommandLine&) { return run_preview(*s); };
 }

@@ -38,15 +38,15 @@ std::string picture_format(const std::string& format, const std::string& output_
     return extension == ".html" || extension == ".htm" ? "html" : "svg";
 }
 
-void add_picture_output_options(CLI::App* cmd, std::string& format, std::string& output) {
-    cmd->add_option("--format", format,
-                    "svg (the default) or html (the default when -o ends in .html or .htm, in "
-                    "any case)")
-        ->option_text("svg|html")
-        ->check(CLI::IsMember({"svg", "html"}));
-    cmd->add_option("-o,--output", output,
-                    "Write to PATH instead of standard output (- is standard output)")
-        ->option_text("PATH");
+void add_picture_output_options(Command& cmd, std::string& format, std::string& output) {
+    cmd.option("--format", format,
+               "svg (the default) or html (the default when -o ends in .html or .htm, in "
+               "any case)")
+        .text("svg|html")
+        .one_of({"svg", "html"});
+    cmd.option("-o,--output", output,
+               "Write to PATH instead of standard output (- is standard output)")
+        .text("PATH");
 }
 
 int write_picture(const std::string& output_path, const std::string& text) {

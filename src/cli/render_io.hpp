@@ -2,13 +2,13 @@
 // file or standard output the picture goes to.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "armlint/armature.hpp"
+#include "cli/parser.hpp"
 
 namespace armlint::cli {
 
@@ -25,7 +25,7 @@ std::optional<Armature> load_checked_armature(const std::string& path, int& exit
 std::string picture_format(const std::string& format, const std::string& output_path);
 
 // --format svg|html and -o PATH, the same for every picture command.
-void add_picture_output_options(CLI::App* cmd, std::string& format, std::string& output);
+void add_picture_output_options(Command& cmd, std::string& format, std::string& output);
 
 // Writes `text` to `output_path`, or to standard output when it is empty. Returns the exit
 // status: 0, or 2 with a message when the file cannot be written.

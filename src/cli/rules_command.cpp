@@ -142,29 +142,29 @@ std::vector<RuleId> every_rule() {
 
 }  // namespace
 
-Runner add_rules_command(CLI::App& app) {
+Runner add_rules_command(Parser& parser) {
     auto format = std::make_shared<std::string>("text");
-    CLI::App* cmd =
-        app.add_subcommand("rules", "List every rule: code, name, default severity and summary");
-    cmd->add_option("--format", *format,
-                    "text (default); markdown: the table of the README's rule list; json: every "
-                    "rule with its texts and examples, for tools")
-        ->option_text("text|markdown|json")
-        ->check(CLI::IsMember({"text", "markdown", "json"}));
+    Command cmd =
+        parser.add_command("rules", "List every rule: code, name, default severity and summary");
+    cmd.option("--format", *format,
+               "text (default); markdown: the table of the README's rule list; json: every "
+               "rule with its texts and examples, for tools")
+        .text("text|markdown|json")
+        .one_of({"text", "markdown", "json"});
     return [format](const CommandLine&) {
         write_stdout(rules_table(*format, every_rule()));
         return kExitClean;
     };
 }
 
-Runner add_explain_command(CLI::App& app) {
+Runner add_explain_command(Parser& parser) {
     auto code = std::make_shared<std::string>();
-    CLI::App* cmd = app.add_subcommand("explain", "Explain one rule in full, or list a family");
-    cmd->add_option("RULE", *code,
-                    "A rule code (V401), a name (unknown-variable), or a code prefix (V4) for "
-                    "the list of that family")
-        ->option_text("REQUIRED")
-        ->required();
+    Command cmd = parser.add_command("explain", "Explain one rule in full, or list a family");
+    cmd.option("RULE", *code,
+               "A rule code (V401), a name (unknown-variable), or a code prefix (V4) for "
+               "the list of that family")
+        .text("REQUIRED")
+        .required();
     return [code](const CommandLine&) { return explain(*code); };
 }
 

@@ -258,47 +258,46 @@ int run_sample(const SampleSettings& s) {
 
 }  // namespace
 
-Runner add_sample_command(CLI::App& app) {
+Runner add_sample_command(Parser& parser) {
     auto s = std::make_shared<SampleSettings>();
-    CLI::App* cmd = app.add_subcommand(
+    Command cmd = parser.add_command(
         "sample", "Evaluate clips at chosen times exactly as Forge 1.12.2 does (float32)");
-    cmd->add_option("FILE", s->file,
-                    "The armature or animation state machine file, or - for standard input")
-        ->option_text("REQUIRED")
-        ->required();
-    cmd->add_option("--stdin-filename", s->stdin_filename,
-                    "The name standard input (-) gets in messages")
-        ->option_text("NAME");
+    cmd.option("FILE", s->file,
+               "The armature or animation state machine file, or - for standard input")
+        .text("REQUIRED")
+        .required();
+    cmd.option("--stdin-filename", s->stdin_filename,
+               "The name standard input (-) gets in messages")
+        .text("NAME");
     add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
                     "Clips to sample; default: every clip");
-    cmd->add_option("--state", s->state,
-                    "ASM only: the state whose clip tree is sampled (default: start_state)")
-        ->option_text("NAME");
+    cmd.option("--state", s->state,
+               "ASM only: the state whose clip tree is sampled (default: start_state)")
+        .text("NAME");
     add_list_option(cmd, "--param", s->params, "NAME=VALUE[,NAME=VALUE...]",
                     "ASM only: parameters the mod's code supplies, e.g. click_time=2.5");
     add_list_option(cmd, "--at", s->times, "T[,T...]", "Times to sample, e.g. 0,0.25,0.5");
-    cmd->add_option("--steps", s->steps,
-                    "Without --at: sample t = 0, 1/N, ..., (N-1)/N (default: 8)")
-        ->option_text("N");
+    cmd.option("--steps", s->steps, "Without --at: sample t = 0, 1/N, ..., (N-1)/N (default: 8)")
+        .text("N");
     add_list_option(cmd, "--joint", s->joints, "NAME[,NAME...]",
                     "Joints to show; default: every joint");
-    cmd->add_flag("--matrix", s->matrix, "Show each joint's 4x4 transform");
-    cmd->add_flag("--elements", s->elements, "Show each model element's blended transform");
+    cmd.flag("--matrix", s->matrix, "Show each joint's 4x4 transform");
+    cmd.flag("--elements", s->elements, "Show each model element's blended transform");
     add_list_option(cmd, "--poll", s->polls, "FROM:TO[,FROM:TO...]",
                     "Event polls, e.g. 0:0.5,0.5:1");
-    cmd->add_option("--format", s->format,
-                    "table (default; as wide as the terminal, or $COLUMNS), csv or json")
-        ->option_text("table|csv|json")
-        ->check(CLI::IsMember({"table", "csv", "json"}));
-    cmd->add_option("-j,--jobs", s->jobs,
-                    "Evaluate N clips at a time; 0 (the default) means one per core")
-        ->option_text("N")
-        ->check(CLI::Range(0u, 1024u));
-    cmd->add_option("--list", s->list,
-                    "Print the names the file offers, one a line, and sample nothing: clips or "
-                    "joints of an armature (for --clip, --joint), states of an ASM (--state)")
-        ->option_text(kListKinds)
-        ->check(CLI::IsMember({"clips", "joints", "states"}));
+    cmd.option("--format", s->format,
+               "table (default; as wide as the terminal, or $COLUMNS), csv or json")
+        .text("table|csv|json")
+        .one_of({"table", "csv", "json"});
+    cmd.option("-j,--jobs", s->jobs,
+               "Evaluate N clips at a time; 0 (the default) means one per core")
+        .text("N")
+        .in_range(0u, 1024u);
+    cmd.option("--list", s->list,
+               "Print the names the file offers, one a line, and sample nothing: clips or "
+               "joints of an armature (for --clip, --joint), states of an ASM (--state)")
+        .text(kListKinds)
+        .one_of({"clips", "joints", "states"});
     return [s](const CommandLine&) { return run_sample(*s); };
 }
 

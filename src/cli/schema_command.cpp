@@ -5,8 +5,8 @@
 
 namespace armlint::cli {
 
-Runner add_schema_command(CLI::App& app) {
-    app.add_subcommand("schema",
+Runner add_schema_command(Parser& parser) {
+    parser.add_command("schema",
                        "Print the JSON Schema (draft-07) of armature files, for editor support");
     return [](const CommandLine&) {
         write_stdout(armature_schema());

@@ -9,39 +9,40 @@
 
 namespace armlint::cli {
 
-const CLI::App* find_command(const CLI::App& app, const std::string& name) {
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-        if (sub->get_name() == name) return sub;
+const CommandFacts* find_command(const std::vector<CommandFacts>& commands,
+                                 const std::string& name) {
+    for (const CommandFacts& command : commands) {
+        if (command.name == name) return &command;
     }
     return nullptr;
 }
 
-std::vector<const CLI::App*> visible_commands(const CLI::App& app) {
-    std::vector<const CLI::App*> out;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-        if (!sub->get_group().empty()) out.push_back(sub);
+std::vector<const CommandFacts*> visible_commands(const std::vector<CommandFacts>& commands) {
+    std::vector<const CommandFacts*> out;
+    for (const CommandFacts& command : commands) {
+        if (command.visible) out.push_back(&command);
     }
     return out;
 }
 
 namespace {
 
-// The long and short names of the options of `app` ("--select", "-j").
-std::vector<std::string> option_names(const CLI::App& app) {
+// The long and short names of the options of `command` ("--select", "-j").
+std::vector<std::string> option_names(const CommandFacts& command) {
     std::vector<std::string> names;
-    for (const CLI::Option* opt : app.get_options()) {
-        for (const std::string& l : opt->get_lnames())
+    for (const OptionFacts& opt : command.options) {
+        for (const std::string& l : opt.long_names)
             names.push_back("--" + l);
-        for (const std::string& s : opt->get_snames())
+        for (const std::string& s : opt.short_names)
             names.push_back("-" + s);
     }
     return names;
 }
 
-std::vector<std::string> command_names(const CLI::App& app) {
+std::vector<std::string> command_names(const std::vector<CommandFacts>& commands) {
     std::vector<std::string> names;
-    for (const CLI::App* sub : visible_commands(app))
-        names.push_back(sub->get_name());
+    for (const CommandFacts* command : visible_commands(commands))
+        names.push_back(command->name);
     return names;
 }
 
@@ -65,11 +66,11 @@ struct ListValue {
 };
 
 // The long names of the list options of `cmd` (those add_list_option made: comma-separated).
-std::vector<std::string> list_options(const CLI::App& cmd) {
+std::vector<std::string> list_options(const CommandFacts& cmd) {
     std::vector<std::string> names;
-    for (const CLI::Option* option : cmd.get_options()) {
-        if (option->get_delimiter() != ',') continue;
-        for (const std::string& name : option->get_lnames())
+    for (const OptionFacts& option : cmd.options) {
+        if (!option.comma_separated) continue;
+        for (const std::string& name : option.long_names)
             names.push_back("--" + name);
     }
     return names;
@@ -77,7 +78,7 @@ std::vector<std::string> list_options(const CLI::App& cmd) {
 
 // The list option whose one value `word` follows in the command line `args` (`--select E507
 // C301`).
-std::optional<ListValue> list_option_before(const CLI::App& cmd,
+std::optional<ListValue> list_option_before(const CommandFacts& cmd,
                                             const std::vector<std::string>& args,
                                             const std::string& word) {
     const std::vector<std::string> lists = list_options(cmd);
@@ -114,8 +115,8 @@ std::optional<std::string> nearest_own_option(const std::string& name) {
 
 }  // namespace
 
-bool reject_command_word(const CLI::App& app, const std::string& word) {
-    const std::vector<std::string> commands = command_names(app);
+bool reject_command_word(const std::vector<CommandFacts>& all, const std::string& word) {
+    const std::vector<std::string> commands = command_names(all);
     if (std::find(commands.begin(), commands.end(), word) != commands.end()) return false;
     const auto best = nearest(word, commands);
     const std::string hint =
@@ -124,28 +125,26 @@ bool reject_command_word(const CLI::App& app, const std::string& word) {
     return true;
 }
 
-CLI::Option* add_list_option(CLI::App* cmd, const std::string& name,
-                             std::vector<std::string>& values, const std::string& syntax,
-                             const std::string& description) {
-    return cmd->add_option(name, values, description + " (comma-separated; repeatable)")
-        ->option_text(syntax)
-        ->delimiter(',')
-        ->allow_extra_args(false);
+OptionRef add_list_option(Command& cmd, const std::string& name, std::vector<std::string>& values,
+                          const std::string& syntax, const std::string& description) {
+    return cmd.option(name, values, description + " (comma-separated; repeatable)")
+        .text(syntax)
+        .comma_separated()
+        .one_value_each();
 }
 
-CLI::Validator non_negative_integer() {
-    return CLI::Validator(
-        [](std::string& value) -> std::string {
-            const bool digits =
-                !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
-            return digits ? "" : "must be a non-negative integer, not " + value;
-        },
-        "N");
+ValueCheck non_negative_integer() {
+    return {[](std::string& value) -> std::string {
+                const bool digits =
+                    !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+                return digits ? "" : "must be a non-negative integer, not " + value;
+            },
+            "N"};
 }
 
-std::optional<int> reject_unknown_command(const CLI::App& app,
+std::optional<int> reject_unknown_command(const std::vector<CommandFacts>& commands,
                                           const std::vector<std::string>& args) {
-    const std::string list = joined(command_names(app));
+    const std::string list = joined(command_names(commands));
     if (args.empty()) {
         std::fprintf(stderr, "armlint: a command is required: %s\nRun 'armlint help' for more.\n",
                      list.c_str());
@@ -155,18 +154,18 @@ std::optional<int> reject_unknown_command(const CLI::App& app,
     if (word == "-h" || word == "--help" || word == "--version") return std::nullopt;
     if (!word.starts_with('-')) {
         // A hidden command runs, but is never suggested.
-        if (find_command(app, word) != nullptr) return std::nullopt;
-        return reject_command_word(app, word) ? std::optional<int>(2) : std::nullopt;
+        if (find_command(commands, word) != nullptr) return std::nullopt;
+        return reject_command_word(commands, word) ? std::optional<int>(2) : std::nullopt;
     }
     // An option before the command: one of a command's (`armlint --format json`), or a typo of
     // --help or --version.
     const std::string name = word.substr(0, word.find('='));
-    for (const CLI::App* sub : visible_commands(app)) {
+    for (const CommandFacts* sub : visible_commands(commands)) {
         const auto names = option_names(*sub);
         if (std::find(names.begin(), names.end(), name) != names.end()) {
             std::fprintf(stderr,
                          "armlint: '%s' is an option of a command; write 'armlint %s %s ...'\n",
-                         name.c_str(), sub->get_name().c_str(), name.c_str());
+                         name.c_str(), sub->name.c_str(), name.c_str());
             return 2;
         }
     }
@@ -178,7 +177,7 @@ std::optional<int> reject_unknown_command(const CLI::App& app,
     return 2;
 }
 
-std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& args,
+std::string extras_hint(const CommandFacts& cmd, const std::vector<std::string>& args,
                         const std::vector<std::string>& extras) {
     std::string hint;
     for (const std::string& word : extras) {
@@ -187,8 +186,8 @@ std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& arg
             if (auto best = nearest(name, option_names(cmd))) {
                 hint += "\n'" + name + "': did you mean '" + *best + "'?";
             } else {
-                hint += "\n'" + name + "' is not an option of 'armlint " + cmd.get_name() +
-                        "'; 'armlint help " + cmd.get_name() + "' lists them";
+                hint += "\n'" + name + "' is not an option of 'armlint " + cmd.name +
+                        "'; 'armlint help " + cmd.name + "' lists them";
             }
         } else if (const auto list = list_option_before(cmd, args, word)) {
             hint += "\n" + list->option + " takes one value at a time: write " +
@@ -198,7 +197,7 @@ std::string extras_hint(const CLI::App& cmd, const std::vector<std::string>& arg
     return hint;
 }
 
-bool paths_are_not_rule_codes(const CLI::App& cmd, const std::vector<std::string>& args,
+bool paths_are_not_rule_codes(const CommandFacts& cmd, const std::vector<std::string>& args,
                               const std::vector<std::string>& paths) {
     for (const std::string& path : paths) {
         std::error_code ec;

@@ -23,7 +23,7 @@ std::string file_name(std::string_view path) {
 }
 
 // A file-level diagnostic points at the first byte.
-const Span kFileStart = Span::exact_range(0, 1);
+constexpr Span kFileStart{0, 1, SpanStart::exact};
 
 // The pointer of a model's `parent`, from the model grammar's field table.
 std::string parent_pointer() {
