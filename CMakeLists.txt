@@ -125,7 +125,9 @@ add_executable(armlint ${ARMLINT_CLI_SOURCES})
 target_include_directories(armlint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11 Threads::Threads)
 target_compile_definitions(armlint PRIVATE TOML_HEADER_ONLY=1)
-target_link_options(armlint PRIVATE -static-libstdc++ -static-libgcc -Wl,--gc-sections -Wl,-O1)
+# How the shipped binary links its runtime; bench/ builds its hello-world reference the same way.
+set(ARMLINT_BINARY_LINK_OPTIONS -static-libstdc++ -static-libgcc -Wl,--gc-sections -Wl,-O1)
+target_link_options(armlint PRIVATE ${ARMLINT_BINARY_LINK_OPTIONS})
 
 include(cmake/install.cmake)
 

@@ -1,5 +1,5 @@
 // armlint_bench [--large-mb 100] [--pack-files 2000] [--dir /tmp/armlint-bench] [--runs 3]
-//               [--armlint PATH]
+//               [--armlint PATH] [--hello PATH] [--rows all|startup]
 //
 // Generates (or reuses) the inputs, then measures in one run and on the same bytes: the bare
 // RapidJSON SAX pass, armlint's checker in-process and the whole `armlint check` process, and
@@ -20,6 +20,7 @@
 
 #include "generate.hpp"
 #include "measure.hpp"
+#include "startup.hpp"
 
 namespace armlint::bench {
 namespace {
@@ -30,12 +31,14 @@ struct Settings {
     std::string dir = "/tmp/armlint-bench";
     int runs = 3;
     std::string armlint = ARMLINT_BINARY;
+    std::string hello = ARMLINT_HELLO;  // the hello-world reference (hello.cpp)
+    bool startup_only = false;          // --rows startup: the start-up rows alone
 };
 
 [[noreturn]] void usage(const char* message) {
     std::fprintf(stderr,
                  "armlint_bench: %s\nusage: armlint_bench [--large-mb N] [--pack-files N] "
-                 "[--dir DIR] [--runs N] [--armlint PATH]\n",
+                 "[--dir DIR] [--runs N] [--armlint PATH] [--hello PATH] [--rows all|startup]\n",
                  message);
     std::exit(2);
 }
@@ -57,6 +60,13 @@ Settings parse(int argc, char** argv) {
             s.runs = std::atoi(value);
         } else if (arg == "--armlint") {
             s.armlint = value;
+        } else if (arg == "--hello") {
+            s.hello = value;
+        } else if (arg == "--rows") {
+            if (std::string_view(value) != "all" && std::string_view(value) != "startup") {
+                usage("--rows is all or startup");
+            }
+            s.startup_only = std::string_view(value) == "startup";
         } else {
             usage("unknown option");
         }
@@ -117,22 +127,17 @@ bool print_target(std::string_view name, const std::string& measured, std::strin
     std::exit(1);
 }
 
-int run(Settings s) {
-    s.dir = std::filesystem::absolute(s.dir).lexically_normal().string();
-    fmt::print("armlint_bench: {} CPUs ({}), load average {}\n", sysconf(_SC_NPROCESSORS_ONLN),
-               first_line_of("/proc/cpuinfo", "model name"), load_average());
-    const double gen_start = now_seconds();
-    const Inputs in =
-        prepare_inputs(s.dir, static_cast<std::uint64_t>(s.large_mb * 1e6), s.pack_files);
-    fmt::print(
-        "inputs in {} ({} in {:.1f} s): large.json {:.1f} MB; pack/ {} armatures and their "
-        "models, {} files, {:.2f} MB ({:.0f} bytes each on average), and pack.jar of them\n",
-        s.dir, in.reused ? "reused" : "generated", now_seconds() - gen_start, in.large_bytes / 1e6,
-        in.pack_armatures.size(), in.pack_files.size(), in.pack_bytes / 1e6,
-        static_cast<double>(in.pack_bytes) / static_cast<double>(in.pack_files.size()));
+// The large-file and pack rows: throughput, parallelism, archives.
+struct ThroughputRows {
+    bool has_jobs = false;
+    Row large_bare, large_check, large_proc, pack_bare, pack_check, pack_j1, pack_j2, pack_jar;
+    long fork_baseline_kb = 0;
+};
+
+ThroughputRows measure_throughput(const Settings& s, const Inputs& in) {
     const std::vector<std::string> large = {in.large_path};
     const std::string& small = in.pack_armatures.front();
-    const std::string bin = s.armlint;
+    const std::string& bin = s.armlint;
     // Children run in the benchmark's folder, so no armlint configuration file applies.
     auto spawn = [&](const std::vector<std::string>& argv, bool hide_stderr = false) {
         return run_process(argv, s.dir, hide_stderr);
@@ -145,12 +150,12 @@ int run(Settings s) {
         }
         return p;
     };
-
+    ThroughputRows t;
     // Does `armlint check` take -j yet? A usage error (exit 2) means it does not.
-    const bool has_jobs = spawn({bin, "check", "-q", "-j", "1", small}, true).exit_code != 2;
+    t.has_jobs = spawn({bin, "check", "-q", "-j", "1", small}, true).exit_code != 2;
     auto pack_cmd = [&](const char* jobs, const std::string& target) {
         std::vector<std::string> cmd = {bin, "check", "-q"};
-        if (has_jobs) cmd.insert(cmd.end(), {"-j", jobs});
+        if (t.has_jobs) cmd.insert(cmd.end(), {"-j", jobs});
         cmd.push_back(target);
         return cmd;
     };
@@ -170,91 +175,134 @@ int run(Settings s) {
     const double large_bytes = static_cast<double>(in.large_bytes);
     const double pack_bytes = static_cast<double>(in.pack_bytes);
     const double pack_n = static_cast<double>(in.pack_files.size());
-    Row large_bare{"large: bare SAX pass", 1e300, large_bytes};
-    Row large_check{"large: check_source in-process", 1e300, large_bytes};
-    Row large_proc{"large: armlint check (whole process)", 1e300, large_bytes};
-    Row pack_bare{"pack: bare SAX pass, one process", 1e300, pack_bytes, pack_n};
-    Row pack_check{"pack: check_source in-process", 1e300, pack_bytes, pack_n};
-    Row pack_j1{
-        has_jobs ? "pack: armlint check -j 1 (whole process)" : "pack: armlint check (no -j yet)",
-        1e300, pack_bytes, pack_n};
-    Row pack_j2{
-        has_jobs ? "pack: armlint check -j 2 (whole process)" : "pack: armlint check (no -j yet)",
-        1e300, pack_bytes, pack_n};
-    Row pack_jar{"pack.jar: armlint check -j 2 (whole process)", 1e300, pack_bytes, pack_n};
-    Row one{"one small file: armlint check (process)", 1e300, 0, 1};
-    Row floor{"reference: /bin/true (process)", 1e300, 0, 1};
-
+    const char* no_jobs = "pack: armlint check (no -j yet)";
+    t.large_bare = {"large: bare SAX pass", 1e300, large_bytes};
+    t.large_check = {"large: check_source in-process", 1e300, large_bytes};
+    t.large_proc = {"large: armlint check (whole process)", 1e300, large_bytes};
+    t.pack_bare = {"pack: bare SAX pass, one process", 1e300, pack_bytes, pack_n};
+    t.pack_check = {"pack: check_source in-process", 1e300, pack_bytes, pack_n};
+    t.pack_j1 = {t.has_jobs ? "pack: armlint check -j 1 (whole process)" : no_jobs, 1e300,
+                 pack_bytes, pack_n};
+    t.pack_j2 = {t.has_jobs ? "pack: armlint check -j 2 (whole process)" : no_jobs, 1e300,
+                 pack_bytes, pack_n};
+    t.pack_jar = {"pack.jar: armlint check -j 2 (whole process)", 1e300, pack_bytes, pack_n};
+    auto process_row = [&](Row& row, const std::vector<std::string>& argv) {
+        const ProcessResult p = timed(argv);
+        row.keep(p.seconds);
+        row.rss_kb = std::max(row.rss_kb, p.max_rss_kb);
+    };
     for (int r = 0; r < s.runs; ++r) {
-        large_bare.keep(bare_pass(large).seconds);
-        large_check.keep(check_pass(large).seconds);
-        const ProcessResult lp = timed({bin, "check", "-q", in.large_path});
-        large_proc.keep(lp.seconds);
-        large_proc.rss_kb = std::max(large_proc.rss_kb, lp.max_rss_kb);
-        pack_bare.keep(bare_pass(in.pack_files).seconds);
-        pack_check.keep(check_pass(in.pack_files).seconds);
-        const ProcessResult p1 = timed(pack_cmd("1", in.pack_dir));
-        pack_j1.keep(p1.seconds);
-        pack_j1.rss_kb = std::max(pack_j1.rss_kb, p1.max_rss_kb);
-        const ProcessResult p2 = timed(pack_cmd("2", in.pack_dir));
-        pack_j2.keep(p2.seconds);
-        pack_j2.rss_kb = std::max(pack_j2.rss_kb, p2.max_rss_kb);
-        const ProcessResult pj = timed(pack_cmd("2", in.pack_jar));
-        pack_jar.keep(pj.seconds);
-        pack_jar.rss_kb = std::max(pack_jar.rss_kb, pj.max_rss_kb);
+        t.large_bare.keep(bare_pass(large).seconds);
+        t.large_check.keep(check_pass(large).seconds);
+        process_row(t.large_proc, {bin, "check", "-q", in.large_path});
+        t.pack_bare.keep(bare_pass(in.pack_files).seconds);
+        t.pack_check.keep(check_pass(in.pack_files).seconds);
+        process_row(t.pack_j1, pack_cmd("1", in.pack_dir));
+        process_row(t.pack_j2, pack_cmd("2", in.pack_dir));
+        process_row(t.pack_jar, pack_cmd("2", in.pack_jar));
     }
     // The checker's own peak: check_source in a forked child. A child that does nothing shows
     // how much of that it inherits from this process at fork.
-    const long fork_baseline_kb = run_in_child([] { return 0; }).max_rss_kb;
-    large_check.rss_kb =
+    t.fork_baseline_kb = run_in_child([] { return 0; }).max_rss_kb;
+    t.large_check.rss_kb =
         run_in_child([&] { return check_pass(large).diagnostics ? 1 : 0; }).max_rss_kb;
-    for (int i = 0; i < 20; ++i) {
-        const ProcessResult p = timed({bin, "check", "-q", small});
-        one.keep(p.seconds);
-        one.rss_kb = std::max(one.rss_kb, p.max_rss_kb);
-        const ProcessResult t = timed({"/bin/true"});
-        floor.keep(t.seconds);
-        floor.rss_kb = std::max(floor.rss_kb, t.max_rss_kb);
-    }
+    return t;
+}
 
-    fmt::print("\nbest of {} runs (one small file: best of 20){}\n", s.runs,
-               has_jobs ? ""
-                        : "; NOTE: `armlint check -j` is not there yet (usage error), "
-                          "both pack process rows run without -j");
-    fmt::print("  {:<42} {:>13} {:>9} {:>9} {:>10}\n", "measurement", "wall", "MB/s", "files/s",
-               "peak RSS");
-    for (const Row* r : {&large_bare, &large_check, &large_proc, &pack_bare, &pack_check, &pack_j1,
-                         &pack_j2, &pack_jar, &one, &floor})
-        print_row(*r);
-    fmt::print("  (peak RSS of a forked child that does nothing: {:.1f} MB, included above)\n",
-               megabytes(fork_baseline_kb));
-
-    fmt::print("\n  {:<44} {:>12} {:>10}   result\n", "target", "measured", "target");
+// Prints the throughput targets; returns how many failed.
+int throughput_targets(const ThroughputRows& t) {
     int failed = 0;
-    const double throughput_ratio = large_bare.seconds / large_check.seconds;
+    const double throughput_ratio = t.large_bare.seconds / t.large_check.seconds;
     failed +=
         !print_target("large: checker / bare SAX throughput",
                       fmt::format("{:.2f}", throughput_ratio), ">= 0.70", throughput_ratio >= 0.70);
     failed += !print_target("large: checker peak RSS",
-                            fmt::format("{:.1f} MB", megabytes(large_check.rss_kb)), "<= 16 MB",
-                            megabytes(large_check.rss_kb) <= 16);
-    const double pack_ratio = pack_j2.seconds / pack_bare.seconds;
-    failed += !print_target(has_jobs ? "pack: -j 2 process time / bare SAX pass"
-                                     : "pack: process time (no -j) / bare SAX pass",
+                            fmt::format("{:.1f} MB", megabytes(t.large_check.rss_kb)), "<= 16 MB",
+                            megabytes(t.large_check.rss_kb) <= 16);
+    const double pack_ratio = t.pack_j2.seconds / t.pack_bare.seconds;
+    failed += !print_target(t.has_jobs ? "pack: -j 2 process time / bare SAX pass"
+                                       : "pack: process time (no -j) / bare SAX pass",
                             fmt::format("{:.2f}", pack_ratio), "<= 2.50", pack_ratio <= 2.5);
-    const double jar_ratio = pack_jar.seconds / pack_j2.seconds;
+    const double jar_ratio = t.pack_jar.seconds / t.pack_j2.seconds;
     failed += !print_target("pack.jar: process time / the folder's",
                             fmt::format("{:.2f}", jar_ratio), "<= 1.50", jar_ratio <= 1.5);
-    const double speedup = pack_j1.seconds / pack_j2.seconds;
+    const double speedup = t.pack_j1.seconds / t.pack_j2.seconds;
     failed += !print_target("pack: -j 2 speedup over -j 1",
-                            has_jobs ? fmt::format("{:.2f}", speedup) : "n/a (no -j)", ">= 1.60",
-                            has_jobs && speedup >= 1.6);
+                            t.has_jobs ? fmt::format("{:.2f}", speedup) : "n/a (no -j)", ">= 1.60",
+                            t.has_jobs && speedup >= 1.6);
+    return failed;
+}
+
+// Prints the start-up targets; returns how many failed.
+int startup_targets(const StartupTimes& t) {
+    int failed = 0;
     failed +=
-        !print_target("one small file: whole process", fmt::format("{:.2f} ms", one.seconds * 1e3),
-                      "<= 5 ms", one.seconds <= 0.005);
-    fmt::print("  also: in-process check / bare pass time: large {:.2f}, pack {:.2f}\n",
-               large_check.seconds / large_bare.seconds, pack_check.seconds / pack_bare.seconds);
-    fmt::print("{} of 6 targets failed; load average at the end {}\n", failed, load_average());
+        !print_target("one small file: whole process", fmt::format("{:.2f} ms", t.one_file * 1e3),
+                      "<= 5 ms", t.one_file <= 0.005);
+    const double file_ratio = t.one_file / t.hello;
+    failed += !print_target("one small file over hello-world", fmt::format("{:.2f}x", file_ratio),
+                            "<= 1.50x", file_ratio <= 1.5);
+    const double version_ratio = t.version / t.hello;
+    failed +=
+        !print_target("armlint --version over hello-world", fmt::format("{:.2f}x", version_ratio),
+                      "<= 1.50x", version_ratio <= 1.5);
+    return failed;
+}
+
+int run(Settings s) {
+    s.dir = std::filesystem::absolute(s.dir).lexically_normal().string();
+    fmt::print("armlint_bench: {} CPUs ({}), load average {}\n", sysconf(_SC_NPROCESSORS_ONLN),
+               first_line_of("/proc/cpuinfo", "model name"), load_average());
+    const double gen_start = now_seconds();
+    const Inputs in =
+        prepare_inputs(s.dir, static_cast<std::uint64_t>(s.large_mb * 1e6), s.pack_files);
+    fmt::print(
+        "inputs in {} ({} in {:.1f} s): large.json {:.1f} MB; pack/ {} armatures and their "
+        "models, {} files, {:.2f} MB ({:.0f} bytes each on average), and pack.jar of them\n",
+        s.dir, in.reused ? "reused" : "generated", now_seconds() - gen_start, in.large_bytes / 1e6,
+        in.pack_armatures.size(), in.pack_files.size(), in.pack_bytes / 1e6,
+        static_cast<double>(in.pack_bytes) / static_cast<double>(in.pack_files.size()));
+    ThroughputRows t;
+    if (!s.startup_only) t = measure_throughput(s, in);
+    constexpr int kStartupRuns = 20;
+    StartupTimes up;
+    if (!measure_startup(s.armlint, s.hello, in.pack_armatures.front(), s.dir, kStartupRuns, up)) {
+        invalid_inputs("a start-up run failed");
+    }
+    const Row one{"one small file: armlint check (process)", up.one_file, 0, 1, up.one_file_rss_kb};
+    const Row version{"armlint --version (process)", up.version, 0, 1, up.version_rss_kb};
+    const Row hello{"reference: hello-world (same build)", up.hello, 0, 1, up.hello_rss_kb};
+    const Row floor{"reference: /bin/true (process)", up.true_, 0, 1, up.true_rss_kb};
+
+    fmt::print(
+        "\nbest of {} runs (start-up rows: best of {}, side by side){}\n", s.runs, kStartupRuns,
+        s.startup_only || t.has_jobs ? ""
+                                     : "; NOTE: `armlint check -j` is not there yet (usage error), "
+                                       "both pack process rows run without -j");
+    fmt::print("  {:<42} {:>13} {:>9} {:>9} {:>10}\n", "measurement", "wall", "MB/s", "files/s",
+               "peak RSS");
+    if (!s.startup_only) {
+        for (const Row* r : {&t.large_bare, &t.large_check, &t.large_proc, &t.pack_bare,
+                             &t.pack_check, &t.pack_j1, &t.pack_j2, &t.pack_jar})
+            print_row(*r);
+    }
+    for (const Row* r : {&one, &version, &hello, &floor})
+        print_row(*r);
+    if (!s.startup_only) {
+        fmt::print("  (peak RSS of a forked child that does nothing: {:.1f} MB, included above)\n",
+                   megabytes(t.fork_baseline_kb));
+    }
+
+    fmt::print("\n  {:<44} {:>12} {:>10}   result\n", "target", "measured", "target");
+    const int failed = (s.startup_only ? 0 : throughput_targets(t)) + startup_targets(up);
+    const int targets = s.startup_only ? 3 : 8;
+    if (!s.startup_only) {
+        fmt::print("  also: in-process check / bare pass time: large {:.2f}, pack {:.2f}\n",
+                   t.large_check.seconds / t.large_bare.seconds,
+                   t.pack_check.seconds / t.pack_bare.seconds);
+    }
+    fmt::print("{} of {} targets failed; load average at the end {}\n", failed, targets,
+               load_average());
     return failed == 0 ? 0 : 1;
 }
 
