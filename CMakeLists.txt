@@ -74,6 +74,7 @@ endif()
 
 file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/config/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/pack/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/json/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*.cpp
@@ -104,7 +105,7 @@ target_include_directories(armlint_core SYSTEM PRIVATE ${LIBGIT2_INCLUDE_DIRS}
 # The version is written once, in project() above; code reads it from this generated header.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/armlint/version.hpp @ONLY)
 target_include_directories(armlint_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(armlint_core PRIVATE
+target_compile_definitions(armlint_core PRIVATE TOML_HEADER_ONLY=1
   ARMLINT_LIBGIT2_SONAME="${ARMLINT_LIBGIT2_SONAME}" ARMLINT_LIBZIP_SONAME="${ARMLINT_LIBZIP_SONAME}")
 target_link_libraries(armlint_core PUBLIC ${CMAKE_DL_LIBS})
 # Header-only fmt and toml++, and the C++ runtime linked in: a pre-commit run on one file is
@@ -124,7 +125,6 @@ file(GLOB ARMLINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_executable(armlint ${ARMLINT_CLI_SOURCES})
 target_include_directories(armlint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(armlint PRIVATE armlint_core CLI11::CLI11 Threads::Threads)
-target_compile_definitions(armlint PRIVATE TOML_HEADER_ONLY=1)
 # How the shipped binary links its runtime; bench/ builds its hello-world reference the same way.
 set(ARMLINT_BINARY_LINK_OPTIONS -static-libstdc++ -static-libgcc -Wl,--gc-sections -Wl,-O1)
 target_link_options(armlint PRIVATE ${ARMLINT_BINARY_LINK_OPTIONS})

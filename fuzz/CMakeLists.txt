@@ -14,7 +14,5 @@ armlint_fuzz_target(check)
 armlint_fuzz_target(asm)
 armlint_fuzz_target(sample sample_request.cpp)
 armlint_fuzz_target(pack)
-# armlint.toml is read by the command line's code, the only part of src/cli that takes input.
-armlint_fuzz_target(config ${PROJECT_SOURCE_DIR}/src/cli/config.cpp
-  ${PROJECT_SOURCE_DIR}/src/cli/toml_guard.cpp)
-target_compile_definitions(fuzz_config PRIVATE TOML_HEADER_ONLY=1)
+# armlint.toml's reader (src/config).
+armlint_fuzz_target(config)

@@ -8,12 +8,12 @@
 
 #include "armlint/glob.hpp"
 #include "armlint/utf8.hpp"
-#include "cli/config.hpp"
+#include "config/config.hpp"
 #include "invariants.hpp"
 
 namespace {
 
-void match_globs(const armlint::cli::Config& config) {
+void match_globs(const armlint::Config& config) {
     static const std::string kDeep = [] {
         std::string path;
         for (int i = 0; i < 24; ++i)
@@ -35,12 +35,12 @@ void match_globs(const armlint::cli::Config& config) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace armlint;
-    cli::Config config;
-    std::vector<cli::ConfigError> errors;
+    Config config;
+    std::vector<ConfigError> errors;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    const bool ok = cli::parse_config(text, "armlint.toml", config, errors);
+    const bool ok = parse_config(text, "armlint.toml", config, errors);
     fuzz::require(ok == errors.empty(), "parse_config's answer disagrees with its errors");
-    for (const cli::ConfigError& e : errors) {
+    for (const ConfigError& e : errors) {
         const std::string line = e.format();
         fuzz::require(!e.message.empty(), "a configuration error without a message");
         fuzz::require(printable(line) == line, "a configuration error is not printable: " + line);

@@ -9,9 +9,9 @@
 
 #include "armlint/grammar.hpp"
 #include "armlint/policy.hpp"
-#include "cli/config.hpp"
 #include "cli/gates.hpp"
 #include "cli/outputs.hpp"
+#include "config/config.hpp"
 
 namespace armlint::cli {
 

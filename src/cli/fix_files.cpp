@@ -3,10 +3,11 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "armlint/plural.hpp"
 #include "armlint/utf8.hpp"
-#include "cli/replace_file.hpp"
+#include "fix/replace_file.hpp"
 #include "fix/unified_diff.hpp"
 
 namespace armlint::cli {
@@ -57,8 +58,12 @@ FixResults settle_fixes(const std::vector<FileReport>& reports, bool written) {
     return results;
 }
 
+fix::ReplaceOptions replace_options() {
+    return {.fail_rename = std::getenv("ARMLINT_TEST_FAIL_RENAME") != nullptr};
+}
+
 bool write_fixed_file(const std::string& path, const std::string& text, std::string& error) {
-    return replace_file(path, text, error);
+    return fix::replace_file(path, text, error, replace_options());
 }
 
 std::string fixed_line(const FixResults& results, bool would) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "armlint/diagnostic.hpp"
+#include "fix/replace_file.hpp"
 
 namespace armlint::cli {
 
@@ -29,6 +30,10 @@ FixResults settle_fixes(const std::vector<FileReport>& reports, bool written);
 
 // What RunOptions::write_fixed does for --fix: the file replaced atomically (replace_file).
 bool write_fixed_file(const std::string& path, const std::string& text, std::string& error);
+
+// How fixed files and reports replace their targets; ARMLINT_TEST_FAIL_RENAME in the environment
+// (tests only) makes the final rename fail.
+fix::ReplaceOptions replace_options();
 
 // "fixed: 3 (2 number-as-string, 1 trailing-comma)", or, with --diff, what would be.
 std::string fixed_line(const FixResults& results, bool would);

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "armlint/suggest.hpp"
-#include "cli/replace_file.hpp"
+#include "cli/fix_files.hpp"
 
 namespace armlint::cli {
 
@@ -79,7 +79,7 @@ bool parse_outputs(const std::vector<std::string>& values, std::vector<OutputTar
 }
 
 bool write_atomically(const std::string& path, const std::string& text, std::string& error) {
-    return write_new_file(path, text, new_file_mode(), error);
+    return fix::write_new_file(path, text, new_file_mode(), error, replace_options());
 }
 
 }  // namespace armlint::cli

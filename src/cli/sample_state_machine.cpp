@@ -10,10 +10,11 @@
 #include "armlint/utf8.hpp"
 #include "cli/commands.hpp"
 #include "cli/load_state_machine.hpp"
-#include "cli/model_armatures.hpp"
+#include "cli/render_io.hpp"
 #include "cli/sample_list.hpp"
 #include "cli/terminal.hpp"
 #include "pack/input_path.hpp"
+#include "pack/model_armatures.hpp"
 #include "pack/resource_location.hpp"
 
 namespace armlint::cli {
@@ -35,13 +36,6 @@ bool parse_params(const std::vector<std::string>& params, CustomParameters& cust
         custom[param.substr(0, equals)] = *value;
     }
     return true;
-}
-
-std::string name_list(const std::vector<std::string>& names) {
-    std::string out;
-    for (const std::string& name : names)
-        out += (out.empty() ? "" : ", ") + printable(name);
-    return out.empty() ? "(none)" : out;
 }
 
 // Every --param names a parameter the ASM reads from the mod's code (a usage error otherwise:
@@ -134,7 +128,7 @@ bool joints_exist(const Armature& armature, const std::vector<std::string>& want
     return true;
 }
 
-void print_notes(const StateSampleReport& report, const ModelArmatures& armatures) {
+void print_notes(const StateSampleReport& report, const pack::ModelArmatures& armatures) {
     if (!report.model_missing) return;
     // The reference is `<location>@<clip>` (state_sample_report.cpp writes it so).
     const auto reference = pack::split_model_clip(report.reference);
@@ -163,7 +157,7 @@ int run_sample_state_machine(Source& source, const StateSampleSettings& s) {
     // The ASM's real place says where its pack is, whatever the working folder.
     std::optional<std::string> pack_root = pack::pack_root_of(real_input_path(s.path));
     if (pack_root) pack_root = shown_from_working_folder(*pack_root);
-    ModelArmatures armatures(pack_root);
+    pack::ModelArmatures armatures(pack_root, kMaxPictureInput);
     MachineContext context{*machine, custom, [&armatures](const std::string& location) {
                                return armatures.find(location);
                            }};

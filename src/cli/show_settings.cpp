@@ -37,7 +37,7 @@ std::string jobs(unsigned jobs) {
     return fmt::format("0  # one per core: {}", std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::string rules_table(const RunSettings& run) {
+std::string rules_section(const RunSettings& run) {
     const Policy& policy = run.policy;
     std::string out = "\n[rules]  # every rule: its severity in this run, or \"off\"\n";
     out +=
@@ -149,7 +149,7 @@ std::string describe_settings(const CheckSettings& settings, const RunSettings& 
     out += origins.of("--fix") + fmt::format("fix = {}\n", settings.fix);
     out += origins.of("--diff") + fmt::format("diff = {}\n", settings.diff);
     out += origins.of("--unsafe-fixes") + fmt::format("unsafe-fixes = {}\n", settings.unsafe_fixes);
-    return out + rules_table(run) + per_file_ignores(origins, run.policy);
+    return out + rules_section(run) + per_file_ignores(origins, run.policy);
 }
 
 }  // namespace armlint::cli

@@ -1,4 +1,4 @@
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 
 #include <algorithm>
 #include <map>

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "armlint/facts.hpp"
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 
 namespace armlint {
 

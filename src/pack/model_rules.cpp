@@ -8,11 +8,11 @@
 #include <algorithm>
 #include <set>
 
-#include "armlint/model_grammar.hpp"
 #include "armlint/plural.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
 #include "json/pointer.hpp"
+#include "kinds/model/grammar.hpp"
 
 namespace armlint::pack {
 

@@ -12,7 +12,7 @@
 
 #include "armlint/diagnostic.hpp"
 #include "armlint/facts.hpp"
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 #include "pack/resource_location.hpp"
 
 namespace armlint::pack {

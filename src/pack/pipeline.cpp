@@ -7,8 +7,8 @@
 #include <set>
 
 #include "armlint/check.hpp"
-#include "armlint/source_manager.hpp"
 #include "core/parallel.hpp"
+#include "core/source_manager.hpp"
 #include "fix/fix_loop.hpp"
 #include "kinds/sniff_kind.hpp"
 #include "pack/dependents.hpp"

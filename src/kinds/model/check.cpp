@@ -1,8 +1,8 @@
 #include "kinds/model/check.hpp"
 
-#include "armlint/model_grammar.hpp"
 #include "json/chunked_stream.hpp"
 #include "json/walker.hpp"
+#include "kinds/model/grammar.hpp"
 #include "kinds/model/handler.hpp"
 
 namespace armlint::model {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "armlint/java_numbers.hpp"
-#include "armlint/model_grammar.hpp"
+#include "kinds/model/grammar.hpp"
 
 namespace armlint::model {
 

@@ -3,8 +3,8 @@
 // and a model whose list is missing or empty takes its parent's. The rest (textures, and each
 // element's box, rotation and faces, as BlockPart and BlockPartFace read them) is read only for
 // pictures: those nodes are not judged, so they add no finding to a model's own.
+#include "kinds/model/grammar.hpp"
 #include "armlint/block_model.hpp"
-#include "armlint/model_grammar.hpp"
 
 namespace armlint::model {
 

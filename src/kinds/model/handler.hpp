@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "armlint/facts.hpp"
-#include "armlint/model_grammar.hpp"
 #include "json/walker.hpp"
 #include "kinds/model/geometry.hpp"
+#include "kinds/model/grammar.hpp"
 
 namespace armlint::model {
 

@@ -1,8 +1,8 @@
 #include "kinds/state_machine/check.hpp"
 
-#include "armlint/state_machine_grammar.hpp"
 #include "json/chunked_stream.hpp"
 #include "json/walker.hpp"
+#include "kinds/state_machine/grammar.hpp"
 #include "kinds/state_machine/handler.hpp"
 
 namespace armlint::machine {

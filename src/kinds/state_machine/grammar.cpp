@@ -2,7 +2,7 @@
 // Gson binds the five top-level keys by reflection (each copy of a duplicate key in order), the
 // `parameters` and `clips` maps keep the last copy of a key, `transitions` is a multimap, and
 // clips and time values are arrays tagged by their first element, with exact element counts.
-#include "armlint/state_machine_grammar.hpp"
+#include "kinds/state_machine/grammar.hpp"
 
 #include <algorithm>
 

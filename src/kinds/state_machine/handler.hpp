@@ -11,8 +11,8 @@
 
 #include "armlint/facts.hpp"
 #include "armlint/state_machine.hpp"
-#include "armlint/state_machine_grammar.hpp"
 #include "json/walker.hpp"
+#include "kinds/state_machine/grammar.hpp"
 
 namespace armlint::machine {
 

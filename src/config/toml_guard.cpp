@@ -1,8 +1,8 @@
-#include "cli/toml_guard.hpp"
+#include "config/toml_guard.hpp"
 
 #include <fmt/format.h>
 
-namespace armlint::cli {
+namespace armlint {
 
 namespace {
 
@@ -168,4 +168,4 @@ std::optional<TomlHazard> find_toml_hazard(std::string_view text) {
     return Scanner(text).run();
 }
 
-}  // namespace armlint::cli
+}  // namespace armlint

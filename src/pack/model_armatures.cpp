@@ -1,14 +1,13 @@
-#include "cli/model_armatures.hpp"
+#include "pack/model_armatures.hpp"
 
 #include <filesystem>
 
 #include "armlint/check.hpp"
 #include "armlint/utf8.hpp"
-#include "cli/render_io.hpp"
 #include "pack/input_path.hpp"
 #include "pack/resource_location.hpp"
 
-namespace armlint::cli {
+namespace armlint::pack {
 
 ModelArmatures::Entry ModelArmatures::load(const std::string& location) const {
     Entry entry;
@@ -19,7 +18,7 @@ ModelArmatures::Entry ModelArmatures::load(const std::string& location) const {
             "not know its pack";
         return entry;
     }
-    const auto files = pack::model_clip_files(*pack_root_, location);
+    const auto files = model_clip_files(*pack_root_, location);
     if (!files) {
         entry.forge_location = location;
         entry.missing =
@@ -27,14 +26,14 @@ ModelArmatures::Entry ModelArmatures::load(const std::string& location) const {
             "model has no clips)";
         return entry;
     }
-    entry.forge_location = pack::to_string(files->location);
+    entry.forge_location = to_string(files->location);
     entry.armature_file = files->armature;
     if (!input_path_exists(files->model)) {
         entry.missing = "there is no model " + files->model;
         return entry;
     }
     std::string open_error;
-    auto source = open_input_path(files->armature, kMaxPictureInput, open_error);
+    auto source = open_input_path(files->armature, max_bytes_, open_error);
     if (!source) {
         entry.missing = "there is no armature " + files->armature;
         return entry;
@@ -75,4 +74,4 @@ std::string ModelArmatures::missing_note(const std::string& location,
            printable(entry.forge_location) + "\" and plays the identity clip there";
 }
 
-}  // namespace armlint::cli
+}  // namespace armlint::pack

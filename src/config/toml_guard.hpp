@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-namespace armlint::cli {
+namespace armlint {
 
 struct TomlHazard {
     std::uint32_t line = 1;    // 1-based
@@ -24,4 +24,4 @@ struct TomlHazard {
 // The first non-ASCII character that toml++ would classify, if there is one.
 std::optional<TomlHazard> find_toml_hazard(std::string_view text);
 
-}  // namespace armlint::cli
+}  // namespace armlint

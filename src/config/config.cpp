@@ -1,4 +1,4 @@
-#include "cli/config.hpp"
+#include "config/config.hpp"
 
 #include <fmt/format.h>
 
@@ -12,9 +12,9 @@
 #include "armlint/armature.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
-#include "cli/toml_guard.hpp"
+#include "config/toml_guard.hpp"
 
-namespace armlint::cli {
+namespace armlint {
 
 namespace fs = std::filesystem;
 
@@ -284,4 +284,4 @@ bool parse_config(std::string_view text, const std::string& path, Config& config
     return errors.size() == errors_before;
 }
 
-}  // namespace armlint::cli
+}  // namespace armlint

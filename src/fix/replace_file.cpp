@@ -1,4 +1,4 @@
-#include "cli/replace_file.hpp"
+#include "fix/replace_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
-namespace armlint::cli {
+namespace armlint::fix {
 
 namespace fs = std::filesystem;
 
@@ -26,8 +26,8 @@ bool write_all(int fd, const std::string& text) {
     return true;
 }
 
-int renamed(const std::string& from, const std::string& to) {
-    if (std::getenv("ARMLINT_TEST_FAIL_RENAME") != nullptr) {
+int renamed(const std::string& from, const std::string& to, const ReplaceOptions& options) {
+    if (options.fail_rename) {
         errno = EIO;
         return -1;
     }
@@ -37,7 +37,8 @@ int renamed(const std::string& from, const std::string& to) {
 // Writes `text` to a temporary file next to `target`, with `mode` (and `owner`'s owner when
 // given), flushes it and renames it over `target`.
 bool write_through_temporary(const fs::path& target, const std::string& text, mode_t mode,
-                             const struct stat* owner, std::string& error) {
+                             const struct stat* owner, const ReplaceOptions& options,
+                             std::string& error) {
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::string temporary =
         (folder / ("." + target.filename().string() + ".armlint-XXXXXX")).string();
@@ -53,7 +54,7 @@ bool write_through_temporary(const fs::path& target, const std::string& text, mo
     bool ok = ::fchmod(fd, mode) == 0 && write_all(fd, text) && ::fsync(fd) == 0;
     int saved = errno;
     ok = ::close(fd) == 0 && ok;
-    if (ok && renamed(temporary, target.string()) == 0) {
+    if (ok && renamed(temporary, target.string(), options) == 0) {
         // The rename itself reaches the disk with the folder's entry.
         if (const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY); dir >= 0) {
             ::fsync(dir);
@@ -69,7 +70,8 @@ bool write_through_temporary(const fs::path& target, const std::string& text, mo
 
 }  // namespace
 
-bool replace_file(const std::string& path, const std::string& text, std::string& error) {
+bool replace_file(const std::string& path, const std::string& text, std::string& error,
+                  const ReplaceOptions& options) {
     std::error_code ec;
     const fs::path target = fs::canonical(path, ec);
     if (ec) {
@@ -81,12 +83,14 @@ bool replace_file(const std::string& path, const std::string& text, std::string&
         error = std::strerror(errno);
         return false;
     }
-    return write_through_temporary(target, text, original.st_mode & 07777, &original, error);
+    return write_through_temporary(target, text, original.st_mode & 07777, &original, options,
+                                   error);
 }
 
 bool write_new_file(const std::string& path, const std::string& text, unsigned mode,
-                    std::string& error) {
-    return write_through_temporary(fs::path(path), text, static_cast<mode_t>(mode), nullptr, error);
+                    std::string& error, const ReplaceOptions& options) {
+    return write_through_temporary(fs::path(path), text, static_cast<mode_t>(mode), nullptr,
+                                   options, error);
 }
 
-}  // namespace armlint::cli
+}  // namespace armlint::fix

@@ -11,7 +11,7 @@
 
 #include "armlint/policy.hpp"
 
-namespace armlint::cli {
+namespace armlint {
 
 struct ConfigError {
     std::string path;
@@ -76,4 +76,4 @@ std::string repository_root(const std::string& start);
 // `path` for messages: relative to the current directory, lexically normal (no `/./`).
 std::string display_path(const std::string& path);
 
-}  // namespace armlint::cli
+}  // namespace armlint

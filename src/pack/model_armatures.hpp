@@ -3,6 +3,7 @@
 // assets/ns/armatures/P.json of the ASM's pack. Each location is read once.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -10,13 +11,14 @@
 
 #include "armlint/armature.hpp"
 
-namespace armlint::cli {
+namespace armlint::pack {
 
 class ModelArmatures {
   public:
-    // `pack_root`: the ASM's pack (pack::pack_root_of), nothing when it is not in one.
-    explicit ModelArmatures(std::optional<std::string> pack_root)
-        : pack_root_(std::move(pack_root)) {}
+    // `pack_root`: the ASM's pack (pack_root_of), nothing when it is not in one. An armature in
+    // a jar (or a pipe) is read up to `max_bytes`.
+    ModelArmatures(std::optional<std::string> pack_root, std::uint64_t max_bytes)
+        : pack_root_(std::move(pack_root)), max_bytes_(max_bytes) {}
 
     // The armature Forge plays for `location`, or nullptr when it finds none.
     const Armature* find(const std::string& location);
@@ -37,7 +39,8 @@ class ModelArmatures {
     Entry load(const std::string& location) const;
 
     std::optional<std::string> pack_root_;
+    std::uint64_t max_bytes_;
     std::map<std::string, Entry> entries_;
 };
 
-}  // namespace armlint::cli
+}  // namespace armlint::pack
