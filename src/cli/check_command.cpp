@@ -339,12 +339,9 @@ Runner add_check_command(Parser& parser) {
     add_input_options(cmd, *s);
     add_pack_options(cmd, *s);
     return [s, cmd](const CommandLine& args) {
-        const CommandFacts facts = cmd.facts();
-        for (const OptionFacts& opt : facts.options) {
-            if (opt.count == 0) continue;
-            s->given.insert(opt.long_names.empty() ? opt.name : "--" + opt.long_names.front());
-        }
-        if (!paths_are_not_rule_codes(facts, args, s->paths)) return kExitUsage;
+        for (std::string& given : cmd.given())
+            s->given.insert(std::move(given));
+        if (!paths_are_not_rule_codes(cmd, args, s->paths)) return kExitUsage;
         return run_check_command(*s);
     };
 }

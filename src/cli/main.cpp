@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
     // `armlint --version` alone defines none.
     const bool version_only = argc == 2 && std::strcmp(argv[1], "--version") == 0;
     std::map<std::string, Runner, std::less<>> runners;
-    if (const CommandEntry* only = only_command(argc, argv)) {
+    const CommandEntry* only = only_command(argc, argv);
+    if (only != nullptr) {
         runners[only->name] = only->add(parser);
     } else if (!version_only) {
         for (const CommandEntry& entry : kCommands)
@@ -76,7 +77,10 @@ int main(int argc, char** argv) {
         name_help_topics(parser);
     }
     std::vector<std::string> args(argv + 1, argv + argc);
-    if (auto status = reject_unknown_command(parser.commands(), args)) return *status;
+    // A first word that names a command is never rejected.
+    if (only == nullptr) {
+        if (auto status = reject_unknown_command(parser.commands(), args)) return *status;
+    }
     const ParseOutcome outcome = parser.parse(argc, argv);
     if (outcome.exit_status) return *outcome.exit_status;
     if (outcome.failed) return usage_error(parser, args, outcome);

@@ -100,9 +100,19 @@ CommandFacts Command::facts() const {
         facts.options.push_back({opt->get_name(), opt->get_snames(), opt->get_lnames(),
                                  opt->get_description(), opt->get_option_text(),
                                  opt->get_positional(), opt->get_expected_max(),
-                                 opt->get_delimiter() == ',', opt->count()});
+                                 opt->get_delimiter() == ','});
     }
     return facts;
+}
+
+std::vector<std::string> Command::given() const {
+    std::vector<std::string> names;
+    for (const CLI::Option* opt : app_->get_options()) {
+        if (opt->count() == 0) continue;
+        const std::vector<std::string>& long_names = opt->get_lnames();
+        names.push_back(long_names.empty() ? opt->get_name() : "--" + long_names.front());
+    }
+    return names;
 }
 
 std::vector<std::string> Command::remaining() const {

@@ -27,7 +27,7 @@ struct ValueCheck {
 };
 
 // One option or positional of a command as --help, the man page and the completion scripts
-// describe it, and whether the parse saw it.
+// describe it.
 struct OptionFacts {
     std::string name;                      // CLI11's: "PATH" for a positional
     std::vector<std::string> short_names;  // "j"
@@ -37,7 +37,6 @@ struct OptionFacts {
     bool positional = false;
     int expected_max = 0;  // values per occurrence at most: 0 for a flag
     bool comma_separated = false;
-    std::size_t count = 0;  // how often the parse met it
 };
 
 struct CommandFacts {
@@ -84,6 +83,9 @@ class Command {
     void describe(const std::string& option_name, const std::string& about);
 
     CommandFacts facts() const;
+    // The options the parse met, by their first long name ("--select"), positionals by their
+    // name ("PATH").
+    std::vector<std::string> given() const;
     // The words of the command line the parse left over (after an ExtrasError).
     std::vector<std::string> remaining() const;
     const std::string& name() const;

@@ -197,15 +197,17 @@ std::string extras_hint(const CommandFacts& cmd, const std::vector<std::string>&
     return hint;
 }
 
-bool paths_are_not_rule_codes(const CommandFacts& cmd, const std::vector<std::string>& args,
+bool paths_are_not_rule_codes(const Command& cmd, const std::vector<std::string>& args,
                               const std::vector<std::string>& paths) {
+    std::optional<CommandFacts> facts;  // read only for a path that does not exist
     for (const std::string& path : paths) {
         std::error_code ec;
         if (path == "-" || std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
             continue;
         }
+        if (!facts) facts = cmd.facts();
         // A whole code or name anywhere, or a prefix right after a list option's value.
-        const auto list = list_option_before(cmd, args, path);
+        const auto list = list_option_before(*facts, args, path);
         const bool names_rules =
             find_rule(path) != nullptr || (list && !rules_matching(path).empty());
         if (!names_rules) continue;

@@ -43,7 +43,7 @@ std::string extras_hint(const CommandFacts& cmd, const std::vector<std::string>&
 
 // `check` paths that do not exist but name rules (`--select E507 C301 .`) are a usage error
 // that shows the list syntax, not an unreadable path. False (and the message) then.
-bool paths_are_not_rule_codes(const CommandFacts& cmd, const std::vector<std::string>& args,
+bool paths_are_not_rule_codes(const Command& cmd, const std::vector<std::string>& args,
                               const std::vector<std::string>& paths);
 
 }  // namespace armlint::cli

@@ -181,6 +181,8 @@ ConfigSearch find_config(const fs::path& start) {
     std::error_code ec;
     fs::path dir = fs::absolute(start, ec).lexically_normal();
     search.start = dir.string();
+    // "/a/b/" (from ".") and its parent "/a/b" are one folder: look there once.
+    if (!dir.has_filename() && dir.has_relative_path()) dir = dir.parent_path();
     while (!ec) {
         std::vector<fs::path> found;
         for (const char* name : {"armlint.toml", ".armlint.toml"}) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "kinds/registry.hpp"
 #include "pack/model_rules.hpp"
 #include "pack/parent_chain.hpp"
 
@@ -105,6 +106,23 @@ std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEn
         }
     }
     return out;
+}
+
+std::vector<std::string_view> dependent_folders(const std::vector<PackEntry*>& named) {
+    const auto any = [&](bool (*test)(const PackEntry&)) {
+        return std::any_of(named.begin(), named.end(),
+                           [&](const PackEntry* e) { return test(*e); });
+    };
+    const bool model = any(is_model);
+    // An ASM's own references are read by the ASM rules: it depends on nothing listed here.
+    if (!model && !any([](const PackEntry& e) { return e.asset.folder == "armatures"; })) {
+        return {};
+    }
+    std::vector<std::string_view> folders;
+    for (const kinds::Kind& kind : kinds::all_kinds()) {
+        if (kind.folder != "models" || model) folders.push_back(kind.folder);
+    }
+    return folders;
 }
 
 }  // namespace armlint::pack

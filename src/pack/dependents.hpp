@@ -26,4 +26,10 @@ std::vector<PackEntry*> dependents_of(PackIndex& index, const std::vector<PackEn
                                       const ReadFile& read_quietly,
                                       const IsStateMachine& is_state_machine);
 
+// The pack folders dependents_of looks through for `named`, to be listed first: none for ASMs
+// alone, those that can hold armatures and ASMs for an armature, and models/ too once a model
+// is named (its armatures are found through their models' parents). A one-file run on an
+// armature lists no models.
+std::vector<std::string_view> dependent_folders(const std::vector<PackEntry*>& named);
+
 }  // namespace armlint::pack

@@ -27,6 +27,13 @@ std::string key(std::string_view tree, std::string_view folder, std::string_view
 }
 
 std::string absolute_folder(const std::string& path) {
+    // A path a listing built from an absolute folder is already absolute and normal: no `.` or
+    // `..` part (nor any hidden folder, to keep the test simple) and no doubled '/'. Normalising
+    // it again was 8 % of a one-file check (every file of the pack listed for its dependents).
+    if (path.starts_with('/') && path.find("/.") == std::string::npos &&
+        path.find("//") == std::string::npos) {
+        return path.ends_with('/') ? path : path + '/';
+    }
     std::error_code ec;
     std::string out = fs::absolute(path, ec).lexically_normal().generic_string();
     if (!out.ends_with('/')) out += '/';
@@ -143,15 +150,15 @@ void PackIndex::list_disk_folder(const std::string& tree, std::string_view folde
     }
 }
 
-void PackIndex::list_tree(const std::string& tree) {
-    if (tree.find("!/") != std::string::npos || !listed_trees_.insert(tree).second) return;
+void PackIndex::list_tree(const std::string& tree, const std::vector<std::string_view>& folders) {
+    if (tree.find("!/") != std::string::npos || folders.empty()) return;
     std::error_code ec;
     for (fs::directory_iterator it(tree + "assets", ec), end; !ec && it != end; it.increment(ec)) {
         std::error_code type_ec;
         if (!it->is_directory(type_ec)) continue;
         const std::string domain = it->path().filename().string();
-        for (const kinds::Kind& kind : kinds::all_kinds())
-            list_disk_folder(tree, kind.folder, domain);
+        for (std::string_view folder : folders)
+            list_disk_folder(tree, folder, domain);  // once per folder: it remembers
     }
 }
 

@@ -6,8 +6,8 @@
 
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "armlint/diagnostic.hpp"
@@ -58,8 +58,9 @@ class PackIndex {
     std::vector<PackEntry*> entries_of(FileKind kind);
     // Every file of a tree indexed so far.
     std::vector<PackEntry*> entries_in(const std::string& tree);
-    // Indexes every armature, ASM and model of a disk tree, in every namespace (once).
-    void list_tree(const std::string& tree);
+    // Indexes the files of `folders` (armatures, models, asms) of a disk tree, in every
+    // namespace (each folder once).
+    void list_tree(const std::string& tree, const std::vector<std::string_view>& folders);
     PackEntry* entry(FileId id);
 
   private:
@@ -72,7 +73,6 @@ class PackIndex {
     std::map<Key, PackEntry*> by_location_;
     std::map<FileId, PackEntry*> by_id_;
     std::map<std::string, bool> listed_;  // disk folders already listed
-    std::set<std::string> listed_trees_;
     std::vector<std::string> extra_trees_;
 };
 

@@ -303,8 +303,9 @@ class Run {
             }
         }
         if (named.empty()) return;
+        const std::vector<std::string_view> folders = pack::dependent_folders(named);
         for (const std::string& tree : trees)
-            index_.list_tree(tree);
+            index_.list_tree(tree, folders);
         std::vector<Checked*> dependents;
         for (pack::PackEntry* e :
              pack::dependents_of(index_, named, read_quietly(), is_state_machine())) {
