@@ -8,9 +8,10 @@
 
 #include "armlint/java_numbers.hpp"
 #include "cli/commands.hpp"
-#include "cli/preview_assets.hpp"
 #include "cli/render_io.hpp"
 #include "cli/usage.hpp"
+#include "pack/input_path.hpp"
+#include "render/preview_assets.hpp"
 #include "render/preview_data.hpp"
 #include "render/preview_html.hpp"
 
@@ -53,7 +54,7 @@ std::string joint_colour(std::size_t joint) {
     return out;
 }
 
-render::PreviewStyle base_style(const Armature& armature, const PreviewAssets& assets,
+render::PreviewStyle base_style(const Armature& armature, const render::PreviewAssets& assets,
                                 render::ViewKind view) {
     render::PreviewStyle style;
     style.view = view;
@@ -88,8 +89,9 @@ struct RenderedClip {
     std::vector<render::Scene> scenes;
 };
 
-RenderedClip render_clip(const Armature& armature, const Clip* clip, const PreviewAssets& assets,
-                         const std::vector<float>& times, const render::View& view) {
+RenderedClip render_clip(const Armature& armature, const Clip* clip,
+                         const render::PreviewAssets& assets, const std::vector<float>& times,
+                         const render::View& view) {
     RenderedClip out;
     const std::size_t count = assets.model.elements.size();
     if (clip) {
@@ -163,7 +165,7 @@ bool clips_exist(const Armature& armature, const PreviewSettings& s) {
     return true;
 }
 
-std::string render_html(const Armature& armature, const PreviewAssets& assets,
+std::string render_html(const Armature& armature, const render::PreviewAssets& assets,
                         const PreviewSettings& s, render::PreviewStyle style, bool& failed) {
     const render::View view = render::make_view(style.view);
     const std::vector<float> times = render::cycle_times(s.frames);
@@ -194,7 +196,7 @@ std::string render_html(const Armature& armature, const PreviewAssets& assets,
     return render::render_preview_html(style, page);
 }
 
-std::string render_svg(const Armature& armature, const PreviewAssets& assets,
+std::string render_svg(const Armature& armature, const render::PreviewAssets& assets,
                        const PreviewSettings& s, float t, render::PreviewStyle style,
                        bool& failed) {
     const render::View view = render::make_view(style.view);
@@ -218,9 +220,15 @@ int run_preview(const PreviewSettings& s) {
     const std::optional<float> t = s.at.empty() ? std::optional<float>(0) : java_parse_float(s.at);
     if (!t) return print_error("--at: `" + s.at + "` is not a number"), kExitUsage;
     if (!clips_exist(*armature, s)) return kExitUsage;
-    const std::optional<PreviewAssets> assets =
-        load_preview_assets(s.file, s.model, s.asset_folders, status);
-    if (!assets) return status;
+    // The model, its parents and the textures: files, or members of the armature's jar.
+    const render::ReadFile read_file = [](const std::string& path) {
+        std::string error;
+        return read_input_path(path, kMaxPictureInput, error);
+    };
+    std::string error;
+    const std::optional<render::PreviewAssets> assets =
+        render::load_preview_assets(s.file, s.model, s.asset_folders, read_file, error);
+    if (!assets) return print_error(error), kExitUsage;  // an unreadable path
     print_note("model " + assets->model_path);
     for (const std::string& note : assets->notes)
         print_note(note);

@@ -64,13 +64,6 @@ int write_picture(const std::string& output_path, const std::string& text) {
     return kExitClean;
 }
 
-std::string name_list(const std::vector<std::string>& names) {
-    std::string out;
-    for (const std::string& name : names)
-        out += (out.empty() ? "" : ", ") + armlint::printable(name);
-    return out.empty() ? "(none)" : out;
-}
-
 void print_note(const std::string& message) {
     std::fprintf(stderr, "note: %s\n", armlint::printable(message).c_str());
 }

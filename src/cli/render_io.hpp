@@ -9,6 +9,7 @@
 
 #include "armlint/armature.hpp"
 #include "cli/parser.hpp"
+#include "core/name_list.hpp"
 
 namespace armlint::cli {
 
@@ -30,9 +31,6 @@ void add_picture_output_options(Command& cmd, std::string& format, std::string& 
 // Writes `text` to `output_path`, or to standard output when it is empty. Returns the exit
 // status: 0, or 2 with a message when the file cannot be written.
 int write_picture(const std::string& output_path, const std::string& text);
-
-// "a, b, c" of the names, for "no clip `x`; its clips are: ..." messages.
-std::string name_list(const std::vector<std::string>& names);
 
 void print_note(const std::string& message);
 

@@ -1,4 +1,4 @@
-#include "cli/preview_assets.hpp"
+#include "render/preview_assets.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,20 +7,13 @@
 #include <set>
 #include <sstream>
 
-#include "cli/commands.hpp"
-#include "cli/render_io.hpp"
+#include "core/name_list.hpp"
 #include "pack/input_path.hpp"
 #include "pack/resource_location.hpp"
 
-namespace armlint::cli {
+namespace armlint::render {
 
 namespace {
-
-// A model or a texture of the pack: a file, or a member of the jar the armature is in.
-std::optional<std::string> read_whole_file(const std::string& path) {
-    std::string error;
-    return read_input_path(path, kMaxPictureInput, error);
-}
 
 // The PNG's size from its IHDR chunk, or nothing when the bytes are not a PNG.
 std::optional<std::pair<unsigned, unsigned>> png_size(const std::string& png) {
@@ -39,6 +32,7 @@ std::optional<std::pair<unsigned, unsigned>> png_size(const std::string& png) {
 
 struct TextureLoader {
     const std::vector<std::string>& roots;  // the pack's, then the --assets folders'
+    const ReadFile& read_file;
     PreviewAssets& assets;
     std::map<std::string, int> by_location;  // location -> index or -1
     std::set<std::string> missing, undefined;
@@ -47,8 +41,7 @@ struct TextureLoader {
     std::optional<std::pair<std::string, std::string>> find(const std::string& location) const {
         for (const std::string& root : roots) {
             const std::string path = pack::texture_path(root, location);
-            if (std::optional<std::string> png = read_whole_file(path))
-                return std::pair{path, *png};
+            if (std::optional<std::string> png = read_file(path)) return std::pair{path, *png};
         }
         return std::nullopt;
     }
@@ -79,7 +72,7 @@ struct TextureLoader {
             for (std::size_t f = 0; f < 6; ++f) {
                 if (!element.faces[f]) continue;
                 const std::string& variable = element.faces[f]->texture;
-                const auto location = render::resolve_texture(assets.model, variable);
+                const auto location = resolve_texture(assets.model, variable);
                 if (!location) {
                     undefined.insert("#" + variable);
                 } else {
@@ -131,16 +124,15 @@ struct TextureLoader {
 };
 
 std::optional<std::string> find_model(const std::string& armature_path,
-                                      const std::string& model_option, int& exit_status) {
+                                      const std::string& model_option, std::string& error) {
     if (!model_option.empty()) return model_option;
     // The armature's real place says where its pack is, whatever the working folder.
     std::optional<std::string> path = pack::model_path_for_armature(real_input_path(armature_path));
     if (path) path = shown_from_working_folder(*path);
     if (!path) {
-        print_error(armature_path +
-                    " is not at assets/<modid>/armatures/<path>.json, so its model cannot be "
-                    "found; give it with --model");
-        exit_status = kExitUsage;
+        error = armature_path +
+                " is not at assets/<modid>/armatures/<path>.json, so its model cannot be found; "
+                "give it with --model";
     }
     return path;
 }
@@ -150,9 +142,8 @@ std::optional<std::string> find_model(const std::string& armature_path,
 std::optional<PreviewAssets> load_preview_assets(const std::string& armature_path,
                                                  const std::string& model_option,
                                                  const std::vector<std::string>& asset_folders,
-                                                 int& exit_status) {
-    const std::optional<std::string> model_path =
-        find_model(armature_path, model_option, exit_status);
+                                                 const ReadFile& read_file, std::string& error) {
+    const std::optional<std::string> model_path = find_model(armature_path, model_option, error);
     if (!model_path) return std::nullopt;
     const auto model_file = pack::split_asset_path(*model_path, "models", ".json");
     const std::string pack_root = model_file ? model_file->pack_root : "";
@@ -160,14 +151,13 @@ std::optional<PreviewAssets> load_preview_assets(const std::string& armature_pat
     std::vector<std::string> roots{pack_root};
     for (const std::string& dir : asset_folders)
         roots.push_back(pack::asset_folder_root(dir));
-    render::ModelResolution resolution = render::resolve_model(
-        *model_path, pack_root, read_whole_file, {roots.begin() + 1, roots.end()});
+    ModelResolution resolution =
+        resolve_model(*model_path, pack_root, read_file, {roots.begin() + 1, roots.end()});
     if (!resolution.model) {
-        print_error(resolution.error + (model_option.empty()
-                                            ? " (the model Forge reads for " + armature_path +
-                                                  "; give another with --model)"
-                                            : ""));
-        exit_status = kExitUsage;
+        error = resolution.error + (model_option.empty()
+                                        ? " (the model Forge reads for " + armature_path +
+                                              "; give another with --model)"
+                                        : "");
         return std::nullopt;
     }
     PreviewAssets assets;
@@ -192,10 +182,10 @@ std::optional<PreviewAssets> load_preview_assets(const std::string& armature_pat
     } else if (assets.model.elements_file != *model_path) {
         assets.notes.push_back("elements from the parent " + assets.model.elements_file);
     }
-    TextureLoader loader{roots, assets, {}, {}, {}};
+    TextureLoader loader{roots, read_file, assets, {}, {}, {}};
     loader.assign_faces();
     loader.add_notes();
     return assets;
 }
 
-}  // namespace armlint::cli
+}  // namespace armlint::render
