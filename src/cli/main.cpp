@@ -14,6 +14,7 @@ using namespace armlint::cli;
 struct CommandEntry {
     const char* name;
     Runner (*add)(Parser& parser);
+    bool describes_others = false;  // help, man and completion read every command
 };
 
 // Every command, in the order --help lists them.
@@ -21,21 +22,17 @@ constexpr CommandEntry kCommands[] = {
     {"check", add_check_command},     {"sample", add_sample_command},
     {"rules", add_rules_command},     {"explain", add_explain_command},
     {"schema", add_schema_command},   {"plot", add_plot_command},
-    {"preview", add_preview_command}, {"help", add_help_command},
-    {"man", add_man_command},         {"completion", add_completion_command},
+    {"preview", add_preview_command}, {"help", add_help_command, true},
+    {"man", add_man_command, true},   {"completion", add_completion_command, true},
 };
 
 // The command whose options alone the command line needs: the one it names first, unless that
-// one describes the others (help, man, completion). nullptr: every command is needed (--help,
-// an unknown word, an option before any command, no command).
+// one describes the others. nullptr: every command is needed (--help, an unknown word, an option
+// before any command, no command).
 const CommandEntry* only_command(int argc, char** argv) {
     if (argc < 2) return nullptr;
     for (const CommandEntry& entry : kCommands) {
-        if (std::strcmp(argv[1], entry.name) != 0) continue;
-        const bool describes_others = entry.add == add_help_command ||
-                                      entry.add == add_man_command ||
-                                      entry.add == add_completion_command;
-        return describes_others ? nullptr : &entry;
+        if (std::strcmp(argv[1], entry.name) == 0) return entry.describes_others ? nullptr : &entry;
     }
     return nullptr;
 }
