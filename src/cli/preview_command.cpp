@@ -8,9 +8,10 @@
 
 #include "armlint/java_numbers.hpp"
 #include "cli/commands.hpp"
-#include "cli/preview_assets.hpp"
 #include "cli/render_io.hpp"
 #include "cli/usage.hpp"
+#include "pack/input_path.hpp"
+#include "render/preview_assets.hpp"
 #include "render/preview_data.hpp"
 #include "render/preview_html.hpp"
 
@@ -53,7 +54,7 @@ std::string joint_colour(std::size_t joint) {
     return out;
 }
 
-render::PreviewStyle base_style(const Armature& armature, const PreviewAssets& assets,
+render::PreviewStyle base_style(const Armature& armature, const render::PreviewAssets& assets,
                                 render::ViewKind view) {
     render::PreviewStyle style;
     style.view = view;
@@ -88,8 +89,9 @@ struct RenderedClip {
     std::vector<render::Scene> scenes;
 };
 
-RenderedClip render_clip(const Armature& armature, const Clip* clip, const PreviewAssets& assets,
-                         const std::vector<float>& times, const render::View& view) {
+RenderedClip render_clip(const Armature& armature, const Clip* clip,
+                         const render::PreviewAssets& assets, const std::vector<float>& times,
+                         const render::View& view) {
     RenderedClip out;
     const std::size_t count = assets.model.elements.size();
     if (clip) {
@@ -163,7 +165,7 @@ bool clips_exist(const Armature& armature, const PreviewSettings& s) {
     return true;
 }
 
-std::string render_html(const Armature& armature, const PreviewAssets& assets,
+std::string render_html(const Armature& armature, const render::PreviewAssets& assets,
                         const PreviewSettings& s, render::PreviewStyle style, bool& failed) {
     const render::View view = render::make_view(style.view);
     const std::vector<float> times = render::cycle_times(s.frames);
@@ -194,7 +196,7 @@ std::string render_html(const Armature& armature, const PreviewAssets& assets,
     return render::render_preview_html(style, page);
 }
 
-std::string render_svg(const Armature& armature, const PreviewAssets& assets,
+std::string render_svg(const Armature& armature, const render::PreviewAssets& assets,
                        const PreviewSettings& s, float t, render::PreviewStyle style,
                        bool& failed) {
     const render::View view = render::make_view(style.view);
@@ -218,9 +220,15 @@ int run_preview(const PreviewSettings& s) {
     const std::optional<float> t = s.at.empty() ? std::optional<float>(0) : java_parse_float(s.at);
     if (!t) return print_error("--at: `" + s.at + "` is not a number"), kExitUsage;
     if (!clips_exist(*armature, s)) return kExitUsage;
-    const std::optional<PreviewAssets> assets =
-        load_preview_assets(s.file, s.model, s.asset_folders, status);
-    if (!assets) return status;
+    // The model, its parents and the textures: files, or members of the armature's jar.
+    const render::ReadFile read_file = [](const std::string& path) {
+        std::string error;
+        return read_input_path(path, kMaxPictureInput, error);
+    };
+    std::string error;
+    const std::optional<render::PreviewAssets> assets =
+        render::load_preview_assets(s.file, s.model, s.asset_folders, read_file, error);
+    if (!assets) return print_error(error), kExitUsage;  // an unreadable path
     print_note("model " + assets->model_path);
     for (const std::string& note : assets->notes)
         print_note(note);
@@ -241,39 +249,38 @@ int run_preview(const PreviewSettings& s) {
 
 }  // namespace
 
-Runner add_preview_command(CLI::App& app) {
+Runner add_preview_command(Parser& parser) {
     auto s = std::make_shared<PreviewSettings>();
-    CLI::App* cmd = app.add_subcommand(
+    Command cmd = parser.add_command(
         "preview", "Draw the model moved by a clip, as Forge moves it (SVG frame, HTML player)");
-    cmd->add_option("ARMATURE", s->file, "The armature file")->option_text("REQUIRED")->required();
-    cmd->add_option("--model", s->model,
-                    "The model JSON (default: models/<P>.json for armatures/<P>.json)")
-        ->option_text("PATH");
-    cmd->add_option("--assets", s->asset_folders,
-                    "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
-                    "and textures outside the pack are looked up; repeatable")
-        ->option_text("DIR")
-        ->allow_extra_args(false)
-        ->check(CLI::ExistingDirectory);
+    cmd.option("ARMATURE", s->file, "The armature file").text("REQUIRED").required();
+    cmd.option("--model", s->model,
+               "The model JSON (default: models/<P>.json for armatures/<P>.json)")
+        .text("PATH");
+    cmd.option("--assets", s->asset_folders,
+               "An extracted assets/ folder (vanilla's, a dependency's) where model parents "
+               "and textures outside the pack are looked up; repeatable")
+        .text("DIR")
+        .one_value_each()
+        .existing_directory();
     add_list_option(cmd, "--clip", s->clips, "NAME[,NAME...]",
                     "Clips to draw (default: SVG the first clip, HTML every clip); an SVG "
                     "frame shows one clip");
-    cmd->add_option("--at", s->at, "SVG: the clip time of the frame (default 0)")->option_text("T");
+    cmd.option("--at", s->at, "SVG: the clip time of the frame (default 0)").text("T");
     std::string views;
     for (std::string_view v : render::kViewNames)
         views += (views.empty() ? "" : "|") + std::string(v);
-    cmd->add_option("--view", s->view,
-                    "The camera: iso (default; from the north-west, 30 degrees above, the "
-                    "inventory's angle), front (from the north), side (from the east) or top "
-                    "(from above, north up)")
-        ->option_text(views)
-        ->check(CLI::IsMember(
-            std::vector<std::string>(render::kViewNames.begin(), render::kViewNames.end())));
-    cmd->add_option("--frames", s->frames, "HTML: frames per cycle, 1 to 1000 (default 60)")
-        ->option_text("N")
-        ->check(CLI::Range(1, 1000));
-    cmd->add_flag("--highlight-moving", s->highlight_moving,
-                  "Grey out the elements the clip never moves");
+    cmd.option("--view", s->view,
+               "The camera: iso (default; from the north-west, 30 degrees above, the "
+               "inventory's angle), front (from the north), side (from the east) or top "
+               "(from above, north up)")
+        .text(views)
+        .one_of(std::vector<std::string>(render::kViewNames.begin(), render::kViewNames.end()));
+    cmd.option("--frames", s->frames, "HTML: frames per cycle, 1 to 1000 (default 60)")
+        .text("N")
+        .in_range(1, 1000);
+    cmd.flag("--highlight-moving", s->highlight_moving,
+             "Grey out the elements the clip never moves");
     add_picture_output_options(cmd, s->format, s->output);
     return [s](const CommandLine&) { return run_preview(*s); };
 }

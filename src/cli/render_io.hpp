@@ -2,13 +2,14 @@
 // file or standard output the picture goes to.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "armlint/armature.hpp"
+#include "cli/parser.hpp"
+#include "core/name_list.hpp"
 
 namespace armlint::cli {
 
@@ -25,14 +26,11 @@ std::optional<Armature> load_checked_armature(const std::string& path, int& exit
 std::string picture_format(const std::string& format, const std::string& output_path);
 
 // --format svg|html and -o PATH, the same for every picture command.
-void add_picture_output_options(CLI::App* cmd, std::string& format, std::string& output);
+void add_picture_output_options(Command& cmd, std::string& format, std::string& output);
 
 // Writes `text` to `output_path`, or to standard output when it is empty. Returns the exit
 // status: 0, or 2 with a message when the file cannot be written.
 int write_picture(const std::string& output_path, const std::string& text);
-
-// "a, b, c" of the names, for "no clip `x`; its clips are: ..." messages.
-std::string name_list(const std::vector<std::string>& names);
 
 void print_note(const std::string& message);
 

@@ -9,11 +9,12 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "armlint/diagnostic.hpp"
 #include "armlint/facts.hpp"
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 #include "pack/resource_location.hpp"
 
 namespace armlint::pack {
@@ -62,8 +63,9 @@ class PackIndex {
     std::vector<PackEntry*> entries_of(FileKind kind);
     // Every file of a tree indexed so far.
     std::vector<PackEntry*> entries_in(const std::string& tree);
-    // Indexes every armature, ASM and model of a disk tree, in every namespace (once).
-    void list_tree(const std::string& tree);
+    // Indexes the files of `folders` (armatures, models, asms) of a disk tree, in every
+    // namespace (each folder once).
+    void list_tree(const std::string& tree, const std::vector<std::string_view>& folders);
     PackEntry* entry(FileId id);
     // How many times the index has asked the disk (a folder listed, a path looked up): the
     // pipeline runs the cross-file rules again until a run asks nothing new of it.
@@ -79,7 +81,6 @@ class PackIndex {
     std::map<Key, PackEntry*> by_location_;
     std::map<FileId, PackEntry*> by_id_;
     std::map<std::string, bool> listed_;  // disk folders already listed
-    std::set<std::string> listed_trees_;
     std::set<std::string> not_on_disk_;  // paths looked up and not found
     std::size_t disk_reads_ = 0;
     std::vector<std::string> extra_trees_;

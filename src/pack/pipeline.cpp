@@ -7,8 +7,8 @@
 #include <set>
 
 #include "armlint/check.hpp"
-#include "armlint/source_manager.hpp"
 #include "core/parallel.hpp"
+#include "core/source_manager.hpp"
 #include "kinds/sniff_kind.hpp"
 #include "pack/dependents.hpp"
 #include "pack/model_rules.hpp"
@@ -118,8 +118,9 @@ class Run {
             }
         }
         if (named.empty()) return;
+        const std::vector<std::string_view> folders = pack::dependent_folders(named);
         for (const std::string& tree : trees)
-            index_.list_tree(tree);
+            index_.list_tree(tree, folders);
         answer_dependents_questions(named, trees);
         std::vector<TrackedFile*> dependents;
         for (pack::PackEntry* e :

@@ -1,4 +1,4 @@
-#include "cli/config.hpp"
+#include "config/config.hpp"
 
 #include <fmt/format.h>
 
@@ -12,9 +12,9 @@
 #include "armlint/armature.hpp"
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
-#include "cli/toml_guard.hpp"
+#include "config/toml_guard.hpp"
 
-namespace armlint::cli {
+namespace armlint {
 
 namespace fs = std::filesystem;
 
@@ -181,6 +181,8 @@ ConfigSearch find_config(const fs::path& start) {
     std::error_code ec;
     fs::path dir = fs::absolute(start, ec).lexically_normal();
     search.start = dir.string();
+    // "/a/b/" (from ".") and its parent "/a/b" are one folder: look there once.
+    if (!dir.has_filename() && dir.has_relative_path()) dir = dir.parent_path();
     while (!ec) {
         std::vector<fs::path> found;
         for (const char* name : {"armlint.toml", ".armlint.toml"}) {
@@ -284,4 +286,4 @@ bool parse_config(std::string_view text, const std::string& path, Config& config
     return errors.size() == errors_before;
 }
 
-}  // namespace armlint::cli
+}  // namespace armlint
