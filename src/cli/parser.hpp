@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <initializer_list>
 #include <memory>
@@ -76,6 +77,7 @@ class Command {
     OptionRef option(const std::string& names, int& value, const std::string& about);
     OptionRef option(const std::string& names, unsigned& value, const std::string& about);
     OptionRef option(const std::string& names, std::size_t& value, const std::string& about);
+    OptionRef option(const std::string& names, std::int64_t& value, const std::string& about);
     OptionRef option(const std::string& names, std::optional<long long>& value,
                      const std::string& about);
     void flag(const std::string& names, bool& value, const std::string& about);
