@@ -219,21 +219,21 @@ int throughput_targets(const ThroughputRows& t) {
     const double throughput_ratio = t.large_bare.seconds / t.large_check.seconds;
     failed +=
         !print_target("large: checker / bare SAX throughput",
-                      fmt::format("{:.2f}", throughput_ratio), ">= 0.70", throughput_ratio >= 0.70);
+                      fmt::format("{:.2f}", throughput_ratio), ">= 0.85", throughput_ratio >= 0.85);
     failed += !print_target("large: checker peak RSS",
                             fmt::format("{:.1f} MB", megabytes(t.large_check.rss_kb)), "<= 16 MB",
                             megabytes(t.large_check.rss_kb) <= 16);
     const double pack_ratio = t.pack_j2.seconds / t.pack_bare.seconds;
     failed += !print_target(t.has_jobs ? "pack: -j 2 process time / bare SAX pass"
                                        : "pack: process time (no -j) / bare SAX pass",
-                            fmt::format("{:.2f}", pack_ratio), "<= 2.50", pack_ratio <= 2.5);
+                            fmt::format("{:.2f}", pack_ratio), "<= 1.60", pack_ratio <= 1.6);
     const double jar_ratio = t.pack_jar.seconds / t.pack_j2.seconds;
     failed += !print_target("pack.jar: process time / the folder's",
-                            fmt::format("{:.2f}", jar_ratio), "<= 1.50", jar_ratio <= 1.5);
+                            fmt::format("{:.2f}", jar_ratio), "<= 1.20", jar_ratio <= 1.2);
     const double speedup = t.pack_j1.seconds / t.pack_j2.seconds;
     failed += !print_target("pack: -j 2 speedup over -j 1",
-                            t.has_jobs ? fmt::format("{:.2f}", speedup) : "n/a (no -j)", ">= 1.60",
-                            t.has_jobs && speedup >= 1.6);
+                            t.has_jobs ? fmt::format("{:.2f}", speedup) : "n/a (no -j)", ">= 1.70",
+                            t.has_jobs && speedup >= 1.7);
     return failed;
 }
 
