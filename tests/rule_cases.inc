@@ -1,69 +1,69 @@
-{"S001", 27, 30, "/clips/open/joint_clips/lid/2"},  // not-json: the missing comma
-{"S002", 3, 5, "/joints"},  // comment
-{"S003", 29, 34, "/clips/open/joint_clips/lid/2/samples"},  // trailing-comma
-{"S004", 3, 5, "/joints/b\xEF\xBF\xBDquille"},  // invalid-utf8
-{"S005", 1, 1, ""},  // empty-document
-{"S006", 38, 3, ""},  // comment-after-value
-{"S007", 1, 1, ""},  // top-level-not-object
-{"S008", 11, 20, "/clips/open/keyframes"},  // deep-nesting
-{"S009", 2, 14, "/$schema"},  // non-standard-literal
-{"S010", 1, 1, ""},  // byte-order-mark
-{"S011", 1, 1, ""},  // asm-file
-{"S013", 13, 13, "/clips/open/joint_clips/lid/0"},  // lenient-syntax
-{"K101", 36, 7, "/clips/open/loop"},  // duplicate-key
-{"K102", 11, 7, "/clips/open/Loop"},  // unknown-key
-{"K103", 9, 13, "/clips/open"},  // missing-key
-{"K104", 34, 16, "/clips/open/events/0.5"},  // null-value
-{"K105", 17, 24, "/clips/open/joint_clips/lid/0/samples"},  // wrong-kind
-{"K106", 2, 13, "/joints"},  // pair-array-map
-{"K107", 4, 6, "/joints/1/0"},  // duplicate-pair-key
-{"K108", 23, 25, "/clips/open/joint_clips/lid/1/samples/0"},  // number-as-string
-{"K109", 29, 28, "/clips/open/joint_clips/lid/2/samples/1"},  // invalid-number
-{"J201", 5, 7, "/joints/lid/1.0"},  // invalid-element-index
-{"J202", 6, 7, "/joints/lid/01"},  // colliding-element-index
-{"J203", 5, 7, "/joints/lid/01"},  // unusual-element-index
-{"J204", 5, 12, "/joints/lid/1"},  // empty-weights
-{"J205", 5, 18, "/joints/lid/1/1"},  // extra-weights
-{"J206", 5, 13, "/joints/lid/1/0"},  // non-finite-weight
-{"J207", 5, 13, "/joints/lid/1/0"},  // weight-out-of-range
-{"J208", 5, 13, "/joints/lid/1/0"},  // zero-weight
-{"J209", 40, 9, "/clips/close/joint_clips/Lid"},  // undeclared-joint
-{"J210", 7, 5, "/joints/lock"},  // unused-joint
-{"J211", 3, 12, "/joints/lid"},  // empty-joint
-{"C301", 9, 13, "/clips/open"},  // missing-loop
-{"C302", 10, 15, "/clips/open/loop"},  // loop-as-string
-{"C303", 37, 15, "/clips/closed"},  // empty-clip
-{"C304", 33, 17, "/clips/open/events"},  // non-looping-events-hang
-{"V401", 20, 25, "/clips/open/joint_clips/lid/1/variable"},  // unknown-variable
-{"V402", 15, 21, "/clips/open/joint_clips/lid/0/type"},  // type-not-uniform
-{"V403", 28, 30, "/clips/open/joint_clips/lid/2/interpolation"},  // unknown-interpolation
-{"V404", 23, 24, "/clips/open/joint_clips/lid/1/samples"},  // empty-samples
-{"V405", 29, 32, "/clips/open/joint_clips/lid/2/samples/2"},  // non-finite-sample
-{"V406", 29, 32, "/clips/open/joint_clips/lid/2/samples/2"},  // sample-out-of-range
-{"V407", 32, 25, "/clips/open/joint_clips/lid/3/variable"},  // duplicate-variable
-{"V408", 23, 24, "/clips/open/joint_clips/lid/1/samples"},  // single-sample-linear
-{"V409", 20, 25, "/clips/open/joint_clips/lid/1/variable"},  // angle-without-axis
-{"V410", 14, 25, "/clips/open/joint_clips/lid/0/variable"},  // axis-without-angle
-{"V411", 13, 11, "/clips/open/joint_clips/lid/0"},  // missing-type
-{"E501", 34, 9, "/clips/open/events/half"},  // invalid-event-time
-{"E502", 34, 9, "/clips/open/events/NaN"},  // non-finite-event-time
-{"E503", 34, 9, "/clips/open/events/20"},  // event-time-out-of-range
-{"E504", 34, 9, "/clips/open/events/.5"},  // unusual-event-time
-{"E505", 29, 9, "/clips/spin/events/0.50"},  // duplicate-event-time
-{"E506", 34, 16, "/clips/open/events/0.5"},  // event-not-string
-{"E507", 34, 16, "/clips/open/events/0.5"},  // unknown-special-event
-{"A701", 9, 18, "/start_state"},  // unknown-start-state
-{"A702", 6, 24, "/states/1"},  // state-without-clip
-{"A703", 10, 5, "/transitions/stopped"},  // transition-from-unknown-state
-{"A704", 9, 24, "/transitions/idle/1"},  // transition-to-unknown-state
-{"A705", 5, 18, "/clips/spinning/0"},  // invalid-clip
-{"A706", 5, 13, "/clips/open"},  // clip-without-at
-{"A707", 3, 21, "/parameters/cycle_length"},  // invalid-time-value
-{"A708", 3, 17, "/parameters/progress"},  // missing-operator-argument
-{"A709", 3, 17, "/parameters/progress"},  // extra-operator-argument
-{"A710", 5, 15, "/clips/closed"},  // undefined-clip
-{"A711", 3, 24, "/parameters/progress/1"},  // parameter-from-code
-{"A713", 4, 15, "/clips/closed"},  // reference-cycle
-{"A714", 4, 5, "/clips/identity"},  // unreachable-identity-name
-{"A718", 34, 9, "/clips/open/events/1"},  // event-never-fires
-{"A712", 3, 24, "/parameters/progress/1"},  // undefined-parameter (with asm-parameters declared)
+{"S001", "/clips/open/joint_clips/lid/2"},  // not-json: the missing comma
+{"S002", "/joints"},  // comment
+{"S003", "/clips/open/joint_clips/lid/2/samples"},  // trailing-comma
+{"S004", "/joints/b\xEF\xBF\xBDquille"},  // invalid-utf8
+{"S005", ""},  // empty-document
+{"S006", ""},  // comment-after-value
+{"S007", ""},  // top-level-not-object
+{"S008", "/clips/open/keyframes"},  // deep-nesting
+{"S009", "/$schema"},  // non-standard-literal
+{"S010", ""},  // byte-order-mark
+{"S011", ""},  // asm-file
+{"S013", "/clips/open/joint_clips/lid/0"},  // lenient-syntax
+{"K101", "/clips/open/loop"},  // duplicate-key
+{"K102", "/clips/open/Loop"},  // unknown-key
+{"K103", "/clips/open"},  // missing-key
+{"K104", "/clips/open/events/0.5"},  // null-value
+{"K105", "/clips/open/joint_clips/lid/0/samples"},  // wrong-kind
+{"K106", "/joints"},  // pair-array-map
+{"K107", "/joints/1/0"},  // duplicate-pair-key
+{"K108", "/clips/open/joint_clips/lid/1/samples/0"},  // number-as-string
+{"K109", "/clips/open/joint_clips/lid/2/samples/1"},  // invalid-number
+{"J201", "/joints/lid/1.0"},  // invalid-element-index
+{"J202", "/joints/lid/01"},  // colliding-element-index
+{"J203", "/joints/lid/01"},  // unusual-element-index
+{"J204", "/joints/lid/1"},  // empty-weights
+{"J205", "/joints/lid/1/1"},  // extra-weights
+{"J206", "/joints/lid/1/0"},  // non-finite-weight
+{"J207", "/joints/lid/1/0"},  // weight-out-of-range
+{"J208", "/joints/lid/1/0"},  // zero-weight
+{"J209", "/clips/close/joint_clips/Lid"},  // undeclared-joint
+{"J210", "/joints/lock"},  // unused-joint
+{"J211", "/joints/lid"},  // empty-joint
+{"C301", "/clips/open"},  // missing-loop
+{"C302", "/clips/open/loop"},  // loop-as-string
+{"C303", "/clips/closed"},  // empty-clip
+{"C304", "/clips/open/events"},  // non-looping-events-hang
+{"V401", "/clips/open/joint_clips/lid/1/variable"},  // unknown-variable
+{"V402", "/clips/open/joint_clips/lid/0/type"},  // type-not-uniform
+{"V403", "/clips/open/joint_clips/lid/2/interpolation"},  // unknown-interpolation
+{"V404", "/clips/open/joint_clips/lid/1/samples"},  // empty-samples
+{"V405", "/clips/open/joint_clips/lid/2/samples/2"},  // non-finite-sample
+{"V406", "/clips/open/joint_clips/lid/2/samples/2"},  // sample-out-of-range
+{"V407", "/clips/open/joint_clips/lid/3/variable"},  // duplicate-variable
+{"V408", "/clips/open/joint_clips/lid/1/samples"},  // single-sample-linear
+{"V409", "/clips/open/joint_clips/lid/1/variable"},  // angle-without-axis
+{"V410", "/clips/open/joint_clips/lid/0/variable"},  // axis-without-angle
+{"V411", "/clips/open/joint_clips/lid/0"},  // missing-type
+{"E501", "/clips/open/events/half"},  // invalid-event-time
+{"E502", "/clips/open/events/NaN"},  // non-finite-event-time
+{"E503", "/clips/open/events/20"},  // event-time-out-of-range
+{"E504", "/clips/open/events/.5"},  // unusual-event-time
+{"E505", "/clips/spin/events/0.50"},  // duplicate-event-time
+{"E506", "/clips/open/events/0.5"},  // event-not-string
+{"E507", "/clips/open/events/0.5"},  // unknown-special-event
+{"A701", "/start_state"},  // unknown-start-state
+{"A702", "/states/1"},  // state-without-clip
+{"A703", "/transitions/stopped"},  // transition-from-unknown-state
+{"A704", "/transitions/idle/1"},  // transition-to-unknown-state
+{"A705", "/clips/spinning/0"},  // invalid-clip
+{"A706", "/clips/open"},  // clip-without-at
+{"A707", "/parameters/cycle_length"},  // invalid-time-value
+{"A708", "/parameters/progress"},  // missing-operator-argument
+{"A709", "/parameters/progress"},  // extra-operator-argument
+{"A710", "/clips/closed"},  // undefined-clip
+{"A711", "/parameters/progress/1"},  // parameter-from-code
+{"A713", "/clips/closed"},  // reference-cycle
+{"A714", "/clips/identity"},  // unreachable-identity-name
+{"A718", "/clips/open/events/1"},  // event-never-fires
+{"A712", "/parameters/progress/1"},  // undefined-parameter (with asm-parameters declared)

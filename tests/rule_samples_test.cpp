@@ -1,5 +1,7 @@
-// Every rule fires on its own bad sample, at the offending token, and nothing fires on the good
-// samples. The expected positions below were read off the sample files by hand.
+// Every rule fires on its own bad sample, at the value its pointer names, and nothing fires on
+// the good samples. Where on a line each fires is not written here a second time: the rule's
+// own bad example places it (rule_examples_test.cpp, from the fragment), and every sample's
+// line:column is in the reviewed golden output (tests/golden/check-samples.txt).
 #include <gtest/gtest.h>
 
 #include "armlint/rules.hpp"
@@ -13,8 +15,6 @@ using testing::source_dir;
 
 struct RuleCase {
     std::string_view code;
-    std::uint32_t line;
-    std::uint32_t column;
     std::string_view pointer;
 };
 
@@ -39,7 +39,7 @@ void PrintTo(const Rule& rule, std::ostream* os) {
 }
 namespace {
 
-TEST_P(RuleSample, FiresAtTheOffendingToken) {
+TEST_P(RuleSample, FiresAtTheValueItsPointerNames) {
     const Rule& rule = GetParam();
     const RuleCase* expected = case_for(rule.code);
     ASSERT_NE(expected, nullptr) << "no case for " << rule.code << " in rule_cases.inc";
@@ -49,13 +49,10 @@ TEST_P(RuleSample, FiresAtTheOffendingToken) {
     ASSERT_FALSE(found.empty()) << path << " does not trigger " << rule.code << ":\n"
                                 << checked.describe();
     bool at_expected_place = false;
-    for (const Diagnostic* d : found) {
-        at_expected_place |= d->location.start.line == expected->line &&
-                             d->location.start.column == expected->column &&
-                             d->pointer == expected->pointer;
-    }
-    EXPECT_TRUE(at_expected_place) << rule.code << " expected at " << expected->line << ":"
-                                   << expected->column << " " << expected->pointer << ", got:\n"
+    for (const Diagnostic* d : found)
+        at_expected_place |= d->pointer == expected->pointer;
+    EXPECT_TRUE(at_expected_place) << rule.code << " expected at " << expected->pointer
+                                   << ", got:\n"
                                    << checked.describe();
     EXPECT_EQ(found.front()->severity, rule.severity);
 }
