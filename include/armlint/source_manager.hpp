@@ -4,6 +4,8 @@
 // such spans, as in clang's SourceManager.
 #pragma once
 
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +14,9 @@
 #include "armlint/source.hpp"
 
 namespace armlint {
+
+// Text held in memory for files on disk (an editor's unsaved buffers), by absolute path.
+using Overlays = std::map<std::string, std::shared_ptr<const std::string>, std::less<>>;
 
 class SourceManager {
   public:
@@ -34,6 +39,11 @@ class SourceManager {
     // The file's bytes; nullptr and `error` when it cannot be read (any more).
     std::unique_ptr<Source> open(FileId id, std::string& error) const;
 
+    // From now on, open() returns the overlay's text for a file (not an archive member) whose
+    // absolute path has one, instead of what the disk holds: an editor's open buffers win over
+    // disk for every file a run reads, named or found in the pack.
+    void set_overlays(std::shared_ptr<const Overlays> overlays) { overlays_ = std::move(overlays); }
+
     // Archive members are read into memory, and refused above this size (--max-file-size).
     void set_max_member_size(std::uint64_t bytes) { max_member_size_ = bytes; }
     std::uint64_t max_member_size() const { return max_member_size_; }
@@ -46,7 +56,9 @@ class SourceManager {
         std::shared_ptr<const std::string> bytes;  // standard input, read once
     };
     const Entry& entry(FileId id) const { return entries_.at(id - 1); }
+    std::shared_ptr<const std::string> overlay_of(const std::string& path) const;
     std::vector<Entry> entries_;
+    std::shared_ptr<const Overlays> overlays_;
     std::uint64_t max_member_size_ = 64ull << 20;
 };
 

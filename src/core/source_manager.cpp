@@ -1,6 +1,7 @@
 #include "armlint/source_manager.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include "armlint/check.hpp"
@@ -56,10 +57,25 @@ FileId SourceManager::add_bytes(std::string display, std::string bytes, std::str
     return static_cast<FileId>(entries_.size());
 }
 
+std::shared_ptr<const std::string> SourceManager::overlay_of(const std::string& path) const {
+    if (!overlays_ || overlays_->empty()) return nullptr;
+    if (auto it = overlays_->find(path); it != overlays_->end()) return it->second;
+    // Paths found in a walk may be relative to the working folder.
+    std::error_code ec;
+    const std::string absolute = std::filesystem::absolute(path, ec).lexically_normal().string();
+    if (auto it = overlays_->find(absolute); !ec && it != overlays_->end()) return it->second;
+    return nullptr;
+}
+
 std::unique_ptr<Source> SourceManager::open(FileId id, std::string& error) const {
     const Entry& e = entry(id);
     if (e.bytes) return std::make_unique<SharedBytesSource>(e.display, e.bytes);
-    if (e.member.empty()) return FileSource::open(e.path, error);
+    if (e.member.empty()) {
+        if (auto text = overlay_of(e.path)) {
+            return std::make_unique<SharedBytesSource>(e.display, std::move(text));
+        }
+        return FileSource::open(e.path, error);
+    }
     if (tls_archive.path != e.path || !tls_archive.archive) {
         tls_archive.archive = Archive::open(e.path, {max_member_size_, 100}, error);
         tls_archive.path = tls_archive.archive ? e.path : "";

@@ -213,6 +213,7 @@ class Run {
 
     RunResult go() {
         sources_.set_max_member_size(options_.discovery.max_file_size);
+        sources_.set_overlays(options_.overlays);
         RunResult result;
         result.discovery = discover(options_.paths, options_.stdin_name, options_.discovery,
                                     sources_, options_.stdin_bytes);

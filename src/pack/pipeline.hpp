@@ -16,6 +16,7 @@
 #include "armlint/diagnostic.hpp"
 #include "armlint/grammar.hpp"
 #include "armlint/sink.hpp"
+#include "armlint/source_manager.hpp"
 #include "pack/discover.hpp"
 
 namespace armlint {
@@ -43,6 +44,9 @@ struct RunOptions {
     // Writes `text` to the file at `path`; false and `error` when it cannot.
     std::function<bool(const std::string& path, const std::string& text, std::string& error)>
         write_fixed;
+    // Unsaved text of files on disk (`armlint lsp`'s open buffers), by absolute path: every
+    // file of the run that has one is read from it instead of the disk. May be null.
+    std::shared_ptr<const Overlays> overlays;
     // Called from the checking threads as files finish (done, total); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };
