@@ -81,10 +81,11 @@ file(GLOB ARMLINT_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/evaluate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/fix/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/fix/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lsp/*.cpp)
 if(ARMLINT_FUZZ)
   # The fuzz targets draw no pictures: the renderers (read only by the CLI) are left out.
-  list(FILTER ARMLINT_LIBRARY_SOURCES EXCLUDE REGEX "/src/render/")
+  list(FILTER ARMLINT_LIBRARY_SOURCES EXCLUDE REGEX "/src/(render|lsp)/")
 endif()
 add_library(armlint_core STATIC ${ARMLINT_LIBRARY_SOURCES})
 # The files that instantiate RapidJSON's reader with a kind's walker (each kind's check.cpp):

@@ -87,7 +87,7 @@ std::vector<std::string> listed_commands() {
 TEST(Usage, HelpHelpAndTheManPageNameEveryCommand) {
     const std::vector<std::string> commands = listed_commands();
     for (const char* command : {"check", "sample", "rules", "explain", "schema", "plot", "preview",
-                                "help", "man", "completion"}) {
+                                "help", "man", "completion", "lsp"}) {
         EXPECT_NE(std::find(commands.begin(), commands.end(), command), commands.end()) << command;
     }
     std::string named = "The command: ";

@@ -22,9 +22,6 @@
 
 namespace armlint::cli {
 
-namespace {
-
-// The pipeline's options: discovery, the policy of each file, the packs.
 RunOptions run_options(const CheckSettings& settings, const RunSettings& run,
                        const std::string* stdin_bytes) {
     RunOptions options;
@@ -49,6 +46,8 @@ RunOptions run_options(const CheckSettings& settings, const RunSettings& run,
     options.max_depth = settings.max_depth;
     return options;
 }
+
+namespace {
 
 // A run that found nothing to check passes (a workflow shared by mods with and without
 // animations must not fail), but says so: a wrong path would otherwise look like a clean one.

@@ -13,6 +13,10 @@
 #include "cli/gates.hpp"
 #include "cli/outputs.hpp"
 
+namespace armlint {
+struct RunOptions;
+}
+
 namespace armlint::cli {
 
 struct CheckSettings {
@@ -62,6 +66,11 @@ struct RunSettings {
 // Reads the configuration the settings ask for (or the nearest one) and merges the command line
 // over it. False when something is wrong; the reasons are printed.
 bool resolve(const CheckSettings& settings, RunSettings& run);
+
+// The pipeline's options for a run with these settings: discovery, the policy of each file,
+// the packs (`stdin_bytes`: standard input's, when `-` is a path). `armlint lsp` shares it.
+RunOptions run_options(const CheckSettings& settings, const RunSettings& run,
+                       const std::string* stdin_bytes);
 
 // --show-settings: the configuration file and every resolved setting, as TOML-like lines.
 std::string describe_settings(const CheckSettings& settings, const RunSettings& run);

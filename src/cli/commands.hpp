@@ -33,6 +33,7 @@ Runner add_help_command(CLI::App& app);
 // The build also runs these two, to make the man page and the completion scripts.
 Runner add_man_command(CLI::App& app);
 Runner add_completion_command(CLI::App& app);
+Runner add_lsp_command(CLI::App& app);
 // After every command is added: `armlint help`'s COMMAND lists them (the list is the app's).
 void name_help_topics(CLI::App& app);
 

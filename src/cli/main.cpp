@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
     add(add_help_command(app));
     add(add_man_command(app));
     add(add_completion_command(app));
+    add(add_lsp_command(app));
     name_help_topics(app);
     std::vector<std::string> args(argv + 1, argv + argc);
     if (auto status = reject_unknown_command(app, args)) return *status;

@@ -12,6 +12,7 @@
 #include "armlint/suggest.hpp"
 #include "armlint/utf8.hpp"
 #include "cli/commands.hpp"
+#include "cli/explanation.hpp"
 
 namespace armlint::cli {
 
@@ -98,6 +99,9 @@ std::string automatic_fix(const Rule& r) {
     return {};
 }
 
+}  // namespace
+
+// The full text of a rule, as `explain` prints it (and `armlint lsp` shows it on hover).
 std::string explanation(const Rule& r) {
     return fmt::format(
         "{} {} ({})\n\n{}\n\n{}\n\nWhat Forge does:\n  {}\n\nHow to fix it:\n  {}\n\n"
@@ -105,6 +109,8 @@ std::string explanation(const Rule& r) {
         r.code, r.name, severity_name(r.severity), r.summary, r.description, r.forge, r.fix,
         automatic_fix(r), r.bad.empty() ? "(an empty file)" : printable(r.bad), printable(r.good));
 }
+
+namespace {
 
 // A code or a name: its full text; a prefix (`V4`) or ALL: the family's list; else the
 // nearest code or name.

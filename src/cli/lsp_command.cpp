@@ -1,0 +1,50 @@
+// `armlint lsp`: the language server, on standard input and output. Each check is what
+// `armlint check FILE` would do (the nearest armlint.toml, its severity, the file's pack and
+// dependents), with the editor's open buffers read instead of the disk.
+#include <csignal>
+
+#include "armlint/version.hpp"
+#include "cli/check_settings.hpp"
+#include "cli/commands.hpp"
+#include "cli/explanation.hpp"
+#include "lsp/server.hpp"
+
+namespace armlint::cli {
+
+namespace {
+
+RunResult check_for_editor(const lsp::CheckRequest& request) {
+    CheckSettings settings;
+    settings.paths = {request.path};
+    RunSettings run;
+    if (!resolve(settings, run)) {
+        // A broken configuration (said on standard error, which editors log): the buffer is
+        // still checked, with the defaults, rather than not at all.
+        settings.no_config = true;
+        run = RunSettings{};
+        resolve(settings, run);
+    }
+    RunOptions options = run_options(settings, run, nullptr);
+    options.overlays = request.overlays;
+    options.fix = request.fix;
+    return run_check(options);
+}
+
+}  // namespace
+
+Runner add_lsp_command(CLI::App& app) {
+    app.add_subcommand("lsp",
+                       "Run the language server (LSP 3.17 on standard input and output): "
+                       "diagnostics as you type, fixes, hover");
+    return [](const CommandLine&) {
+        // A client that goes away ends the writes, not the process mid-message.
+        std::signal(SIGPIPE, SIG_IGN);
+        lsp::Hooks hooks;
+        hooks.check = check_for_editor;
+        hooks.explain = [](RuleId rule) { return explanation(rule_info(rule)); };
+        hooks.version = std::string(kVersion);
+        return lsp::serve(0, 1, hooks);
+    };
+}
+
+}  // namespace armlint::cli

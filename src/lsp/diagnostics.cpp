@@ -1,0 +1,120 @@
+// The checking thread's job: one document checked as `armlint check FILE` checks it (its pack,
+// its configuration, the files whose verdict depends on it), with every open buffer read from
+// memory, and the diagnostics of each file the check reported on published.
+#include <filesystem>
+#include <set>
+
+#include "armlint/report.hpp"
+#include "lsp/lsp_diagnostic.hpp"
+#include "lsp/session.hpp"
+#include "lsp/uri.hpp"
+
+namespace armlint::lsp {
+
+namespace {
+
+std::string absolute(const std::string& path) {
+    std::error_code ec;
+    return std::filesystem::absolute(path, ec).lexically_normal().generic_string();
+}
+
+const Document* open_at(const std::vector<Document>& open, const std::string& path) {
+    for (const Document& d : open) {
+        if (d.path == path) return &d;
+    }
+    return nullptr;
+}
+
+std::shared_ptr<const Overlays> overlays_of(const std::vector<Document>& open) {
+    auto overlays = std::make_shared<Overlays>();
+    for (const Document& d : open)
+        (*overlays)[d.path] = d.text;
+    return overlays;
+}
+
+std::string diagnostics_json(const FileReport& report, const std::string& uri,
+                             const IndexedText& text, FileTexts& texts) {
+    rapidjson::StringBuffer buffer;
+    JsonWriter w(buffer);
+    w.StartArray();
+    if (report.unreadable) write_unreadable(w, unreadable_message(report));
+    for (const Diagnostic& d : report.diagnostics)
+        write_diagnostic(w, d, uri, text, texts);
+    w.EndArray();
+    return {buffer.GetString(), buffer.GetSize()};
+}
+
+}  // namespace
+
+void Session::publish(const std::string& uri, std::int64_t version,
+                      const std::string& diagnostics) {
+    rapidjson::StringBuffer buffer;
+    JsonWriter w(buffer);
+    w.StartObject();
+    w.Key("uri");
+    write_string(w, uri);
+    if (version >= 0) {
+        w.Key("version");
+        w.Int64(version);
+    }
+    w.EndObject();
+    std::string params(buffer.GetString(), buffer.GetSize());
+    params.pop_back();
+    transport_.notify("textDocument/publishDiagnostics",
+                      params + R"(,"diagnostics":)" + diagnostics + "}");
+}
+
+void Session::check_and_publish(const std::string& uri) {
+    const std::vector<Document> open = documents_.all();
+    const Document* root = nullptr;
+    for (const Document& d : open) {
+        if (d.uri == uri) root = &d;
+    }
+    if (root == nullptr) return;  // closed since
+    const std::shared_ptr<const Overlays> overlays = overlays_of(open);
+    RunResult result;
+    try {
+        result = hooks_.check({root->path, overlays, false});
+    } catch (const std::exception& e) {
+        return log("armlint could not check " + root->path + ": " + e.what());
+    }
+    std::lock_guard lock(publish_mutex_);
+    const std::optional<Document> now = documents_.find(uri);
+    // Edited (or closed) while it was checked: the newer text's check is pending.
+    if (!now || now->text != root->text) return;
+    FileTexts texts(overlays);
+    std::set<std::string> published;
+    for (const FileReport& report : result.reports) {
+        if (report.origin != FileReport::Origin::file) continue;  // an archive member
+        const std::string path = absolute(report.file_path);
+        const Document* doc = open_at(open, path);
+        const IndexedText* text = texts.of(path);
+        if (text == nullptr && !report.unreadable) continue;
+        const std::string file_uri = doc ? doc->uri : uri_of_path(path);
+        if (doc != nullptr) {
+            // Kept for the requests (only open documents get them), before the client can
+            // ask about what it is sent.
+            auto verdict = std::make_shared<Verdict>();
+            verdict->version = doc->version;
+            verdict->text = doc->text;
+            verdict->diagnostics = report.diagnostics;
+            verdicts_.set(file_uri, std::move(verdict));
+        }
+        static const IndexedText kEmpty(std::make_shared<const std::string>());
+        publish(file_uri, doc ? doc->version : -1,
+                diagnostics_json(report, file_uri, text ? *text : kEmpty, texts));
+        published.insert(file_uri);
+    }
+    if (!published.count(uri)) {
+        // Not an animation file (a blockstate, a texture's .json): nothing to say about it.
+        publish(uri, root->version, "[]");
+        verdicts_.erase(uri);
+    }
+    for (const std::string& gone : verdicts_.replace_published(uri, published)) {
+        if (documents_.find(gone)) continue;  // its own check speaks for it
+        publish(gone, -1, "[]");
+        verdicts_.erase(gone);
+    }
+}
+
+}  // namespace armlint::lsp

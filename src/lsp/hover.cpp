@@ -1,0 +1,61 @@
+// textDocument/hover: on a diagnostic, its rule's full text (`armlint explain`).
+#include <set>
+
+#include "lsp/session.hpp"
+
+namespace armlint::lsp {
+
+namespace {
+
+// Whether `offset` is on the diagnostic's span (an empty span: at it).
+bool covers(const Diagnostic& d, std::size_t offset) {
+    return d.span.begin <= offset && (offset < d.span.end || offset == d.span.begin);
+}
+
+std::string hover_json(const std::string& text, LspPosition start, LspPosition end) {
+    rapidjson::StringBuffer buffer;
+    JsonWriter w(buffer);
+    w.StartObject();
+    w.Key("contents");
+    w.StartObject();
+    w.Key("kind");
+    w.String("plaintext");
+    w.Key("value");
+    write_string(w, text);
+    w.EndObject();
+    w.Key("range");
+    write_range(w, start, end);
+    w.EndObject();
+    return {buffer.GetString(), buffer.GetSize()};
+}
+
+}  // namespace
+
+Answer Session::hover(const Value* params) {
+    const auto uri = string_at(member(params, "textDocument"), "uri");
+    const std::optional<LspPosition> position = position_of(member(params, "position"));
+    if (!uri || !position) {
+        return Answer::error(ErrorCode::invalid_params, "hover needs textDocument and position");
+    }
+    const std::optional<Document> doc = documents_.find(std::string(*uri));
+    if (!doc) return {};
+    const LineIndex index(*doc->text);
+    const std::size_t offset = index.offset(*position);
+    const std::shared_ptr<const Verdict> verdict = verdicts_.find(std::string(*uri));
+    if (verdict && verdict->text == doc->text) {
+        std::string text;
+        std::set<RuleId> explained;
+        std::size_t begin = offset, end = offset;
+        for (const Diagnostic& d : verdict->diagnostics) {
+            if (!covers(d, offset)) continue;
+            if (text.empty()) begin = d.span.begin, end = d.span.end;
+            text += (text.empty() ? "" : "\n\n") + d.message + "\n\n";
+            if (explained.insert(d.rule).second) text += hooks_.explain(d.rule);
+        }
+        if (!text.empty())
+            return Answer::of(hover_json(text, index.position(begin), index.position(end)));
+    }
+    return {};
+}
+
+}  // namespace armlint::lsp

@@ -1,0 +1,470 @@
+// `armlint lsp` through the real binary, as an editor drives it: the lifecycle, diagnostics as
+// the CLI reports them (and for the files that depend on the edited one, unsaved), code
+// actions with the edits of --fix, hover with the rules' texts, and hostile input.
+#include <gtest/gtest.h>
+#include <rapidjson/document.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lsp/uri.hpp"
+#include "pack/input_path.hpp"
+#include "support/lsp_client.hpp"
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
+
+namespace armlint {
+namespace {
+
+using testing::LspClient;
+using testing::Message;
+using testing::TempDir;
+
+// An armature without `loop` (C301, fixable), with an empty clip (C303, info) and an unused
+// joint (J210, info), whose joint names element 2 of its model.
+constexpr const char* kArmature =
+    "{\n"
+    "  \"joints\": {\"lid\": {\"2\": [1.0]}},\n"
+    "  \"clips\": {\"open\": {\"joint_clips\": {}, \"events\": {}}}\n"
+    "}\n";
+
+std::string model_with(int elements) {
+    std::string list;
+    for (int i = 0; i < elements; ++i)
+        list += std::string(i ? ", " : "") + R"({"from": [0, 0, 0], "to": [1, 1, 1], "faces": {}})";
+    return "{\"elements\": [" + list + "]}\n";
+}
+
+struct Pack {
+    TempDir dir;
+    std::string armature, model;
+    explicit Pack(const std::string& name, int elements = 1) : dir(name) {
+        armature = real_path(dir.write("assets/m/armatures/block/lid.json", kArmature));
+        model = real_path(dir.write("assets/m/models/block/lid.json", model_with(elements)));
+    }
+};
+
+std::string uri(const std::string& path) {
+    return lsp::uri_of_path(path);
+}
+
+bool has(const std::vector<std::string>& codes, const std::string& code) {
+    return std::find(codes.begin(), codes.end(), code) != codes.end();
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The publishDiagnostics for `uri` whose codes satisfy `wanted` (earlier ones are skipped).
+Message diagnostics_where(LspClient& client, const std::string& file_uri,
+                          const std::function<bool(const std::vector<std::string>&)>& wanted) {
+    return client.wait_for([&](const rapidjson::Document& m) {
+        return m.HasMember("method") &&
+               std::string_view(m["method"].GetString()) == "textDocument/publishDiagnostics" &&
+               m["params"]["uri"].GetString() == file_uri && wanted(testing::codes_of(m));
+    });
+}
+
+const rapidjson::Value* diagnostic_with(const rapidjson::Document& publish, std::string_view code) {
+    for (const auto& d : publish["params"]["diagnostics"].GetArray()) {
+        if (d.HasMember("code") && d["code"].GetString() == code) return &d;
+    }
+    return nullptr;
+}
+
+TEST(Lsp, InitializeShutdownExit) {
+    LspClient client;
+    const int early =
+        client.request("textDocument/hover", testing::position_params("file:///a", 0, 0));
+    Message refused = client.response(early);
+    ASSERT_TRUE(refused);
+    EXPECT_EQ((*refused)["error"]["code"].GetInt(), -32002);
+    Message init = client.initialize();
+    ASSERT_TRUE(init);
+    const auto& caps = (*init)["result"]["capabilities"];
+    EXPECT_EQ(caps["textDocumentSync"]["change"].GetInt(), 2);  // incremental
+    EXPECT_TRUE(caps["hoverProvider"].GetBool());
+    EXPECT_EQ(std::string(caps["codeActionProvider"]["codeActionKinds"][1].GetString()),
+              "source.fixAll.armlint");
+    EXPECT_EQ(std::string((*init)["result"]["serverInfo"]["name"].GetString()), "armlint");
+    Message again = client.response(client.request("initialize", "{}"));
+    ASSERT_TRUE(again);
+    EXPECT_EQ((*again)["error"]["code"].GetInt(), -32600);
+    Message down = client.response(client.request("shutdown", "null"));
+    ASSERT_TRUE(down);
+    EXPECT_TRUE((*down)["result"].IsNull());
+    Message after = client.response(client.request("textDocument/hover", "{}"));
+    ASSERT_TRUE(after);
+    EXPECT_EQ((*after)["error"]["code"].GetInt(), -32600);
+    client.notify("exit", "null");
+    EXPECT_EQ(client.finish(), 0);
+}
+
+TEST(Lsp, ExitWithoutShutdownIsStatusOne) {
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("exit", "null");
+    EXPECT_EQ(client.finish(), 1);
+}
+
+TEST(Lsp, HostileMessagesGetErrorsAndTheServerGoesOn) {
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.send_raw("Content-Length: many\r\n\r\n");
+    Message bad_frame = client.wait_for(
+        [](const rapidjson::Document& m) { return m.HasMember("error") && m["id"].IsNull(); });
+    ASSERT_TRUE(bad_frame);
+    EXPECT_EQ((*bad_frame)["error"]["code"].GetInt(), -32600);
+    client.send("{\"jsonrpc\": \"2.0\", \"id\": 1, \"method\": ");  // cut short
+    Message bad_json = client.wait_for([](const rapidjson::Document& m) {
+        return m.HasMember("error") && m["error"]["code"].GetInt() == -32700;
+    });
+    ASSERT_TRUE(bad_json);
+    EXPECT_TRUE((*bad_json)["id"].IsNull());
+    client.send(std::string(100000, '[') + std::string(100000, ']'));  // deep, and no object
+    client.send(R"({"jsonrpc": "1.0", "id": 7, "method": "shutdown"})");
+    Message old_version = client.response(7);
+    ASSERT_TRUE(old_version);
+    EXPECT_EQ((*old_version)["error"]["code"].GetInt(), -32600);
+    client.send(R"({"jsonrpc": "2.0", "id": {"no": 1}, "method": "x"})");
+    client.notify("workspace/unknownNotification", "{}");  // ignored: no answer
+    client.notify("textDocument/didChange",
+                  R"({"textDocument": {"uri": "file:///not/open.json", "version": 2},
+                      "contentChanges": [{"text": "{}"}]})");  // out of order: ignored
+    Message unknown = client.response(client.request("workspace/symbolsOfTheMoon", "{}"));
+    ASSERT_TRUE(unknown);
+    EXPECT_EQ((*unknown)["error"]["code"].GetInt(), -32601);
+    Message bad_params = client.response(client.request("textDocument/hover", R"({"x": 1})"));
+    ASSERT_TRUE(bad_params);
+    EXPECT_EQ((*bad_params)["error"]["code"].GetInt(), -32602);
+    client.send(R"({"jsonrpc":"2.0","method":"$/cancelRequest","params":{"id":999}})");
+    Message down = client.response(client.request("shutdown", "null"));
+    ASSERT_TRUE(down);
+    EXPECT_TRUE((*down)["result"].IsNull());
+    client.notify("exit", "null");
+    EXPECT_EQ(client.finish(), 0);
+}
+
+// The CLI's diagnostics of `path` (JSON), by code.
+std::map<std::string, const rapidjson::Value*> cli_diagnostics(const std::string& path,
+                                                               rapidjson::Document& doc) {
+    const auto run = testing::run_armlint({"check", "--format", "json", path});
+    doc.Parse(run.out.c_str());
+    std::map<std::string, const rapidjson::Value*> out;
+    if (doc.HasParseError()) return out;
+    for (const auto& file : doc["files"].GetArray()) {
+        if (real_path(file["path"].GetString()) != path) continue;
+        for (const auto& d : file["diagnostics"].GetArray())
+            out[d["code"].GetString()] = &d;
+    }
+    return out;
+}
+
+TEST(LspDiagnostics, TheCliDiagnosticsOfTheOpenBuffer) {
+    Pack pack("lsp-diagnostics");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature, 3));
+    Message published = client.diagnostics(uri(pack.armature));
+    ASSERT_TRUE(published);
+    EXPECT_EQ((*published)["params"]["version"].GetInt(), 3);
+    rapidjson::Document cli_doc;
+    const auto cli = cli_diagnostics(pack.armature, cli_doc);
+    ASSERT_TRUE(cli.count("C301") && cli.count("M602")) << "the CLI's findings changed";
+    // The same findings as `armlint check` (info ones hidden by the default --severity).
+    std::vector<std::string> codes = testing::codes_of(*published);
+    std::sort(codes.begin(), codes.end());
+    std::vector<std::string> cli_codes;
+    for (const auto& [code, d] : cli)
+        cli_codes.push_back(code);
+    EXPECT_EQ(codes, cli_codes);
+    for (const auto& [code, expected] : cli) {
+        const rapidjson::Value* d = diagnostic_with(*published, code);
+        ASSERT_NE(d, nullptr) << code;
+        EXPECT_EQ((*d)["range"]["start"]["line"].GetInt(), (*expected)["line"].GetInt() - 1);
+        EXPECT_EQ((*d)["range"]["start"]["character"].GetInt(), (*expected)["column"].GetInt() - 1);
+        EXPECT_TRUE(std::string((*d)["message"].GetString())
+                        .starts_with((*expected)["message"].GetString()))
+            << code;
+        EXPECT_EQ(std::string((*d)["source"].GetString()), "armlint");
+        EXPECT_EQ(std::string((*d)["codeDescription"]["href"].GetString()),
+                  "https://armlint.dev/rules/" + code);
+    }
+    EXPECT_EQ((*diagnostic_with(*published, "C301"))["severity"].GetInt(), 2);  // warning
+    EXPECT_EQ((*diagnostic_with(*published, "M602"))["severity"].GetInt(), 1);  // error
+    // M602 points into the model: another file's location.
+    const auto& related = (*diagnostic_with(*published, "M602"))["relatedInformation"];
+    ASSERT_GE(related.Size(), 1u);
+    EXPECT_EQ(std::string(related[0]["location"]["uri"].GetString()), uri(pack.model));
+}
+
+TEST(LspDiagnostics, PositionsAreUtf16AndTheBufferWinsOverTheDisk) {
+    Pack pack("lsp-utf16");
+    // On disk the armature is clean of C301; the buffer is not, and its clip name is non-ASCII.
+    const std::string buffer =
+        "{\"joints\": {\"lid\": {\"0\": [1.0]}}, \"clips\": {\"\xF0\x9F\x98\x80\xC3\xA9\": "
+        "{\"joint_clips\": {}, \"events\": {}}}}";
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), buffer));
+    Message published = client.diagnostics(uri(pack.armature));
+    ASSERT_TRUE(published);
+    const rapidjson::Value* c301 = diagnostic_with(*published, "C301");
+    ASSERT_NE(c301, nullptr);
+    // The clip's object starts after `"😀é": `: the emoji is 2 UTF-16 units, é one.
+    const std::size_t byte = buffer.find("{\"joint_clips\"");
+    const std::size_t units = byte - 2 - 1;  // the emoji: 4 bytes, 2 units; é: 2 bytes, 1 unit
+    EXPECT_EQ((*c301)["range"]["start"]["line"].GetInt(), 0);
+    EXPECT_EQ((*c301)["range"]["start"]["character"].GetUint(), units);
+    EXPECT_FALSE(has(testing::codes_of(*published), "M602"));  // element 0 of 1 is fine
+}
+
+TEST(LspDiagnostics, EditingTheModelUnsavedChangesTheArmaturesVerdict) {
+    Pack pack("lsp-dependents");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return has(codes, "M602"); }));
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.model), model_with(1)));
+    // Add two elements, as an editor sends it: an incremental change before the closing `]`.
+    const std::string element = R"(, {"from": [0, 0, 0], "to": [1, 1, 1], "faces": {}})";
+    const int at = static_cast<int>(model_with(1).find("]}"));
+    client.notify("textDocument/didChange",
+                  R"({"textDocument": {"uri": )" + testing::json_string(uri(pack.model)) +
+                      R"(, "version": 2}, "contentChanges": [{"range": {"start": {"line": 0,
+                      "character": )" +
+                      std::to_string(at) + R"(}, "end": {"line": 0, "character": )" +
+                      std::to_string(at) + R"(}}, "text": )" +
+                      testing::json_string(element + element) + "}]}");
+    Message fixed = diagnostics_where(client, uri(pack.armature), [](const auto& codes) {
+        return !has(codes, "M602") && has(codes, "C301");
+    });
+    ASSERT_TRUE(fixed) << "the armature's M602 did not go with the model's unsaved elements";
+    EXPECT_EQ(read_file(pack.model), model_with(1));  // nothing was written
+    // Back to one element: the error is back.
+    client.notify("textDocument/didChange", R"({"textDocument": {"uri": )" +
+                                                testing::json_string(uri(pack.model)) +
+                                                R"(, "version": 3}, "contentChanges": [{"text": )" +
+                                                testing::json_string(model_with(1)) + "}]}");
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return has(codes, "M602"); }));
+}
+
+TEST(LspDiagnostics, AWatchedFileChangeOnDiskReChecksThePack) {
+    Pack pack("lsp-watched");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return has(codes, "M602"); }));
+    pack.dir.write("assets/m/models/block/lid.json", model_with(3));
+    client.notify(
+        "workspace/didChangeWatchedFiles",
+        R"({"changes": [{"uri": )" + testing::json_string(uri(pack.model)) + R"(, "type": 2}]})");
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return !has(codes, "M602"); }));
+}
+
+TEST(LspDiagnostics, TheConfigurationOfTheFilesFolderApplies) {
+    Pack pack("lsp-config");
+    pack.dir.write("armlint.toml", "severity = \"info\"\nignore = [\"M602\"]\n");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    Message published = client.diagnostics(uri(pack.armature));
+    ASSERT_TRUE(published);
+    const std::vector<std::string> codes = testing::codes_of(*published);
+    EXPECT_FALSE(has(codes, "M602"));
+    EXPECT_TRUE(has(codes, "C303"));  // an info, shown at severity "info"
+    const rapidjson::Value* unused = diagnostic_with(*published, "J210");
+    ASSERT_NE(unused, nullptr);
+    ASSERT_TRUE(unused->HasMember("tags"));
+    EXPECT_EQ((*unused)["tags"][0].GetInt(), 1);  // unnecessary
+}
+
+TEST(LspDiagnostics, ANewerVersionSupersedesTheOlderOnesCheck) {
+    Pack pack("lsp-versions");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    std::string text = kArmature;
+    for (int version = 2; version <= 30; ++version) {
+        client.notify("textDocument/didChange",
+                      R"({"textDocument": {"uri": )" + testing::json_string(uri(pack.armature)) +
+                          R"(, "version": )" + std::to_string(version) +
+                          R"(}, "contentChanges": [{"range": {"start": {"line": 0, "character": 1},
+                          "end": {"line": 0, "character": 1}}, "text": " "}]})");
+    }
+    // shutdown answers once every edit has its verdict.
+    ASSERT_TRUE(client.response(client.request("shutdown", "null")));
+    std::vector<int> versions;
+    while (Message m = client.wait_for([](const rapidjson::Document& d) {
+        return d.HasMember("method") &&
+               std::string_view(d["method"].GetString()) == "textDocument/publishDiagnostics";
+    })) {
+        versions.push_back((*m)["params"]["version"].GetInt());
+        if (versions.back() == 30) break;
+    }
+    ASSERT_FALSE(versions.empty());
+    EXPECT_EQ(versions.back(), 30);
+    EXPECT_TRUE(std::is_sorted(versions.begin(), versions.end()));
+    client.notify("exit", "null");
+    EXPECT_EQ(client.finish(), 0);
+}
+
+TEST(LspDiagnostics, ClosingClearsTheFilesDiagnostics) {
+    Pack pack("lsp-close");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return !codes.empty(); }));
+    client.notify("textDocument/didClose",
+                  R"({"textDocument": {"uri": )" + testing::json_string(uri(pack.armature)) + "}}");
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return codes.empty(); }));
+}
+
+// Applies LSP TextEdits (line/character over ASCII text) to `text`, last first.
+std::string apply_edits(std::string text, const rapidjson::Value& edits) {
+    auto offset = [&](const rapidjson::Value& p) {
+        std::size_t at = 0;
+        for (int line = 0; line < p["line"].GetInt(); ++line)
+            at = text.find('\n', at) + 1;
+        return at + p["character"].GetUint();
+    };
+    std::vector<std::tuple<std::size_t, std::size_t, std::string>> list;
+    for (const auto& e : edits.GetArray()) {
+        list.emplace_back(offset(e["range"]["start"]), offset(e["range"]["end"]),
+                          e["newText"].GetString());
+    }
+    std::sort(list.rbegin(), list.rend());
+    for (const auto& [begin, end, with] : list)
+        text.replace(begin, end - begin, with);
+    return text;
+}
+
+std::string code_action_params(const std::string& file_uri, int line, int character,
+                               const std::string& only = "") {
+    return R"({"textDocument": {"uri": )" + testing::json_string(file_uri) +
+           R"(}, "range": {"start": {"line": )" + std::to_string(line) + R"(, "character": )" +
+           std::to_string(character) + R"(}, "end": {"line": )" + std::to_string(line) +
+           R"(, "character": )" + std::to_string(character) +
+           R"(}}, "context": {"diagnostics": [])" +
+           (only.empty() ? "" : R"(, "only": [")" + only + R"("])") + "}}";
+}
+
+TEST(LspCodeActions, QuickfixesAndFixAllMakeWhatFixMakes) {
+    Pack pack("lsp-actions");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    Message published = diagnostics_where(client, uri(pack.armature),
+                                          [](const auto& codes) { return has(codes, "C301"); });
+    ASSERT_TRUE(published);
+    const auto& start = (*diagnostic_with(*published, "C301"))["range"]["start"];
+    Message actions = client.response(client.request(
+        "textDocument/codeAction", code_action_params(uri(pack.armature), start["line"].GetInt(),
+                                                      start["character"].GetInt())));
+    ASSERT_TRUE(actions);
+    const rapidjson::Value* quickfix = nullptr;
+    const rapidjson::Value* fix_all = nullptr;
+    for (const auto& a : (*actions)["result"].GetArray()) {
+        const std::string kind = a["kind"].GetString();
+        if (kind == "quickfix") quickfix = &a;
+        if (kind == "source.fixAll.armlint") fix_all = &a;
+    }
+    ASSERT_NE(quickfix, nullptr);
+    EXPECT_TRUE((*quickfix)["isPreferred"].GetBool());
+    EXPECT_EQ(std::string((*quickfix)["diagnostics"][0]["code"].GetString()), "C301");
+    const std::string one_fix =
+        apply_edits(kArmature, (*quickfix)["edit"]["changes"][uri(pack.armature).c_str()]);
+    EXPECT_NE(one_fix.find("\"loop\""), std::string::npos) << one_fix;
+    ASSERT_NE(fix_all, nullptr);
+    const std::string all =
+        apply_edits(kArmature, (*fix_all)["edit"]["changes"][uri(pack.armature).c_str()]);
+    // `armlint check --fix` on a copy of the file in a pack of its own.
+    Pack copy("lsp-actions-cli");
+    testing::run_armlint({"check", "--fix", copy.armature});
+    EXPECT_EQ(all, read_file(copy.armature));
+    EXPECT_NE(all, kArmature);
+    // Only what is asked for: `source.fixAll` wants no quickfix.
+    Message only = client.response(
+        client.request("textDocument/codeAction",
+                       code_action_params(uri(pack.armature), start["line"].GetInt(),
+                                          start["character"].GetInt(), "source.fixAll")));
+    ASSERT_TRUE(only);
+    ASSERT_EQ((*only)["result"].Size(), 1u);
+    EXPECT_EQ(std::string((*only)["result"][0]["kind"].GetString()), "source.fixAll.armlint");
+    EXPECT_EQ(read_file(pack.armature), kArmature);  // the server never writes files
+}
+
+TEST(LspHover, OnADiagnosticTheRulesFullText) {
+    Pack pack("lsp-hover");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    Message published = diagnostics_where(client, uri(pack.armature),
+                                          [](const auto& codes) { return has(codes, "M602"); });
+    ASSERT_TRUE(published);
+    const auto& start = (*diagnostic_with(*published, "M602"))["range"]["start"];
+    Message hover = client.response(client.request(
+        "textDocument/hover", testing::position_params(uri(pack.armature), start["line"].GetInt(),
+                                                       start["character"].GetInt())));
+    ASSERT_TRUE(hover);
+    ASSERT_TRUE((*hover)["result"].IsObject());
+    const std::string text = (*hover)["result"]["contents"]["value"].GetString();
+    const std::string explain = testing::run_armlint({"explain", "M602"}).out;
+    ASSERT_FALSE(explain.empty());
+    EXPECT_NE(text.find(explain), std::string::npos) << text;
+}
+
+TEST(LspHostile, AHundredMegabyteBufferIsCheckedAndSupersededWhileTheServerAnswers) {
+    Pack pack("lsp-huge");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    // An armature whose one event text is 100 MB long.
+    const std::string head =
+        R"({"jsonrpc":"2.0","method":"textDocument/didOpen","params":{"textDocument":{"uri":)" +
+        testing::json_string(uri(pack.armature)) +
+        R"(,"languageId":"json","version":1,"text":"{\"joints\": {\"lid\": {\"0\": [1.0]}}, )"
+        R"(\"clips\": {\"open\": {\"loop\": true, \"joint_clips\": {}, \"events\": {\"0.5\": \")";
+    std::string body = head;
+    body.append(std::size_t{100} << 20, 'x');
+    body += R"(\"}}}}"}}})";
+    client.send_raw("Content-Length: " + std::to_string(body.size()) + "\r\n\r\n");
+    client.send_raw(body);
+    body.clear();
+    body.shrink_to_fit();
+    // Typed over at once: the small text's verdict is the last one.
+    client.notify("textDocument/didChange", R"({"textDocument": {"uri": )" +
+                                                testing::json_string(uri(pack.armature)) +
+                                                R"(, "version": 2}, "contentChanges": [{"text": )" +
+                                                testing::json_string(kArmature) + "}]}");
+    Message hover = client.response(
+        client.request("textDocument/hover", testing::position_params(uri(pack.armature), 0, 0)));
+    ASSERT_TRUE(hover);  // answered, whatever the check is doing
+    Message last = diagnostics_where(client, uri(pack.armature),
+                                     [](const auto& codes) { return has(codes, "C301"); });
+    ASSERT_TRUE(last);
+    EXPECT_EQ((*last)["params"]["version"].GetInt(), 2);
+    ASSERT_TRUE(client.response(client.request("shutdown", "null")));
+    client.notify("exit", "null");
+    // No verdict of the 100 MB version came after the newer one's (read to the end).
+    const Message late = client.wait_for([](const rapidjson::Document& m) {
+        return m.HasMember("method") && m["params"].HasMember("version") &&
+               m["params"]["version"].GetInt() == 1;
+    });
+    EXPECT_EQ(late, nullptr);
+    EXPECT_EQ(client.finish(), 0);
+}
+
+}  // namespace
+}  // namespace armlint
