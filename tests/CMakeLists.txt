@@ -37,6 +37,13 @@ add_test(NAME PreCommitHookFailsOnBadAndPassesOnFixed
 set_tests_properties(PreCommitHookFailsOnBadAndPassesOnFixed PROPERTIES SKIP_RETURN_CODE 77
   TIMEOUT 300)
 
+# A real LSP client: Debian's Neovim, headless, drives `armlint lsp` on a copy of the sample pack
+# (tests/nvim; skipped without nvim).
+add_test(NAME NeovimLspClientSeesDiagnosticsFixesAndUnsavedModels
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nvim/run-test $<TARGET_FILE:armlint> ${PROJECT_SOURCE_DIR})
+set_tests_properties(NeovimLspClientSeesDiagnosticsFixesAndUnsavedModels PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 180)
+
 # The JSON Schema against the samples and armlint itself (Debian's python3-jsonschema).
 add_test(NAME SchemaValidatesSamples
   COMMAND ${ARMLINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_validate.py ${PROJECT_SOURCE_DIR}
