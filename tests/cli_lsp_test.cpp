@@ -426,6 +426,37 @@ TEST(LspHover, OnADiagnosticTheRulesFullText) {
     EXPECT_NE(text.find(explain), std::string::npos) << text;
 }
 
+TEST(LspHover, OnAKeyWhatTheGrammarSaysOfIt) {
+    Pack pack("lsp-hover-key");
+    const std::string text =
+        "{\"joints\": {\"lid\": {\"0\": [1.0]}},\n \"clips\": {\"open\": {\"loop\": true, "
+        "\"joint_clips\": {\"lid\": [{\"variable\": \"angle\", \"type\": \"uniform\", "
+        "\"interpolation\": \"linear\", \"samples\": [0, 90]}]}, \"events\": {}}}}";
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), text));
+    ASSERT_TRUE(client.diagnostics(uri(pack.armature)));
+    const int line = 1;
+    const int loop = static_cast<int>(text.find("\"loop\"") - text.find('\n') - 1) + 2;
+    Message hover = client.response(client.request(
+        "textDocument/hover", testing::position_params(uri(pack.armature), line, loop)));
+    ASSERT_TRUE(hover);
+    ASSERT_TRUE((*hover)["result"].IsObject());
+    EXPECT_EQ(std::string((*hover)["result"]["contents"]["kind"].GetString()), "markdown");
+    const std::string value = (*hover)["result"]["contents"]["value"].GetString();
+    EXPECT_NE(value.find("Forge treats a missing or null `loop` as `false`"), std::string::npos)
+        << value;
+    EXPECT_EQ((*hover)["result"]["range"]["start"]["character"].GetInt(), loop - 2);
+    const int linear = static_cast<int>(text.find("\"linear\"") - text.find('\n') - 1) + 1;
+    Message on_value = client.response(client.request(
+        "textDocument/hover", testing::position_params(uri(pack.armature), line, linear)));
+    ASSERT_TRUE(on_value);
+    ASSERT_TRUE((*on_value)["result"].IsObject());
+    EXPECT_NE(
+        std::string((*on_value)["result"]["contents"]["value"].GetString()).find("`linear`: "),
+        std::string::npos);
+}
+
 TEST(LspHostile, AHundredMegabyteBufferIsCheckedAndSupersededWhileTheServerAnswers) {
     Pack pack("lsp-huge");
     LspClient client;

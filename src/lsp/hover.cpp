@@ -1,6 +1,9 @@
-// textDocument/hover: on a diagnostic, its rule's full text (`armlint explain`).
+// textDocument/hover: on a diagnostic, its rule's full text (`armlint explain`); elsewhere, what
+// the grammar says of the key or value under the cursor.
 #include <set>
 
+#include "lsp/grammar_hover.hpp"
+#include "lsp/grammar_path.hpp"
 #include "lsp/session.hpp"
 
 namespace armlint::lsp {
@@ -12,14 +15,15 @@ bool covers(const Diagnostic& d, std::size_t offset) {
     return d.span.begin <= offset && (offset < d.span.end || offset == d.span.begin);
 }
 
-std::string hover_json(const std::string& text, LspPosition start, LspPosition end) {
+std::string hover_json(std::string_view kind, const std::string& text, LspPosition start,
+                       LspPosition end) {
     rapidjson::StringBuffer buffer;
     JsonWriter w(buffer);
     w.StartObject();
     w.Key("contents");
     w.StartObject();
     w.Key("kind");
-    w.String("plaintext");
+    write_string(w, kind);
     w.Key("value");
     write_string(w, text);
     w.EndObject();
@@ -52,8 +56,16 @@ Answer Session::hover(const Value* params) {
             text += (text.empty() ? "" : "\n\n") + d.message + "\n\n";
             if (explained.insert(d.rule).second) text += hooks_.explain(d.rule);
         }
-        if (!text.empty())
-            return Answer::of(hover_json(text, index.position(begin), index.position(end)));
+        if (!text.empty()) {
+            return Answer::of(
+                hover_json("plaintext", text, index.position(begin), index.position(end)));
+        }
+    }
+    const Cursor cursor = cursor_at(*doc->text, offset);
+    const Grammar& grammar = grammar_of(kind_of_document(doc->path, *doc->text));
+    if (const std::optional<std::string> text = grammar_hover(grammar, cursor)) {
+        return Answer::of(hover_json("markdown", *text, index.position(cursor.begin),
+                                     index.position(cursor.end)));
     }
     return {};
 }
