@@ -41,8 +41,8 @@ struct Pack {
     TempDir dir;
     std::string armature, model;
     explicit Pack(const std::string& name, int elements = 1) : dir(name) {
-        armature = real_path(dir.write("assets/m/armatures/block/lid.json", kArmature));
-        model = real_path(dir.write("assets/m/models/block/lid.json", model_with(elements)));
+        armature = real_path(dir.write("assets/mod/armatures/block/lid.json", kArmature));
+        model = real_path(dir.write("assets/mod/models/block/lid.json", model_with(elements)));
     }
 };
 
@@ -264,7 +264,7 @@ TEST(LspDiagnostics, AWatchedFileChangeOnDiskReChecksThePack) {
     client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
     ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
                                   [](const auto& codes) { return has(codes, "M602"); }));
-    pack.dir.write("assets/m/models/block/lid.json", model_with(3));
+    pack.dir.write("assets/mod/models/block/lid.json", model_with(3));
     client.notify(
         "workspace/didChangeWatchedFiles",
         R"({"changes": [{"uri": )" + testing::json_string(uri(pack.model)) + R"(, "type": 2}]})");
@@ -455,6 +455,47 @@ TEST(LspHover, OnAKeyWhatTheGrammarSaysOfIt) {
     EXPECT_NE(
         std::string((*on_value)["result"]["contents"]["value"].GetString()).find("`linear`: "),
         std::string::npos);
+}
+
+TEST(LspNavigation, DefinitionAcrossFilesAndTheOutline) {
+    Pack pack("lsp-definition", 3);
+    const std::string machine =
+        "{\"parameters\": {},\n \"clips\": {\"c\": \"mod:block/lid@open\"},\n \"states\": "
+        "[\"c\"],\n"
+        " \"transitions\": {}, \"start_state\": \"c\"}\n";
+    const std::string asm_path =
+        real_path(pack.dir.write("assets/mod/asms/block/lid.json", machine));
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(asm_path), machine));
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    // The ASM's reference: the clip `open` of the armature (line 2, after `"clips": {`).
+    const int at = static_cast<int>(std::string(" \"clips\": {\"c\": \"mod:block").size());
+    Message clip = client.response(
+        client.request("textDocument/definition", testing::position_params(uri(asm_path), 1, at)));
+    ASSERT_TRUE(clip);
+    ASSERT_TRUE((*clip)["result"].IsObject());
+    EXPECT_EQ(std::string((*clip)["result"]["uri"].GetString()), uri(pack.armature));
+    EXPECT_EQ((*clip)["result"]["range"]["start"]["line"].GetInt(), 2);
+    EXPECT_EQ((*clip)["result"]["range"]["start"]["character"].GetInt(),
+              static_cast<int>(std::string("  \"clips\": {").size()));
+    // The joint's element index 2: the third element of the model.
+    Message element = client.response(client.request(
+        "textDocument/definition", testing::position_params(uri(pack.armature), 1, 23)));
+    ASSERT_TRUE(element);
+    ASSERT_TRUE((*element)["result"].IsObject());
+    EXPECT_EQ(std::string((*element)["result"]["uri"].GetString()), uri(pack.model));
+    EXPECT_EQ((*element)["result"]["range"]["start"]["character"].GetUint(),
+              model_with(3).rfind("{\"from\""));
+    Message outline = client.response(client.request(
+        "textDocument/documentSymbol",
+        R"({"textDocument": {"uri": )" + testing::json_string(uri(asm_path)) + "}}"));
+    ASSERT_TRUE(outline);
+    const auto& symbols = (*outline)["result"];
+    ASSERT_EQ(symbols.Size(), 3u);
+    EXPECT_EQ(std::string(symbols[1]["name"].GetString()), "clips");
+    EXPECT_EQ(std::string(symbols[1]["children"][0]["name"].GetString()), "c");
+    EXPECT_EQ(std::string(symbols[2]["children"][0]["name"].GetString()), "c");
 }
 
 TEST(LspHostile, AHundredMegabyteBufferIsCheckedAndSupersededWhileTheServerAnswers) {

@@ -87,6 +87,27 @@ void scan(std::string_view text, const OnToken& token, const OnPunct& punct) {
             i = end;
             continue;
         }
+        const bool blank = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+        const bool structural = std::string_view("{}[],:").find(c) != std::string_view::npos;
+        if (c == '/' && i + 1 < text.size() && (text[i + 1] == '/' || text[i + 1] == '*')) {
+            // Comments (Gson reads them): skipped whole.
+            const bool line = text[i + 1] == '/';
+            const std::size_t close = text.find(line ? "\n" : "*/", i + 2);
+            i = close == std::string_view::npos ? text.size() : close + (line ? 1 : 2);
+            continue;
+        }
+        if (!blank && !structural) {
+            std::size_t j = i;
+            while (j < text.size() &&
+                   std::string_view(" \t\r\n,:{}[]\"").find(text[j]) == std::string_view::npos) {
+                ++j;
+            }
+            if (!token(stack, i, j, false, false)) return;
+            i = j;
+            continue;
+        }
+        // Told before it takes effect: a place right before a `{` is outside that object.
+        if (!punct(stack, i)) return;
         if (c == '{' || c == '[') {
             Frame f;
             f.object = c == '{';
@@ -101,23 +122,7 @@ void scan(std::string_view text, const OnToken& token, const OnPunct& punct) {
             }
         } else if (c == ':' && !stack.empty() && stack.back().object) {
             stack.back().awaiting_key = false;
-        } else if (c == '/' && i + 1 < text.size() && (text[i + 1] == '/' || text[i + 1] == '*')) {
-            // Comments (Gson reads them): skipped whole.
-            const bool line = text[i + 1] == '/';
-            const std::size_t close = text.find(line ? "\n" : "*/", i + 2);
-            i = close == std::string_view::npos ? text.size() : close + (line ? 1 : 2);
-            continue;
-        } else if (c != ' ' && c != '\t' && c != '\r' && c != '\n') {
-            std::size_t j = i;
-            while (j < text.size() &&
-                   std::string_view(" \t\r\n,:{}[]\"").find(text[j]) == std::string_view::npos) {
-                ++j;
-            }
-            if (!token(stack, i, j, false, false)) return;
-            i = j;
-            continue;
         }
-        if (!punct(stack, i)) return;
         ++i;
     }
 }
@@ -222,6 +227,32 @@ std::vector<Token> string_tokens(std::string_view text) {
         },
         [](const std::vector<Frame>&, std::size_t) { return true; });
     return tokens;
+}
+
+}  // namespace armlint::lsp
+
+namespace armlint::lsp {
+
+std::optional<std::pair<std::size_t, std::size_t>> find_at(std::string_view text,
+                                                           const std::vector<PathStep>& path,
+                                                           bool key) {
+    std::optional<std::pair<std::size_t, std::size_t>> found;
+    scan(
+        text,
+        [&](const std::vector<Frame>& stack, std::size_t begin, std::size_t end, bool,
+            bool is_key) {
+            if (is_key == key && path_of(stack) == path) found = {begin, end};
+            return !found;
+        },
+        [&](const std::vector<Frame>& stack, std::size_t at) {
+            const bool opens = text[at] == '{' || text[at] == '[';
+            if (!key && opens && path_of(stack) == path &&
+                (stack.empty() || !stack.back().object || !stack.back().awaiting_key)) {
+                found = {at, at + 1};
+            }
+            return !found;
+        });
+    return found;
 }
 
 }  // namespace armlint::lsp

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace armlint::lsp {
@@ -14,6 +16,7 @@ struct PathStep {
     bool is_index = false;
     std::string key;  // of an object member
     std::size_t index = 0;
+    friend bool operator==(const PathStep&, const PathStep&) = default;
 };
 
 struct Cursor {
@@ -44,6 +47,12 @@ struct Token {
     std::string text;
 };
 std::vector<Token> string_tokens(std::string_view text);
+
+// The bytes of the key (`key`) or the value (else: a scalar, or a container's opening bracket)
+// at `path`, the first one met.
+std::optional<std::pair<std::size_t, std::size_t>> find_at(std::string_view text,
+                                                           const std::vector<PathStep>& path,
+                                                           bool key);
 
 // A JSON string's decoded text, from its bytes between the quotes (escapes resolved; a broken
 // escape is kept as written).

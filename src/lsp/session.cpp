@@ -81,6 +81,10 @@ void Session::handle_request(const Value& id, std::string_view method, const Val
         answer = code_action(params);
     } else if (method == "textDocument/hover") {
         answer = hover(params);
+    } else if (method == "textDocument/definition") {
+        answer = definition(params);
+    } else if (method == "textDocument/documentSymbol") {
+        answer = document_symbol(params);
     }
     if (answer.failed) {
         transport_.reply_error(id, answer.code, answer.message);
@@ -134,6 +138,10 @@ Answer Session::initialize(const Value* params) {
     w.EndObject();
     w.EndObject();
     w.Key("hoverProvider");
+    w.Bool(true);
+    w.Key("definitionProvider");
+    w.Bool(true);
+    w.Key("documentSymbolProvider");
     w.Bool(true);
     w.Key("codeActionProvider");
     w.StartObject();

@@ -42,6 +42,8 @@ class Session {
     Answer initialize(const Value* params);
     Answer code_action(const Value* params);
     Answer hover(const Value* params);
+    Answer definition(const Value* params);
+    Answer document_symbol(const Value* params);
 
     // Notifications.
     void did_open(const Value* params);
