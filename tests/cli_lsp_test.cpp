@@ -498,6 +498,41 @@ TEST(LspNavigation, DefinitionAcrossFilesAndTheOutline) {
     EXPECT_EQ(std::string(symbols[2]["children"][0]["name"].GetString()), "c");
 }
 
+TEST(LspCompletion, KeysAndPackReferencesThroughTheServer) {
+    Pack pack("lsp-completion");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    // The armature's clip lacks `loop`: offered at the start of its object.
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    const int in_clip = static_cast<int>(std::string("  \"clips\": {\"open\": {").size());
+    Message keys = client.response(client.request(
+        "textDocument/completion", testing::position_params(uri(pack.armature), 2, in_clip)));
+    ASSERT_TRUE(keys);
+    ASSERT_TRUE((*keys)["result"].IsObject());
+    std::vector<std::string> labels;
+    for (const auto& item : (*keys)["result"]["items"].GetArray())
+        labels.emplace_back(item["label"].GetString());
+    EXPECT_TRUE(has(labels, "loop"));
+    EXPECT_FALSE(has(labels, "events"));  // written already
+    // An ASM's clip value: the pack's armature clip resolves as `mod:block/lid@open`.
+    const std::string machine = R"({"clips": {"c": ""}, "states": ["c"]})";
+    const std::string asm_path =
+        real_path(pack.dir.write("assets/mod/asms/block/lid.json", machine));
+    client.notify("textDocument/didOpen", testing::open_params(uri(asm_path), machine));
+    Message refs = client.response(client.request(
+        "textDocument/completion",
+        testing::position_params(uri(asm_path), 0, static_cast<int>(machine.find("\"\"") + 1))));
+    ASSERT_TRUE(refs);
+    bool found = false;
+    for (const auto& item : (*refs)["result"]["items"].GetArray()) {
+        if (std::string_view(item["label"].GetString()) != "mod:block/lid@open") continue;
+        found = true;
+        EXPECT_EQ(std::string(item["textEdit"]["newText"].GetString()), "\"mod:block/lid@open\"");
+        EXPECT_EQ(item["textEdit"]["range"]["start"]["character"].GetUint(), machine.find("\"\""));
+    }
+    EXPECT_TRUE(found);
+}
+
 TEST(LspHostile, AHundredMegabyteBufferIsCheckedAndSupersededWhileTheServerAnswers) {
     Pack pack("lsp-huge");
     LspClient client;

@@ -1,5 +1,6 @@
 #include "lsp/json_cursor.hpp"
 
+#include <algorithm>
 #include <functional>
 
 namespace armlint::lsp {
@@ -210,6 +211,18 @@ Cursor cursor_at(std::string_view text, std::size_t offset) {
         return false;
     };
     scan(text, on_token, on_punct);
+    if (cursor.on == Cursor::On::key || cursor.on == Cursor::On::key_slot) {
+        // The object's keys after the cursor count too (completion offers what is missing).
+        std::vector<PathStep> container = cursor.path;
+        if (cursor.on == Cursor::On::key && !container.empty()) container.pop_back();
+        cursor.sibling_keys.clear();
+        for (const Token& t : string_tokens(text)) {
+            if (t.is_key && t.path.size() == container.size() + 1 &&
+                std::equal(container.begin(), container.end(), t.path.begin())) {
+                cursor.sibling_keys.push_back(t.text);
+            }
+        }
+    }
     return cursor;
 }
 

@@ -32,7 +32,7 @@ struct Cursor {
     std::size_t begin = 0, end = 0;  // the token under the cursor (key or value), bytes
     std::string text;                // the string's decoded text, or the scalar's bytes
     bool is_string = false;
-    // The keys of the innermost object read so far (all of them, also those after the cursor).
+    // The keys of the object the cursor is in (for a key or a key slot), also those after it.
     std::vector<std::string> sibling_keys;
 };
 

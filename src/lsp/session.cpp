@@ -85,6 +85,8 @@ void Session::handle_request(const Value& id, std::string_view method, const Val
         answer = definition(params);
     } else if (method == "textDocument/documentSymbol") {
         answer = document_symbol(params);
+    } else if (method == "textDocument/completion") {
+        answer = completion(params);
     }
     if (answer.failed) {
         transport_.reply_error(id, answer.code, answer.message);
@@ -143,6 +145,14 @@ Answer Session::initialize(const Value* params) {
     w.Bool(true);
     w.Key("documentSymbolProvider");
     w.Bool(true);
+    w.Key("completionProvider");
+    w.StartObject();
+    w.Key("triggerCharacters");
+    w.StartArray();
+    for (const char* c : {"\"", "#", ":"})
+        w.String(c);
+    w.EndArray();
+    w.EndObject();
     w.Key("codeActionProvider");
     w.StartObject();
     w.Key("codeActionKinds");

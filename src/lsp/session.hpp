@@ -44,6 +44,7 @@ class Session {
     Answer hover(const Value* params);
     Answer definition(const Value* params);
     Answer document_symbol(const Value* params);
+    Answer completion(const Value* params);
 
     // Notifications.
     void did_open(const Value* params);
