@@ -3,6 +3,8 @@
 // actions with the edits of --fix, hover with the rules' texts, and hostile input.
 #include <gtest/gtest.h>
 #include <rapidjson/document.h>
+#include <rapidjson/stringbuffer.h>
+#include <rapidjson/writer.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -487,6 +489,12 @@ TEST(LspNavigation, DefinitionAcrossFilesAndTheOutline) {
     EXPECT_EQ(std::string((*element)["result"]["uri"].GetString()), uri(pack.model));
     EXPECT_EQ((*element)["result"]["range"]["start"]["character"].GetUint(),
               model_with(3).rfind("{\"from\""));
+    Message hover = client.response(
+        client.request("textDocument/hover", testing::position_params(uri(asm_path), 1, at)));
+    ASSERT_TRUE(hover);
+    ASSERT_TRUE((*hover)["result"].IsObject());
+    EXPECT_EQ(std::string((*hover)["result"]["contents"]["value"].GetString()),
+              "The clip `open` of `assets/mod/armatures/block/lid.json`, animating no joint.");
     Message outline = client.response(client.request(
         "textDocument/documentSymbol",
         R"({"textDocument": {"uri": )" + testing::json_string(uri(asm_path)) + "}}"));
@@ -531,6 +539,38 @@ TEST(LspCompletion, KeysAndPackReferencesThroughTheServer) {
         EXPECT_EQ(item["textEdit"]["range"]["start"]["character"].GetUint(), machine.find("\"\""));
     }
     EXPECT_TRUE(found);
+}
+
+TEST(LspHover, OnAJointClipTheValuesArmlintSampleGives) {
+    Pack pack("lsp-hover-samples");
+    const std::string text =
+        "{\"joints\": {\"lid\": {\"0\": [1.0]}},\n \"clips\": {\"open\": {\"loop\": false, "
+        "\"joint_clips\": {\"lid\": [{\"variable\": \"offset_y\", \"type\": \"uniform\", "
+        "\"interpolation\": \"linear\", \"samples\": [0, 0.5, 0.25]}]}, \"events\": {}}}}";
+    pack.dir.write("assets/mod/armatures/block/lid.json", text);
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), text));
+    const int at = static_cast<int>(text.find("\"lid\": [") - text.find('\n'));
+    Message hover = client.response(
+        client.request("textDocument/hover", testing::position_params(uri(pack.armature), 1, at)));
+    ASSERT_TRUE(hover);
+    ASSERT_TRUE((*hover)["result"].IsObject());
+    const std::string table = (*hover)["result"]["contents"]["value"].GetString();
+    // Each row holds what `armlint sample` prints for that time.
+    for (const char* t : {"0", "0.25", "0.5", "0.75", "1"}) {
+        const auto run = testing::run_armlint(
+            {"sample", pack.armature, "--clip", "open", "--at", t, "--format", "json"});
+        rapidjson::Document doc;
+        doc.Parse(run.out.c_str());
+        ASSERT_FALSE(doc.HasParseError()) << run.out << run.err;
+        const auto& value = doc["clips"][0]["samples"][0]["joints"][0]["variables"]["offset_y"];
+        rapidjson::StringBuffer b;
+        rapidjson::Writer<rapidjson::StringBuffer> w(b);
+        value.Accept(w);
+        const std::string row = std::string("| ") + t + " | " + b.GetString() + " |";
+        EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+    }
 }
 
 TEST(LspHostile, AHundredMegabyteBufferIsCheckedAndSupersededWhileTheServerAnswers) {

@@ -2,9 +2,11 @@
 // the grammar says of the key or value under the cursor.
 #include <set>
 
+#include "lsp/file_texts.hpp"
 #include "lsp/grammar_hover.hpp"
 #include "lsp/grammar_path.hpp"
 #include "lsp/session.hpp"
+#include "lsp/value_hover.hpp"
 
 namespace armlint::lsp {
 
@@ -62,8 +64,18 @@ Answer Session::hover(const Value* params) {
         }
     }
     const Cursor cursor = cursor_at(*doc->text, offset);
-    const Grammar& grammar = grammar_of(kind_of_document(doc->path, *doc->text));
-    if (const std::optional<std::string> text = grammar_hover(grammar, cursor)) {
+    const FileKind kind = kind_of_document(doc->path, *doc->text);
+    std::optional<std::string> text;
+    if (kind == FileKind::armature) text = joint_clip_hover(*doc->text, cursor);
+    if (kind == FileKind::state_machine) {
+        FileTexts texts(documents_.overlays());
+        text = clip_reference_hover(doc->path, cursor, [&](const std::string& path) {
+            const IndexedText* t = texts.of(path);
+            return t ? t->text : nullptr;
+        });
+    }
+    if (!text) text = grammar_hover(grammar_of(kind), cursor);
+    if (text) {
         return Answer::of(hover_json("markdown", *text, index.position(cursor.begin),
                                      index.position(cursor.end)));
     }
