@@ -459,7 +459,7 @@ TEST(LspHover, OnAKeyWhatTheGrammarSaysOfIt) {
         std::string::npos);
 }
 
-TEST(LspNavigation, DefinitionAcrossFilesAndTheOutline) {
+TEST(LspNavigation, DefinitionReferencesAndTheOutlineAcrossFiles) {
     Pack pack("lsp-definition", 3);
     const std::string machine =
         "{\"parameters\": {},\n \"clips\": {\"c\": \"mod:block/lid@open\"},\n \"states\": "
@@ -489,6 +489,15 @@ TEST(LspNavigation, DefinitionAcrossFilesAndTheOutline) {
     EXPECT_EQ(std::string((*element)["result"]["uri"].GetString()), uri(pack.model));
     EXPECT_EQ((*element)["result"]["range"]["start"]["character"].GetUint(),
               model_with(3).rfind("{\"from\""));
+    // And back: the armature clip's uses in the pack's ASMs.
+    const int clip_key = static_cast<int>(std::string("  \"clips\": {\"").size());
+    std::string params = testing::position_params(uri(pack.armature), 2, clip_key);
+    params.insert(params.size() - 1, R"(,"context":{"includeDeclaration":false})");
+    Message uses = client.response(client.request("textDocument/references", params));
+    ASSERT_TRUE(uses);
+    ASSERT_EQ((*uses)["result"].Size(), 1u);
+    EXPECT_EQ(std::string((*uses)["result"][0]["uri"].GetString()), uri(asm_path));
+    EXPECT_EQ((*uses)["result"][0]["range"]["start"]["line"].GetInt(), 1);
     Message hover = client.response(
         client.request("textDocument/hover", testing::position_params(uri(asm_path), 1, at)));
     ASSERT_TRUE(hover);

@@ -1,9 +1,12 @@
 // Go to definition and the outline (lsp/navigation.hpp), in process, over texts in memory.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <map>
 
 #include "lsp/navigation.hpp"
+#include "lsp/references.hpp"
+#include "support/temp_dir.hpp"
 
 namespace armlint::lsp {
 namespace {
@@ -81,6 +84,53 @@ TEST(LspNavigation, TheOutlineHasClipsJointsParametersAndStates) {
     EXPECT_EQ(armature[1].children.at(0).name, "shut");
     EXPECT_LE(armature[1].begin, armature[1].children[0].begin);
     EXPECT_GE(armature[1].end, armature[1].children[0].end);
+}
+
+std::vector<std::size_t> begins(const std::vector<Place>& places) {
+    std::vector<std::size_t> out;
+    for (const Place& p : places)
+        out.push_back(p.begin);
+    return out;
+}
+
+TEST(LspReferences, AnAsmsClipsParametersAndStates) {
+    auto refs = [&](std::string_view marker, bool declaration, std::size_t into = 2) {
+        return begins(references_at(kAsmPath, kAsm, FileKind::state_machine,
+                                    kAsm.find(marker) + into, declaration, files()));
+    };
+    const std::size_t key = kAsm.find("\"closed\": \"mod");
+    const std::size_t use = kAsm.find("\"#closed\"");
+    EXPECT_EQ(refs("\"closed\": \"mod", true), (std::vector<std::size_t>{key, use}));
+    EXPECT_EQ(refs("#closed", false), (std::vector<std::size_t>{use}));
+    EXPECT_EQ(refs("\"cycle\"", false), (std::vector<std::size_t>{kAsm.find("\"#cycle\"")}));
+    // A state: its entry in states, its transitions and the start state.
+    const auto state = refs("\"closed\", \"moving\"]", true);
+    EXPECT_EQ(state, (std::vector<std::size_t>{kAsm.find("\"closed\", \"moving\"]"),
+                                               kAsm.find("\"closed\": \"moving\""),
+                                               kAsm.rfind("\"closed\"")}));
+}
+
+TEST(LspReferences, AnArmaturesJointsAndItsClipsInThePacksAsms) {
+    testing::TempDir dir("lsp-references");
+    const std::string armature =
+        dir.write("assets/mod/armatures/block/chest.json", std::string(kArmature));
+    const std::string machine =
+        R"({"clips": {"a": "mod:block/chest@shut", "b": "mod:block/chest@other"}})";
+    const std::string asm_path = dir.write("assets/mod/asms/block/chest.json", machine);
+    const TextOf disk = [](const std::string& path) -> std::shared_ptr<const std::string> {
+        std::ifstream in(path);
+        return std::make_shared<const std::string>(std::istreambuf_iterator<char>(in),
+                                                   std::istreambuf_iterator<char>());
+    };
+    const auto clip = references_at(armature, kArmature, FileKind::armature,
+                                    kArmature.find("\"shut\"") + 1, false, disk);
+    ASSERT_EQ(clip.size(), 1u);
+    EXPECT_EQ(clip[0].path, asm_path);
+    EXPECT_EQ(clip[0].begin, machine.find("\"mod:block/chest@shut\""));
+    const auto joint = references_at(armature, kArmature, FileKind::armature,
+                                     kArmature.find("\"lid\"") + 1, true, disk);
+    EXPECT_EQ(begins(joint),
+              (std::vector<std::size_t>{kArmature.find("\"lid\""), kArmature.find("\"lid\": []")}));
 }
 
 }  // namespace

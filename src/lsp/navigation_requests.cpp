@@ -1,8 +1,9 @@
-// textDocument/definition and textDocument/documentSymbol over the open buffers (navigation.hpp
-// finds the places; this turns them into LSP locations and symbols).
+// textDocument/definition, references and documentSymbol over the open buffers (navigation.hpp
+// and references.hpp find the places; this turns them into LSP locations and symbols).
 #include "lsp/file_texts.hpp"
 #include "lsp/grammar_path.hpp"
 #include "lsp/navigation.hpp"
+#include "lsp/references.hpp"
 #include "lsp/session.hpp"
 #include "lsp/uri.hpp"
 
@@ -30,6 +31,28 @@ void write_symbol(JsonWriter& w, const Symbol& s, const LineIndex& index) {
     w.EndObject();
 }
 
+void write_location(JsonWriter& w, const Place& place, FileTexts& texts, const Documents& docs) {
+    const IndexedText* target = texts.of(place.path);
+    const std::optional<Document> open = docs.at_path(place.path);
+    w.StartObject();
+    w.Key("uri");
+    write_string(w, open ? open->uri : uri_of_path(place.path));
+    w.Key("range");
+    if (target != nullptr) {
+        write_range(w, target->index.position(place.begin), target->index.position(place.end));
+    } else {
+        write_range(w, {}, {});
+    }
+    w.EndObject();
+}
+
+TextOf text_of(FileTexts& texts) {
+    return [&texts](const std::string& path) -> std::shared_ptr<const std::string> {
+        const IndexedText* t = texts.of(path);
+        return t ? t->text : nullptr;
+    };
+}
+
 }  // namespace
 
 Answer Session::definition(const Value* params) {
@@ -42,25 +65,37 @@ Answer Session::definition(const Value* params) {
     const std::optional<Document> doc = documents_.find(std::string(*uri));
     if (!doc) return {};
     FileTexts texts(documents_.overlays());
-    const TextOf text_of = [&](const std::string& path) -> std::shared_ptr<const std::string> {
-        const IndexedText* t = texts.of(path);
-        return t ? t->text : nullptr;
-    };
     const std::optional<Place> place =
         definition_at(doc->path, *doc->text, kind_of_document(doc->path, *doc->text),
-                      LineIndex(*doc->text).offset(*position), text_of);
-    if (!place) return {};
-    const IndexedText* target = texts.of(place->path);
-    if (target == nullptr) return {};
-    const std::optional<Document> open = documents_.at_path(place->path);
+                      LineIndex(*doc->text).offset(*position), text_of(texts));
+    if (!place || texts.of(place->path) == nullptr) return {};
     rapidjson::StringBuffer buffer;
     JsonWriter w(buffer);
-    w.StartObject();
-    w.Key("uri");
-    write_string(w, open ? open->uri : uri_of_path(place->path));
-    w.Key("range");
-    write_range(w, target->index.position(place->begin), target->index.position(place->end));
-    w.EndObject();
+    write_location(w, *place, texts, documents_);
+    return Answer::of(std::string(buffer.GetString(), buffer.GetSize()));
+}
+
+Answer Session::references(const Value* params) {
+    const auto uri = string_at(member(params, "textDocument"), "uri");
+    const std::optional<LspPosition> position = position_of(member(params, "position"));
+    if (!uri || !position) {
+        return Answer::error(ErrorCode::invalid_params,
+                             "references needs textDocument and position");
+    }
+    const Value* declaration = member(member(params, "context"), "includeDeclaration");
+    const bool include = declaration != nullptr && declaration->IsBool() && declaration->GetBool();
+    const std::optional<Document> doc = documents_.find(std::string(*uri));
+    if (!doc) return Answer::of("[]");
+    FileTexts texts(documents_.overlays());
+    rapidjson::StringBuffer buffer;
+    JsonWriter w(buffer);
+    w.StartArray();
+    for (const Place& p :
+         references_at(doc->path, *doc->text, kind_of_document(doc->path, *doc->text),
+                       LineIndex(*doc->text).offset(*position), include, text_of(texts))) {
+        write_location(w, p, texts, documents_);
+    }
+    w.EndArray();
     return Answer::of(std::string(buffer.GetString(), buffer.GetSize()));
 }
 

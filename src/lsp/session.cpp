@@ -83,6 +83,8 @@ void Session::handle_request(const Value& id, std::string_view method, const Val
         answer = hover(params);
     } else if (method == "textDocument/definition") {
         answer = definition(params);
+    } else if (method == "textDocument/references") {
+        answer = references(params);
     } else if (method == "textDocument/documentSymbol") {
         answer = document_symbol(params);
     } else if (method == "textDocument/completion") {
@@ -142,6 +144,8 @@ Answer Session::initialize(const Value* params) {
     w.Key("hoverProvider");
     w.Bool(true);
     w.Key("definitionProvider");
+    w.Bool(true);
+    w.Key("referencesProvider");
     w.Bool(true);
     w.Key("documentSymbolProvider");
     w.Bool(true);

@@ -43,6 +43,7 @@ class Session {
     Answer code_action(const Value* params);
     Answer hover(const Value* params);
     Answer definition(const Value* params);
+    Answer references(const Value* params);
     Answer document_symbol(const Value* params);
     Answer completion(const Value* params);
 
