@@ -259,6 +259,23 @@ TEST(LspDiagnostics, EditingTheModelUnsavedChangesTheArmaturesVerdict) {
                                   [](const auto& codes) { return has(codes, "M602"); }));
 }
 
+TEST(LspDiagnostics, ABufferNotSavedYetIsCheckedInItsPack) {
+    Pack pack("lsp-unsaved");
+    const std::string path = pack.dir.str() + "/assets/mod/armatures/block/new.json";
+    const std::string text =
+        "{\"joints\": {\"lid\": {\"0\": [1.0]}},\n \"clips\": {\"open\": "
+        "{\"joint_clips\": {}, \"events\": {}}}}";
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(real_path(path)), text));
+    Message published = client.diagnostics(uri(real_path(path)));
+    ASSERT_TRUE(published);
+    const std::vector<std::string> codes = testing::codes_of(*published);
+    EXPECT_TRUE(has(codes, "C301"));
+    EXPECT_TRUE(has(codes, "M601"));  // no model `new` in the pack: what Forge would say of it
+    EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 TEST(LspDiagnostics, AWatchedFileChangeOnDiskReChecksThePack) {
     Pack pack("lsp-watched");
     LspClient client;

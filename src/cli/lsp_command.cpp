@@ -2,6 +2,7 @@
 // `armlint check FILE` would do (the nearest armlint.toml, its severity, the file's pack and
 // dependents), with the editor's open buffers read instead of the disk.
 #include <csignal>
+#include <filesystem>
 
 #include "armlint/version.hpp"
 #include "cli/check_settings.hpp"
@@ -16,6 +17,17 @@ namespace {
 RunResult check_for_editor(const lsp::CheckRequest& request) {
     CheckSettings settings;
     settings.paths = {request.path};
+    // A buffer not saved yet has no file: it is checked as `--stdin-filename PATH -` checks it,
+    // as the file at its path would be, in that folder's pack.
+    const std::shared_ptr<const std::string> unsaved =
+        std::filesystem::exists(request.path) || !request.overlays ||
+                !request.overlays->count(request.path)
+            ? nullptr
+            : request.overlays->at(request.path);
+    if (unsaved) {
+        settings.paths = {"-"};
+        settings.stdin_filename = request.path;
+    }
     RunSettings run;
     if (!resolve(settings, run)) {
         // A broken configuration (said on standard error, which editors log): the buffer is
@@ -24,7 +36,7 @@ RunResult check_for_editor(const lsp::CheckRequest& request) {
         run = RunSettings{};
         resolve(settings, run);
     }
-    RunOptions options = run_options(settings, run, nullptr);
+    RunOptions options = run_options(settings, run, unsaved.get());
     options.overlays = request.overlays;
     options.fix = request.fix;
     return run_check(options);

@@ -124,11 +124,12 @@ Answer Session::code_action(const Value* params) {
     if (wanted(only, kFixAll) && fix::has_fixes(verdict->diagnostics, false)) {
         const RunResult fixed = hooks_.check({doc->path, documents_.overlays(), true});
         for (const FileReport& r : fixed.reports) {
-            if (r.origin != FileReport::Origin::file || !r.fixed_text ||
-                std::filesystem::absolute(r.file_path).lexically_normal() != doc->path ||
-                *r.fixed_text == *doc->text) {
-                continue;
-            }
+            // The buffer's own report: its file's, or standard input's when it is not saved.
+            const bool own =
+                r.origin == FileReport::Origin::standard_input ||
+                (r.origin == FileReport::Origin::file &&
+                 std::filesystem::absolute(r.file_path).lexically_normal() == doc->path);
+            if (!own || !r.fixed_text || *r.fixed_text == *doc->text) continue;
             w.StartObject();
             w.Key("title");
             w.String("Fix all armlint safe fixes (as armlint check --fix)");

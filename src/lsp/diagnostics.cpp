@@ -85,8 +85,12 @@ void Session::check_and_publish(const std::string& uri) {
     FileTexts texts(overlays);
     std::set<std::string> published;
     for (const FileReport& report : result.reports) {
-        if (report.origin != FileReport::Origin::file) continue;  // an archive member
-        const std::string path = absolute(report.file_path);
+        if (report.origin == FileReport::Origin::archive_member) continue;  // in a jar
+        // Standard input is the buffer not saved yet; an unreadable file has only its name.
+        const std::string path =
+            report.origin == FileReport::Origin::standard_input
+                ? root->path
+                : absolute(report.file_path.empty() ? report.path : report.file_path);
         const Document* doc = open_at(open, path);
         const IndexedText* text = texts.of(path);
         if (text == nullptr && !report.unreadable) continue;

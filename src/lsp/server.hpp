@@ -15,7 +15,8 @@
 namespace armlint::lsp {
 
 // One `armlint check` of the file at `path` (absolute), with the open buffers as overlays; with
-// `fix`, as `--diff` would run it (each report's fixed_text), changing nothing.
+// `fix`, as `--diff` would run it (each report's fixed_text), changing nothing. A file that is
+// only a buffer (not saved yet) is reported as standard input.
 struct CheckRequest {
     std::string path;
     std::shared_ptr<const Overlays> overlays;
