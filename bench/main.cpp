@@ -1,5 +1,5 @@
 // armlint_bench [--large-mb 100] [--pack-files 2000] [--dir /tmp/armlint-bench] [--runs 3]
-//               [--armlint PATH]
+//               [--armlint PATH] [--only lsp]
 //
 // Generates (or reuses) the inputs, then measures in one run and on the same bytes: the bare
 // RapidJSON SAX pass, armlint's checker in-process and the whole `armlint check` process, and
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "generate.hpp"
+#include "lsp_latency.hpp"
 #include "measure.hpp"
 
 namespace armlint::bench {
@@ -30,12 +31,13 @@ struct Settings {
     std::string dir = "/tmp/armlint-bench";
     int runs = 3;
     std::string armlint = ARMLINT_BINARY;
+    std::string only;  // "lsp": only the language server's re-check latency
 };
 
 [[noreturn]] void usage(const char* message) {
     std::fprintf(stderr,
                  "armlint_bench: %s\nusage: armlint_bench [--large-mb N] [--pack-files N] "
-                 "[--dir DIR] [--runs N] [--armlint PATH]\n",
+                 "[--dir DIR] [--runs N] [--armlint PATH] [--only lsp]\n",
                  message);
     std::exit(2);
 }
@@ -57,6 +59,8 @@ Settings parse(int argc, char** argv) {
             s.runs = std::atoi(value);
         } else if (arg == "--armlint") {
             s.armlint = value;
+        } else if (arg == "--only" && std::string_view(value) == "lsp") {
+            s.only = value;
         } else {
             usage("unknown option");
         }
@@ -119,6 +123,7 @@ bool print_target(std::string_view name, const std::string& measured, std::strin
 
 int run(Settings s) {
     s.dir = std::filesystem::absolute(s.dir).lexically_normal().string();
+    if (s.only == "lsp") return measure_lsp_recheck(s.dir, s.armlint, s.runs) ? 0 : 1;
     fmt::print("armlint_bench: {} CPUs ({}), load average {}\n", sysconf(_SC_NPROCESSORS_ONLN),
                first_line_of("/proc/cpuinfo", "model name"), load_average());
     const double gen_start = now_seconds();
@@ -254,7 +259,8 @@ int run(Settings s) {
                       "<= 5 ms", one.seconds <= 0.005);
     fmt::print("  also: in-process check / bare pass time: large {:.2f}, pack {:.2f}\n",
                large_check.seconds / large_bare.seconds, pack_check.seconds / pack_bare.seconds);
-    fmt::print("{} of 6 targets failed; load average at the end {}\n", failed, load_average());
+    failed += !measure_lsp_recheck(s.dir, bin, s.runs);
+    fmt::print("{} of 7 targets failed; load average at the end {}\n", failed, load_average());
     return failed == 0 ? 0 : 1;
 }
 
