@@ -34,7 +34,7 @@ struct Place {
 // The keys (or values) of a top-level section: `joints` names, `clips` names, `states` values.
 std::vector<std::string> names_in(std::string_view text, std::string_view section, bool keys) {
     std::vector<std::string> out;
-    for (const Token& t : string_tokens(text)) {
+    for (const Token& t : string_tokens(text, 2)) {
         if (t.path.size() == 2 && t.path[0].key == section && t.is_key == keys) {
             out.push_back(t.text);
         }

@@ -92,6 +92,11 @@ void Session::check_and_publish(const std::string& uri) {
                 ? root->path
                 : absolute(report.file_path.empty() ? report.path : report.file_path);
         const Document* doc = open_at(open, path);
+        if (doc != nullptr && doc->uri != uri) {
+            // Another open buffer, edited since this check read it: its own check is pending.
+            const std::optional<Document> current = documents_.find(doc->uri);
+            if (!current || current->text != doc->text) continue;
+        }
         const IndexedText* text = texts.of(path);
         if (text == nullptr && !report.unreadable) continue;
         const std::string file_uri = doc ? doc->uri : uri_of_path(path);

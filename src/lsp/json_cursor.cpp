@@ -216,7 +216,7 @@ Cursor cursor_at(std::string_view text, std::size_t offset) {
         std::vector<PathStep> container = cursor.path;
         if (cursor.on == Cursor::On::key && !container.empty()) container.pop_back();
         cursor.sibling_keys.clear();
-        for (const Token& t : string_tokens(text)) {
+        for (const Token& t : string_tokens(text, container.size() + 1)) {
             if (t.is_key && t.path.size() == container.size() + 1 &&
                 std::equal(container.begin(), container.end(), t.path.begin())) {
                 cursor.sibling_keys.push_back(t.text);
@@ -226,13 +226,13 @@ Cursor cursor_at(std::string_view text, std::size_t offset) {
     return cursor;
 }
 
-std::vector<Token> string_tokens(std::string_view text) {
+std::vector<Token> string_tokens(std::string_view text, std::size_t max_depth) {
     std::vector<Token> tokens;
     scan(
         text,
         [&](const std::vector<Frame>& stack, std::size_t begin, std::size_t end, bool is_string,
             bool is_key) {
-            if (!is_string) return true;
+            if (!is_string || stack.size() > max_depth) return true;
             const std::size_t close = end > begin + 1 && text[end - 1] == '"' ? end - 1 : end;
             tokens.push_back({path_of(stack), is_key, begin, end,
                               decode_string(text.substr(begin + 1, close - begin - 1))});

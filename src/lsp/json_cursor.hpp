@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -38,15 +39,16 @@ struct Cursor {
 
 Cursor cursor_at(std::string_view text, std::size_t offset);
 
-// Every string token of the text with the path to it (keys included, as key steps); for
-// document symbols and references.
+// Every string token of the text with the path to it (keys included, as key steps), down to
+// `max_depth` containers deep (deeper ones are skipped, so a large file's tokens are not all
+// held); for document symbols, completion and references.
 struct Token {
     std::vector<PathStep> path;
     bool is_key = false;
     std::size_t begin = 0, end = 0;
     std::string text;
 };
-std::vector<Token> string_tokens(std::string_view text);
+std::vector<Token> string_tokens(std::string_view text, std::size_t max_depth = SIZE_MAX);
 
 // The bytes of the key (`key`) or the value (else: a scalar, or a container's opening bracket)
 // at `path`, the first one met.

@@ -60,7 +60,7 @@ std::optional<Place> in_state_machine(const std::string& path, std::string_view 
     }
     if (section == "transitions" || section == "start_state") {
         // A state: its entry in `states`.
-        for (const Token& t : string_tokens(text)) {
+        for (const Token& t : string_tokens(text, 2)) {
             if (!t.is_key && t.path.size() == 2 && t.path[0].key == "states" && t.text == c.text) {
                 return Place{path, t.begin, t.end};
             }
@@ -130,7 +130,7 @@ std::vector<Symbol> document_symbols(std::string_view text, FileKind kind) {
     if (kind == FileKind::armature) sections = kArmature;
     if (kind == FileKind::state_machine) sections = kMachine;
     std::vector<Symbol> out;
-    const std::vector<Token> tokens = string_tokens(text);
+    const std::vector<Token> tokens = string_tokens(text, 2);
     for (const Section& s : sections) {
         Symbol section;
         for (const Token& t : tokens) {

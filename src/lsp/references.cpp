@@ -87,7 +87,7 @@ void armature_uses(const std::string& path, std::string_view text, const Cursor&
         (c.path.size() == 2 && c.path[0].key == "joints") ||
         (c.path.size() == 4 && c.path[0].key == "clips" && c.path[2].key == "joint_clips");
     if (joint) {
-        for (const Token& t : string_tokens(text)) {
+        for (const Token& t : string_tokens(text, 4)) {
             if (!t.is_key || t.text != c.text) continue;
             const bool declares = t.path.size() == 2 && t.path[0].key == "joints";
             const bool use =

@@ -76,7 +76,7 @@ std::optional<std::string> clip_reference_hover(const std::string& asm_path, con
         return "The armature `" + shown + "` has no clip `" + clip + "`.";
     }
     std::string joints;
-    for (const Token& t : string_tokens(*text)) {
+    for (const Token& t : string_tokens(*text, 4)) {
         if (t.is_key && t.path.size() == 4 && t.path[1].key == clip &&
             t.path[2].key == "joint_clips") {
             joints += (joints.empty() ? "" : ", ") + ("`" + t.text + "`");
