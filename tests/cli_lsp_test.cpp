@@ -599,6 +599,35 @@ TEST(LspHover, OnAJointClipTheValuesArmlintSampleGives) {
     }
 }
 
+TEST(LspHostile, ACancelledRequestThatWaitsInLineIsAnsweredAsCancelled) {
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    // Requests whose answers fill the server's output pipe, which this test does not read yet:
+    // the server's dispatching thread waits on it, its reading thread goes on.
+    constexpr int kFillers = 3000;
+    for (int id = 100; id < 100 + kFillers; ++id) {
+        client.send_without_reading(R"({"jsonrpc":"2.0","id":)" + std::to_string(id) +
+                                    R"(,"method":"no/such"})");
+    }
+    client.send_without_reading(
+        R"({"jsonrpc":"2.0","id":9999,"method":"textDocument/hover","params":{}})");
+    client.send_without_reading(
+        R"({"jsonrpc":"2.0","method":"$/cancelRequest","params":{"id":9999}})");
+    // More than the input pipe holds: written only once the reader has read (and parsed) the
+    // cancellation before it.
+    client.send_without_reading(R"({"jsonrpc":"2.0","method":"$/padding","params":")" +
+                                std::string(256 * 1024, 'x') + "\"}");
+    Message last_filler = client.response(100 + kFillers - 1);
+    ASSERT_TRUE(last_filler);
+    EXPECT_EQ((*last_filler)["error"]["code"].GetInt(), -32601);
+    Message cancelled = client.response(9999);
+    ASSERT_TRUE(cancelled);
+    EXPECT_EQ((*cancelled)["error"]["code"].GetInt(), -32800);
+    Message down = client.response(client.request("shutdown", "null"));
+    ASSERT_TRUE(down);
+    EXPECT_TRUE((*down)["result"].IsNull());
+}
+
 TEST(LspHostile, AHundredMegabyteBufferIsCheckedAndSupersededWhileTheServerAnswers) {
     Pack pack("lsp-huge");
     LspClient client;

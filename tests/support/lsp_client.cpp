@@ -66,6 +66,16 @@ void LspClient::send(const std::string& json) {
     send_raw("Content-Length: " + std::to_string(json.size()) + "\r\n\r\n" + json);
 }
 
+void LspClient::send_without_reading(const std::string& json) {
+    const std::string message =
+        "Content-Length: " + std::to_string(json.size()) + "\r\n\r\n" + json;
+    for (std::size_t done = 0; done < message.size() && in_ >= 0;) {
+        const ssize_t n = write(in_, message.data() + done, message.size() - done);
+        if (n <= 0) return;
+        done += static_cast<std::size_t>(n);
+    }
+}
+
 void LspClient::notify(const std::string& method, const std::string& params) {
     send(R"({"jsonrpc":"2.0","method":)" + json_string(method) + R"(,"params":)" + params + "}");
 }

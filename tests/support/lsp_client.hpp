@@ -28,6 +28,9 @@ class LspClient {
 
     void send_raw(std::string_view bytes);
     void send(const std::string& json);  // framed
+    // Writes without reading the server's output meanwhile: once the server's output pipe is
+    // full, it waits to write while its reading thread still takes this in.
+    void send_without_reading(const std::string& json);
     void notify(const std::string& method, const std::string& params);
     int request(const std::string& method, const std::string& params);  // returns the id
     // The next message (oldest first, of those not taken yet) for which `wanted` holds; null
