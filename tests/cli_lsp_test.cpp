@@ -425,6 +425,56 @@ TEST(LspCodeActions, QuickfixesAndFixAllMakeWhatFixMakes) {
     EXPECT_EQ(read_file(pack.armature), kArmature);  // the server never writes files
 }
 
+TEST(LspCodeActions, AnUnsafeFixIsOfferedAsSuchAndLeftOutOfFixAll) {
+    Pack pack("lsp-unsafe");
+    const std::string text =
+        "{\"joints\": {\"lid\": {\"0\": [2]}},\n \"clips\": {\"open\": {\"loop\": true, "
+        "\"joint_clips\": {\"lid\": [{\"variable\": \"angle\", \"type\": \"uniform\", "
+        "\"interpolation\": \"linear\", \"samples\": [0, 90]}, {\"variable\": \"axis_x\", "
+        "\"type\": \"uniform\", \"interpolation\": \"nearest\", \"samples\": [1]}]}, "
+        "\"events\": {}}}}";
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), text));
+    Message published = diagnostics_where(client, uri(pack.armature),
+                                          [](const auto& codes) { return has(codes, "J207"); });
+    ASSERT_TRUE(published);
+    const auto& start = (*diagnostic_with(*published, "J207"))["range"]["start"];
+    Message actions = client.response(client.request(
+        "textDocument/codeAction", code_action_params(uri(pack.armature), start["line"].GetInt(),
+                                                      start["character"].GetInt())));
+    ASSERT_TRUE(actions);
+    ASSERT_EQ((*actions)["result"].Size(), 1u);  // no fix-all: it applies safe fixes only
+    const auto& action = (*actions)["result"][0];
+    EXPECT_EQ(std::string(action["kind"].GetString()), "quickfix");
+    EXPECT_FALSE(action["isPreferred"].GetBool());
+    EXPECT_NE(std::string(action["title"].GetString()).find("unsafe"), std::string::npos);
+    EXPECT_EQ(
+        apply_edits(text, action["edit"]["changes"][uri(pack.armature).c_str()]).substr(0, 33),
+        "{\"joints\": {\"lid\": {\"0\": [1.0]}},");
+}
+
+TEST(LspDiagnostics, SavingChecksAgainAndMalformedNotificationsAreLogged) {
+    Pack pack("lsp-save");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    ASSERT_TRUE(client.diagnostics(uri(pack.armature)));
+    client.notify("textDocument/didSave",
+                  R"({"textDocument": {"uri": )" + testing::json_string(uri(pack.armature)) + "}}");
+    Message again = client.diagnostics(uri(pack.armature));
+    ASSERT_TRUE(again);
+    EXPECT_TRUE(has(testing::codes_of(*again), "C301"));
+    client.notify("textDocument/didChange", R"({"textDocument": {"uri": 1}})");
+    Message logged = client.wait_for([](const rapidjson::Document& m) {
+        return m.HasMember("method") &&
+               std::string_view(m["method"].GetString()) == "window/logMessage";
+    });
+    ASSERT_TRUE(logged);
+    EXPECT_NE(std::string((*logged)["params"]["message"].GetString()).find("didChange without"),
+              std::string::npos);
+}
+
 TEST(LspHover, OnADiagnosticTheRulesFullText) {
     Pack pack("lsp-hover");
     LspClient client;
