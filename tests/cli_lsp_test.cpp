@@ -308,6 +308,24 @@ TEST(LspDiagnostics, TheConfigurationOfTheFilesFolderApplies) {
     EXPECT_EQ((*unused)["tags"][0].GetInt(), 1);  // unnecessary
 }
 
+TEST(LspDiagnostics, ABrokenConfigurationIsSaidAndTheDefaultsApply) {
+    Pack pack("lsp-bad-config");
+    pack.dir.write("armlint.toml", "severity = 3\n");
+    LspClient client;
+    ASSERT_TRUE(client.initialize());
+    client.notify("textDocument/didOpen", testing::open_params(uri(pack.armature), kArmature));
+    Message shown = client.wait_for([](const rapidjson::Document& m) {
+        return m.HasMember("method") &&
+               std::string_view(m["method"].GetString()) == "window/showMessage";
+    });
+    ASSERT_TRUE(shown);
+    const std::string message = (*shown)["params"]["message"].GetString();
+    EXPECT_NE(message.find("armlint.toml:1:"), std::string::npos) << message;
+    Message published = client.diagnostics(uri(pack.armature));
+    ASSERT_TRUE(published);
+    EXPECT_TRUE(has(testing::codes_of(*published), "M602"));  // checked all the same
+}
+
 TEST(LspDiagnostics, ANewerVersionSupersedesTheOlderOnesCheck) {
     Pack pack("lsp-versions");
     LspClient client;

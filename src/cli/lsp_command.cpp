@@ -14,7 +14,21 @@ namespace armlint::cli {
 
 namespace {
 
-RunResult check_for_editor(const lsp::CheckRequest& request) {
+// Why the configuration a check with these settings reads cannot be used; empty when it can.
+std::string configuration_problem(const CheckSettings& settings) {
+    const ConfigSearch search = find_config(config_start(settings.paths, settings.stdin_filename));
+    if (!search.error.empty()) return search.error;
+    if (!search.path) return {};
+    Config config;
+    std::vector<ConfigError> errors;
+    if (load_config(*search.path, config, errors)) return {};
+    std::string problem;
+    for (const ConfigError& e : errors)
+        problem += e.format() + "\n";
+    return problem;
+}
+
+lsp::EditorCheck check_for_editor(const lsp::CheckRequest& request) {
     CheckSettings settings;
     settings.paths = {request.path};
     // A buffer not saved yet has no file: it is checked as `--stdin-filename PATH -` checks it,
@@ -28,10 +42,13 @@ RunResult check_for_editor(const lsp::CheckRequest& request) {
         settings.paths = {"-"};
         settings.stdin_filename = request.path;
     }
+    // A broken configuration is said (window/showMessage) and the buffer still checked, with
+    // the defaults, rather than not at all.
+    lsp::EditorCheck check;
+    check.configuration_problem = configuration_problem(settings);
+    settings.no_config = !check.configuration_problem.empty();
     RunSettings run;
     if (!resolve(settings, run)) {
-        // A broken configuration (said on standard error, which editors log): the buffer is
-        // still checked, with the defaults, rather than not at all.
         settings.no_config = true;
         run = RunSettings{};
         resolve(settings, run);
@@ -39,7 +56,8 @@ RunResult check_for_editor(const lsp::CheckRequest& request) {
     RunOptions options = run_options(settings, run, unsaved.get());
     options.overlays = request.overlays;
     options.fix = request.fix;
-    return run_check(options);
+    check.result = run_check(options);
+    return check;
 }
 
 }  // namespace

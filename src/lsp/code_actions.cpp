@@ -122,7 +122,7 @@ Answer Session::code_action(const Value* params) {
         write_quickfix(w, d, std::string(*uri), text, texts);
     }
     if (wanted(only, kFixAll) && fix::has_fixes(verdict->diagnostics, false)) {
-        const RunResult fixed = hooks_.check({doc->path, documents_.overlays(), true});
+        const RunResult fixed = hooks_.check({doc->path, documents_.overlays(), true}).result;
         for (const FileReport& r : fixed.reports) {
             // The buffer's own report: its file's, or standard input's when it is not saved.
             const bool own =

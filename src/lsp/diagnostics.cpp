@@ -64,6 +64,25 @@ void Session::publish(const std::string& uri, std::int64_t version,
                       params + R"(,"diagnostics":)" + diagnostics + "}");
 }
 
+void Session::tell_configuration_problem(const std::string& problem) {
+    // Once per problem, not once per keystroke.
+    if (problem == configuration_problem_) return;
+    configuration_problem_ = problem;
+    if (problem.empty()) return;
+    rapidjson::StringBuffer buffer;
+    JsonWriter w(buffer);
+    w.StartObject();
+    w.Key("type");
+    w.Int(2);  // warning
+    w.Key("message");
+    write_string(w,
+                 "armlint: the configuration cannot be used, files are checked with the "
+                 "defaults:\n" +
+                     problem);
+    w.EndObject();
+    transport_.notify("window/showMessage", {buffer.GetString(), buffer.GetSize()});
+}
+
 void Session::check_and_publish(const std::string& uri) {
     const std::vector<Document> open = documents_.all();
     const Document* root = nullptr;
@@ -74,7 +93,9 @@ void Session::check_and_publish(const std::string& uri) {
     const std::shared_ptr<const Overlays> overlays = overlays_of(open);
     RunResult result;
     try {
-        result = hooks_.check({root->path, overlays, false});
+        EditorCheck check = hooks_.check({root->path, overlays, false});
+        result = std::move(check.result);
+        tell_configuration_problem(check.configuration_problem);
     } catch (const std::exception& e) {
         return log("armlint could not check " + root->path + ": " + e.what());
     }

@@ -23,9 +23,16 @@ struct CheckRequest {
     bool fix = false;
 };
 
+// A check's result, and why the file's configuration could not be used (the check then ran
+// with the defaults); empty when it could.
+struct EditorCheck {
+    RunResult result;
+    std::string configuration_problem;
+};
+
 struct Hooks {
     // Called from two threads at once (diagnostics, and code actions): must be thread-safe.
-    std::function<RunResult(const CheckRequest&)> check;
+    std::function<EditorCheck(const CheckRequest&)> check;
     std::function<std::string(RuleId)> explain;  // `armlint explain`'s text of a rule
     std::string version;                         // serverInfo.version
 };

@@ -64,6 +64,7 @@ class Session {
     // The checking thread's job: check `uri`, publish its diagnostics and its dependents'.
     void check_and_publish(const std::string& uri);
     void publish(const std::string& uri, std::int64_t version, const std::string& diagnostics);
+    void tell_configuration_problem(const std::string& problem);  // window/showMessage
 
     const Hooks& hooks_;
     Transport& transport_;
@@ -75,6 +76,7 @@ class Session {
     bool initialized_ = false;
     bool shutdown_ = false;
     bool watch_registration_ = false;      // the client registers file watchers we ask for
+    std::string configuration_problem_;    // the last one shown (the checking thread's)
     std::unique_ptr<CheckWorker> worker_;  // last: its thread uses the members above
 };
 
