@@ -83,6 +83,39 @@ void Session::tell_configuration_problem(const std::string& problem) {
     transport_.notify("window/showMessage", {buffer.GetString(), buffer.GetSize()});
 }
 
+std::optional<std::string> Session::publish_report(const FileReport& report, const Document& root,
+                                                   const std::vector<Document>& open,
+                                                   FileTexts& texts) {
+    if (report.origin == FileReport::Origin::archive_member) return std::nullopt;  // in a jar
+    // Standard input is the buffer not saved yet; an unreadable file has only its name.
+    const std::string path =
+        report.origin == FileReport::Origin::standard_input
+            ? root.path
+            : absolute(report.file_path.empty() ? report.path : report.file_path);
+    const Document* doc = open_at(open, path);
+    if (doc != nullptr && doc->uri != root.uri) {
+        // Another open buffer, edited since this check read it: its own check is pending.
+        const std::optional<Document> current = documents_.find(doc->uri);
+        if (!current || current->text != doc->text) return std::nullopt;
+    }
+    const IndexedText* text = texts.of(path);
+    if (text == nullptr && !report.unreadable) return std::nullopt;
+    const std::string uri = doc ? doc->uri : uri_of_path(path);
+    if (doc != nullptr) {
+        // Kept for the requests (only open documents get them), before the client can ask
+        // about what it is sent.
+        auto verdict = std::make_shared<Verdict>();
+        verdict->version = doc->version;
+        verdict->text = doc->text;
+        verdict->diagnostics = report.diagnostics;
+        verdicts_.set(uri, std::move(verdict));
+    }
+    static const IndexedText kEmpty(std::make_shared<const std::string>());
+    publish(uri, doc ? doc->version : -1,
+            diagnostics_json(report, uri, text ? *text : kEmpty, texts));
+    return uri;
+}
+
 void Session::check_and_publish(const std::string& uri) {
     const std::vector<Document> open = documents_.all();
     const Document* root = nullptr;
@@ -106,34 +139,7 @@ void Session::check_and_publish(const std::string& uri) {
     FileTexts texts(overlays);
     std::set<std::string> published;
     for (const FileReport& report : result.reports) {
-        if (report.origin == FileReport::Origin::archive_member) continue;  // in a jar
-        // Standard input is the buffer not saved yet; an unreadable file has only its name.
-        const std::string path =
-            report.origin == FileReport::Origin::standard_input
-                ? root->path
-                : absolute(report.file_path.empty() ? report.path : report.file_path);
-        const Document* doc = open_at(open, path);
-        if (doc != nullptr && doc->uri != uri) {
-            // Another open buffer, edited since this check read it: its own check is pending.
-            const std::optional<Document> current = documents_.find(doc->uri);
-            if (!current || current->text != doc->text) continue;
-        }
-        const IndexedText* text = texts.of(path);
-        if (text == nullptr && !report.unreadable) continue;
-        const std::string file_uri = doc ? doc->uri : uri_of_path(path);
-        if (doc != nullptr) {
-            // Kept for the requests (only open documents get them), before the client can
-            // ask about what it is sent.
-            auto verdict = std::make_shared<Verdict>();
-            verdict->version = doc->version;
-            verdict->text = doc->text;
-            verdict->diagnostics = report.diagnostics;
-            verdicts_.set(file_uri, std::move(verdict));
-        }
-        static const IndexedText kEmpty(std::make_shared<const std::string>());
-        publish(file_uri, doc ? doc->version : -1,
-                diagnostics_json(report, file_uri, text ? *text : kEmpty, texts));
-        published.insert(file_uri);
+        if (auto file_uri = publish_report(report, *root, open, texts)) published.insert(*file_uri);
     }
     if (!published.count(uri)) {
         // Not an animation file (a blockstate, a texture's .json): nothing to say about it.

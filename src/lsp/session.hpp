@@ -10,6 +10,7 @@
 
 #include "lsp/check_worker.hpp"
 #include "lsp/documents.hpp"
+#include "lsp/file_texts.hpp"
 #include "lsp/json.hpp"
 #include "lsp/server.hpp"
 #include "lsp/transport.hpp"
@@ -63,6 +64,10 @@ class Session {
 
     // The checking thread's job: check `uri`, publish its diagnostics and its dependents'.
     void check_and_publish(const std::string& uri);
+    // One report of that check published; its URI, or none when it is not (a jar's member,
+    // another buffer edited since).
+    std::optional<std::string> publish_report(const FileReport& report, const Document& root,
+                                              const std::vector<Document>& open, FileTexts& texts);
     void publish(const std::string& uri, std::int64_t version, const std::string& diagnostics);
     void tell_configuration_problem(const std::string& problem);  // window/showMessage
 
