@@ -204,6 +204,41 @@ TEST(LspDiagnostics, TheCliDiagnosticsOfTheOpenBuffer) {
     const auto& related = (*diagnostic_with(*published, "M602"))["relatedInformation"];
     ASSERT_GE(related.Size(), 1u);
     EXPECT_EQ(std::string(related[0]["location"]["uri"].GetString()), uri(pack.model));
+    const auto& cli_related = (*cli.at("M602"))["related"][0];
+    ASSERT_TRUE(cli_related.HasMember("line"));
+    EXPECT_EQ(related[0]["location"]["range"]["start"]["line"].GetInt(),
+              cli_related["line"].GetInt() - 1);
+    EXPECT_EQ(related[0]["location"]["range"]["start"]["character"].GetInt(),
+              cli_related["column"].GetInt() - 1);
+    EXPECT_EQ(std::string(related[0]["message"].GetString()), cli_related["message"].GetString());
+}
+
+TEST(Lsp, FileWatchersAreAskedForWhenTheClientRegistersThem) {
+    LspClient client;
+    const int id = client.request(
+        "initialize",
+        R"({"processId":null,"rootUri":null,"capabilities":{"workspace":{"didChangeWatchedFiles":{"dynamicRegistration":true}}}})");
+    ASSERT_TRUE(client.response(id));
+    client.notify("initialized", "{}");
+    Message registration = client.wait_for([](const rapidjson::Document& m) {
+        return m.HasMember("method") &&
+               std::string_view(m["method"].GetString()) == "client/registerCapability";
+    });
+    ASSERT_TRUE(registration);
+    const auto& r = (*registration)["params"]["registrations"][0];
+    EXPECT_EQ(std::string(r["method"].GetString()), "workspace/didChangeWatchedFiles");
+    EXPECT_EQ(std::string(r["registerOptions"]["watchers"][0]["globPattern"].GetString()),
+              "**/*.json");
+    // The client's answer is a response, not a request: nothing comes back for it.
+    client.send(R"({"jsonrpc":"2.0","id":)" +
+                testing::json_string((*registration)["id"].GetString()) + R"(,"result":null})");
+    Message down = client.response(client.request("shutdown", "null"));
+    ASSERT_TRUE(down);
+    EXPECT_TRUE((*down)["result"].IsNull());
+    client.notify("exit", "null");
+    EXPECT_EQ(client.finish(), 0);
+    // The answers to initialize and shutdown, and the registration: no error for the response.
+    EXPECT_EQ(client.messages_read(), 3u);
 }
 
 TEST(LspDiagnostics, PositionsAreUtf16AndTheBufferWinsOverTheDisk) {
