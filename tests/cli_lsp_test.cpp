@@ -756,18 +756,16 @@ TEST(LspHostile, AHundredMegabyteBufferIsCheckedAndSupersededWhileTheServerAnswe
     Message hover = client.response(
         client.request("textDocument/hover", testing::position_params(uri(pack.armature), 0, 0)));
     ASSERT_TRUE(hover);  // answered, whatever the check is doing
-    Message last = diagnostics_where(client, uri(pack.armature),
-                                     [](const auto& codes) { return has(codes, "C301"); });
-    ASSERT_TRUE(last);
-    EXPECT_EQ((*last)["params"]["version"].GetInt(), 2);
-    ASSERT_TRUE(client.response(client.request("shutdown", "null")));
+    ASSERT_TRUE(client.response(client.request("shutdown", "null")));  // every verdict is out
     client.notify("exit", "null");
-    // No verdict of the 100 MB version came after the newer one's (read to the end).
-    const Message late = client.wait_for([](const rapidjson::Document& m) {
-        return m.HasMember("method") && m["params"].HasMember("version") &&
-               m["params"]["version"].GetInt() == 1;
-    });
-    EXPECT_EQ(late, nullptr);
+    // The armature's verdicts in the order they came (read to the end): the newer version's
+    // last, and none of the 100 MB version after it.
+    std::vector<int> versions;
+    while (Message m = client.diagnostics(uri(pack.armature)))
+        versions.push_back((*m)["params"]["version"].GetInt());
+    ASSERT_FALSE(versions.empty());
+    EXPECT_EQ(versions.back(), 2);
+    EXPECT_EQ(std::count(versions.begin(), versions.end(), 2), 1);
     EXPECT_EQ(client.finish(), 0);
 }
 
