@@ -292,6 +292,17 @@ TEST(LspDiagnostics, EditingTheModelUnsavedChangesTheArmaturesVerdict) {
                                                 testing::json_string(model_with(1)) + "}]}");
     ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
                                   [](const auto& codes) { return has(codes, "M602"); }));
+    // Unsaved elements again, then the model closed without saving: the disk's model counts.
+    client.notify("textDocument/didChange", R"({"textDocument": {"uri": )" +
+                                                testing::json_string(uri(pack.model)) +
+                                                R"(, "version": 4}, "contentChanges": [{"text": )" +
+                                                testing::json_string(model_with(3)) + "}]}");
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return !has(codes, "M602"); }));
+    client.notify("textDocument/didClose",
+                  R"({"textDocument": {"uri": )" + testing::json_string(uri(pack.model)) + "}}");
+    ASSERT_TRUE(diagnostics_where(client, uri(pack.armature),
+                                  [](const auto& codes) { return has(codes, "M602"); }));
 }
 
 TEST(LspDiagnostics, ABufferNotSavedYetIsCheckedInItsPack) {
