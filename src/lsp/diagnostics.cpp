@@ -105,7 +105,6 @@ std::optional<std::string> Session::publish_report(const FileReport& report, con
         // Kept for the requests (only open documents get them), before the client can ask
         // about what it is sent.
         auto verdict = std::make_shared<Verdict>();
-        verdict->version = doc->version;
         verdict->text = doc->text;
         verdict->diagnostics = report.diagnostics;
         verdicts_.set(uri, std::move(verdict));

@@ -27,7 +27,6 @@ class LineIndex {
     // The byte offset of a position; a character past its line's end is the line's end (before
     // its '\r\n'), a line past the last is the end of the text, as the protocol asks.
     std::size_t offset(LspPosition position) const;
-    std::size_t line_count() const { return starts_.size(); }
 
   private:
     std::size_t line_end(std::size_t line) const;  // before '\r\n' or '\n'

@@ -2,7 +2,6 @@
 // hover): the diagnostics with their fixes, and the text they were found in.
 #pragma once
 
-#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -15,7 +14,6 @@
 namespace armlint::lsp {
 
 struct Verdict {
-    std::int64_t version = -1;  // of the open document checked; -1: the file on disk
     std::shared_ptr<const std::string> text;
     std::vector<Diagnostic> diagnostics;
 };

@@ -43,7 +43,6 @@ class LspClient {
     Message initialize(const std::string& root_uri = "");
     // Closes the server's input, reads to its end; the exit status (-1: killed).
     int finish();
-    const std::string& stderr_text() const { return err_; }
     std::size_t messages_read() const { return seen_; }
 
   private:
@@ -52,7 +51,7 @@ class LspClient {
     pid_t pid_ = -1;
     int in_ = -1, out_ = -1, err_fd_ = -1;
     std::string buffer_;
-    std::string err_;
+    std::string err_;  // the server's standard error, read so that its pipe never fills
     std::vector<Message> pending_;
     std::size_t seen_ = 0;
     int next_id_ = 1;
