@@ -1,5 +1,5 @@
 // armlint_bench [--large-mb 100] [--pack-files 2000] [--dir /tmp/armlint-bench] [--runs 3]
-//               [--armlint PATH] [--hello PATH] [--rows all|startup|sample]
+//               [--armlint PATH] [--hello PATH] [--rows all|startup|sample|lsp]
 //
 // Generates (or reuses) the inputs, then measures in one run and on the same bytes: the bare
 // RapidJSON SAX pass, armlint's checker in-process and the whole `armlint check` process, and
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "generate.hpp"
+#include "lsp_latency.hpp"
 #include "measure.hpp"
 #include "startup.hpp"
 #include "stream.hpp"
@@ -35,12 +36,13 @@ struct Settings {
     std::string hello = ARMLINT_HELLO;  // the hello-world reference (hello.cpp)
     bool startup_only = false;          // --rows startup: the start-up rows alone
     bool sample_only = false;           // --rows sample: the sample and plot rows (stream.hpp)
+    bool lsp_only = false;  // --rows lsp: the language server's re-check latency (lsp_latency.hpp)
 };
 
 [[noreturn]] void usage(const char* message) {
     std::fprintf(stderr,
                  "armlint_bench: %s\nusage: armlint_bench [--large-mb N] [--pack-files N] "
-                 "[--dir DIR] [--runs N] [--armlint PATH] [--hello PATH] [--rows all|startup|sample]\n",
+                 "[--dir DIR] [--runs N] [--armlint PATH] [--hello PATH] [--rows all|startup|sample|lsp]\n",
                  message);
     std::exit(2);
 }
@@ -66,9 +68,10 @@ Settings parse(int argc, char** argv) {
             s.hello = value;
         } else if (arg == "--rows") {
             const std::string_view rows = value;
-            if (rows != "all" && rows != "startup" && rows != "sample") {
-                usage("--rows is all, startup or sample");
+            if (rows != "all" && rows != "startup" && rows != "sample" && rows != "lsp") {
+                usage("--rows is all, startup, sample or lsp");
             }
+            s.lsp_only = rows == "lsp";
             s.startup_only = rows == "startup";
             s.sample_only = rows == "sample";
         } else {
@@ -257,6 +260,7 @@ int run(Settings s) {
     s.dir = std::filesystem::absolute(s.dir).lexically_normal().string();
     fmt::print("armlint_bench: {} CPUs ({}), load average {}\n", sysconf(_SC_NPROCESSORS_ONLN),
                first_line_of("/proc/cpuinfo", "model name"), load_average());
+    if (s.lsp_only) return measure_lsp_recheck(s.dir, s.armlint, s.runs) ? 0 : 1;
     if (s.sample_only) {
         const int failed = run_stream_rows(s.armlint, s.dir + "/stream", s.runs);
         fmt::print("{} of {} targets failed; load average at the end {}\n", failed, kStreamTargets,
@@ -304,12 +308,16 @@ int run(Settings s) {
     }
 
     fmt::print("\n  {:<44} {:>12} {:>10}   result\n", "target", "measured", "target");
-    const int failed = (s.startup_only ? 0 : throughput_targets(t)) + startup_targets(up);
-    const int targets = s.startup_only ? 3 : 8;
+    int failed = (s.startup_only ? 0 : throughput_targets(t)) + startup_targets(up);
+    int targets = s.startup_only ? 3 : 8;
     if (!s.startup_only) {
         fmt::print("  also: in-process check / bare pass time: large {:.2f}, pack {:.2f}\n",
                    t.large_check.seconds / t.large_bare.seconds,
                    t.pack_check.seconds / t.pack_bare.seconds);
+        // The streaming and editor rows too, so that one run shows every target.
+        failed += run_stream_rows(s.armlint, s.dir + "/stream", s.runs);
+        failed += !measure_lsp_recheck(s.dir, s.armlint, s.runs);
+        targets += kStreamTargets + 1;
     }
     fmt::print("{} of {} targets failed; load average at the end {}\n", failed, targets,
                load_average());

@@ -37,6 +37,7 @@ Runner add_help_command(Parser& parser);
 // The build also runs these two, to make the man page and the completion scripts.
 Runner add_man_command(Parser& parser);
 Runner add_completion_command(Parser& parser);
+Runner add_lsp_command(Parser& parser);
 // After every command is added: `armlint help`'s COMMAND lists them (the list is the app's).
 void name_help_topics(Parser& parser);
 

@@ -24,6 +24,7 @@ constexpr CommandEntry kCommands[] = {
     {"schema", add_schema_command},   {"plot", add_plot_command},
     {"preview", add_preview_command}, {"help", add_help_command, true},
     {"man", add_man_command, true},   {"completion", add_completion_command, true},
+    {"lsp", add_lsp_command},
 };
 
 // The command whose options alone the command line needs: the one it names first, unless that
