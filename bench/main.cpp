@@ -40,10 +40,11 @@ struct Settings {
 };
 
 [[noreturn]] void usage(const char* message) {
-    std::fprintf(stderr,
-                 "armlint_bench: %s\nusage: armlint_bench [--large-mb N] [--pack-files N] "
-                 "[--dir DIR] [--runs N] [--armlint PATH] [--hello PATH] [--rows all|startup|sample|lsp]\n",
-                 message);
+    std::fprintf(
+        stderr,
+        "armlint_bench: %s\nusage: armlint_bench [--large-mb N] [--pack-files N] "
+        "[--dir DIR] [--runs N] [--armlint PATH] [--hello PATH] [--rows all|startup|sample|lsp]\n",
+        message);
     std::exit(2);
 }
 

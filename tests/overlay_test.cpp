@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 #include "pack/pipeline.hpp"
 #include "support/temp_dir.hpp"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 #include "lsp/positions.hpp"
 
 namespace armlint::lsp {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 #include "lsp/positions.hpp"
 
 namespace armlint::lsp {

@@ -1,10 +1,10 @@
 #include "lsp/grammar_path.hpp"
 
 #include "armlint/armature_grammar.hpp"
-#include "armlint/model_grammar.hpp"
 #include "armlint/source.hpp"
-#include "armlint/state_machine_grammar.hpp"
+#include "kinds/model/grammar.hpp"
 #include "kinds/sniff_kind.hpp"
+#include "kinds/state_machine/grammar.hpp"
 
 namespace armlint::lsp {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "armlint/rules.hpp"
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 #include "pack/pipeline.hpp"
 
 namespace armlint::lsp {

@@ -18,7 +18,7 @@
 #include "armlint/diagnostic.hpp"
 #include "armlint/grammar.hpp"
 #include "armlint/sink.hpp"
-#include "armlint/source_manager.hpp"
+#include "core/source_manager.hpp"
 #include "pack/discover.hpp"
 
 namespace armlint {
