@@ -90,14 +90,20 @@ void shrink_before_fork() {
     malloc_trim(0);
 }
 
-}  // namespace
-
-ProcessResult run_process(const std::vector<std::string>& argv, const std::string& cwd,
-                          bool hide_stderr) {
+// execv's argument list for `argv` (pointers into its strings, ending with nullptr).
+std::vector<char*> exec_args(const std::vector<std::string>& argv) {
     std::vector<char*> args;
     for (const std::string& a : argv)
         args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
+    return args;
+}
+
+}  // namespace
+
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& cwd,
+                          bool hide_stderr) {
+    std::vector<char*> args = exec_args(argv);
     shrink_before_fork();
     const double start = now_seconds();
     const pid_t pid = fork();
@@ -117,10 +123,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
 
 ProcessResult run_until_lines(const std::vector<std::string>& argv, const std::string& cwd,
                               int lines) {
-    std::vector<char*> args;
-    for (const std::string& a : argv)
-        args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
+    std::vector<char*> args = exec_args(argv);
     int out[2];
     if (pipe(out) != 0) return {};
     shrink_before_fork();

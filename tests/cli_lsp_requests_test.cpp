@@ -16,18 +16,7 @@
 namespace armlint {
 namespace {
 
-using testing::apply_edits;
-using testing::code_action_params;
-using testing::diagnostic_with;
-using testing::diagnostics_where;
-using testing::has;
-using testing::kArmature;
-using testing::LspClient;
-using testing::Message;
-using testing::model_with;
-using testing::Pack;
-using testing::read_file;
-using testing::uri;
+using namespace testing;  // the LSP test driver and the sample pack (tests/support)
 
 TEST(LspCodeActions, QuickfixesAndFixAllMakeWhatFixMakes) {
     Pack pack("lsp-actions");
