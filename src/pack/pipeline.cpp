@@ -42,6 +42,7 @@ class Run {
         for (Input& file : result.discovery.context)
             index_.add(file.id, file.kind, file.path);
         result.discovery.context.clear();
+        read_models_ahead(batch);
         check_all(sources_, options_, batch);  // phase 1
         for (TrackedFile* c : batch)
             index_facts(*c);
@@ -59,7 +60,7 @@ class Run {
                 summary_.skipped += c->input.named;
                 continue;
             }
-            if (c->quiet) continue;
+            if (c->quiet || c->speculative) continue;
             if (!c->reported && c->check && c->check->sink.kept_count() == 0) {
                 // A model read for the pack rules, clean once fixed: its fixes still count.
                 if (c->fixed)
@@ -97,7 +98,7 @@ class Run {
     void index_facts(TrackedFile& c) {
         if (!c.check) return;
         const FileFacts& facts = c.check->facts;
-        if (!c.quiet) count(facts.kind);
+        if (!c.quiet && !c.speculative) count(facts.kind);
         if (pack::PackEntry* e = index_.add(c.input.id, c.input.kind, c.input.path)) {
             e->facts = &facts;
             e->quiet = c.quiet;
@@ -105,6 +106,39 @@ class Run {
     }
 
     void count(FileKind kind) { ++summary_.read[static_cast<std::size_t>(kind)]; }
+
+    // Phase 1 reads, beside each armature of a kind folder, the model of the same name: the
+    // model rules will nearly always ask for it, and reading both in one parallel batch keeps
+    // the cores busy where a second batch after the first would leave them waiting. (Not with
+    // --fix: a model is fixed only when the rules ask for it.)
+    void read_models_ahead(std::vector<TrackedFile*>& batch) {
+        if (options_.fix) return;
+        const std::size_t inputs = batch.size();
+        for (std::size_t i = 0; i < inputs; ++i) {
+            const Input& input = batch[i]->input;
+            if (input.kind != FileKind::armature || input.placement != Placement::kind_folder) {
+                continue;
+            }
+            pack::PackEntry* e = index_.add(input.id, input.kind, input.path);
+            if (e == nullptr) continue;
+            pack::PackEntry* m = index_.find(e->tree, "models", e->asset.location);
+            if (m == nullptr || checked_.count(m->id)) continue;
+            TrackedFile& c =
+                add({m->id, FileKind::block_model, sources_.display(m->id), sources_.path(m->id)},
+                    false);
+            c.speculative = true;
+            batch.push_back(&c);
+        }
+    }
+
+    // A model read ahead that the rules now ask for: from here on it is like one they read.
+    bool claim(FileId id) {
+        auto it = checked_.find(id);
+        if (it == checked_.end() || !it->second->speculative) return false;
+        it->second->speculative = false;
+        if (it->second->check) count(it->second->check->facts.kind);
+        return true;
+    }
 
     // A named file brings its pack: the files whose verdict depends on it are checked and
     // reported with it (pack/dependents.hpp), the rest of the pack is read quietly, as needed.
@@ -225,9 +259,14 @@ class Run {
         }
         for (int generation = 0; !wanted.empty() && generation < 64; ++generation) {
             std::vector<TrackedFile*> batch;
+            std::vector<TrackedFile*> claimed;  // read ahead: their parents are wanted too
             for (pack::PackEntry* m : wanted) {
                 if (m->quiet) {  // read for the dependents: now its findings count
                     batch.push_back(&promote(*m, false));
+                    continue;
+                }
+                if (claim(m->id)) {
+                    claimed.push_back(checked_[m->id].get());
                     continue;
                 }
                 if (m->facts != nullptr || checked_.count(m->id)) continue;
@@ -237,8 +276,10 @@ class Run {
             }
             check_all(sources_, options_, batch);
             wanted.clear();
-            for (TrackedFile* c : batch) {
+            for (TrackedFile* c : batch)
                 index_facts(*c);
+            batch.insert(batch.end(), claimed.begin(), claimed.end());
+            for (TrackedFile* c : batch) {
                 pack::PackEntry* m = index_.entry(c->input.id);
                 if (!c->check || m == nullptr) continue;
                 const ModelFacts& facts = c->check->facts.model();
@@ -272,15 +313,23 @@ class Run {
                 if (c->check) marks.emplace_back(&c->check->sink, c->check->sink.mark());
             }
             std::vector<pack::PackEntry*> missing;
+            std::vector<FileId> read_ahead;  // asked for, and read in phase 1 ahead of need
             std::set<FileId> asked;
             const std::size_t disk_reads = index_.disk_reads();
             rules([&](pack::PackEntry& e) -> const FileFacts* {
-                if (e.facts != nullptr) return e.facts;
+                if (e.facts != nullptr) {
+                    if (how == Asked::model) read_ahead.push_back(e.id);
+                    return e.facts;
+                }
                 // Read before and unreadable (nullptr), or to be read now.
                 if (!checked_.count(e.id) && asked.insert(e.id).second) missing.push_back(&e);
                 return nullptr;
             });
-            if (missing.empty() && index_.disk_reads() == disk_reads) return;
+            if (missing.empty() && index_.disk_reads() == disk_reads) {
+                for (FileId id : read_ahead)
+                    claim(id);
+                return;
+            }
             for (auto& [sink, mark] : marks)
                 sink->rewind(mark);
             std::vector<TrackedFile*> batch;

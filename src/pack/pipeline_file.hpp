@@ -31,6 +31,9 @@ struct TrackedFile {
     std::string read_error;
     bool reported = true;  // models only when phase 2 reports something on them
     bool quiet = false;    // read for another file's rules: its own findings are not wanted
+    // Read ahead, in phase 1, as the model of an armature read beside it: it counts (is
+    // reported, is in the summary) only once the pack rules ask for it.
+    bool speculative = false;
     bool skipped = false;  // a named file that is no armature, ASM or model
     std::optional<FixedFile> fixed;
 };
