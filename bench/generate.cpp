@@ -415,10 +415,38 @@ void write_jar(const std::string& jar, const std::string& root,
     if (zip_close(z) != 0) throw std::runtime_error("cannot write " + jar);
 }
 
+// The noisy pack (Inputs::noisy_dir): each armature of the pack copied under `noisy_dir` with
+// the first (up to six) numbers of its first `samples` written as strings.
+void write_noisy_pack(Inputs& in) {
+    std::error_code ec;
+    fs::remove_all(in.noisy_dir, ec);
+    for (const std::string& armature : in.pack_armatures) {
+        std::ifstream file(armature, std::ios::binary);
+        std::stringstream bytes;
+        bytes << file.rdbuf();
+        std::string text = bytes.str();
+        std::size_t at = text.find("\"samples\": [");
+        if (at == std::string::npos) throw std::runtime_error("no samples in " + armature);
+        at += 12;
+        for (int quoted = 0; quoted < 6 && at < text.size() && text[at] != ']'; ++quoted) {
+            const std::size_t end = text.find_first_of(",]", at);
+            text.insert(end, 1, '"');
+            text.insert(at, 1, '"');
+            at = end + 2;
+            if (text[at] == ',') at += 2;  // past ", "
+        }
+        const fs::path target = fs::path(in.noisy_dir) / fs::relative(armature, in.pack_dir);
+        fs::create_directories(target.parent_path());
+        write_file(target.string(), text);
+    }
+    in.noisy_files = list_pack(in.noisy_dir, in.noisy_bytes);
+}
+
 Inputs prepare_inputs(const std::string& dir, std::uint64_t large_target, std::size_t pack_count) {
     Inputs in;
     in.large_path = (fs::path(dir) / "large.json").string();
     in.pack_dir = (fs::path(dir) / "pack").string();
+    in.noisy_dir = (fs::path(dir) / "noisy-pack").string();
     const std::string manifest_path = (fs::path(dir) / "manifest.txt").string();
     std::error_code ec;
     {
@@ -434,6 +462,7 @@ Inputs prepare_inputs(const std::string& dir, std::uint64_t large_target, std::s
                 in.pack_armatures.size() == pack_count && fs::exists(in.pack_jar, ec)) {
                 in.large_bytes = large_bytes;
                 in.reused = true;
+                write_noisy_pack(in);
                 return in;
             }
         }
@@ -448,6 +477,7 @@ Inputs prepare_inputs(const std::string& dir, std::uint64_t large_target, std::s
     write_jar(in.pack_jar, in.pack_dir, in.pack_files);
     write_file(manifest_path,
                manifest_text(large_target, pack_count, in.large_bytes, in.pack_bytes));
+    write_noisy_pack(in);
     return in;
 }
 

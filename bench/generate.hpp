@@ -18,7 +18,12 @@ struct Inputs {
     std::vector<std::string> pack_armatures;  // of those, the armatures
     std::uint64_t pack_bytes = 0;             // the size of all of them
     std::string pack_jar;                     // the same pack as a mod jar
-    bool reused = false;                      // found in `dir` from an earlier run
+    // The pack's armatures alone, each with up to six samples written as strings: every file
+    // has that many K108 warnings and an M601 (no model), for a run that prints its diagnostics.
+    std::string noisy_dir;
+    std::vector<std::string> noisy_files;
+    std::uint64_t noisy_bytes = 0;
+    bool reused = false;  // found in `dir` from an earlier run
 };
 
 // Writes one pretty-printed armature file of about `target_bytes` (it stops at the first clip

@@ -139,6 +139,7 @@ bool print_target(std::string_view name, const std::string& measured, std::strin
 struct ThroughputRows {
     bool has_jobs = false;
     Row large_bare, large_check, large_proc, pack_bare, pack_check, pack_j1, pack_j2, pack_jar;
+    Row noisy_bare, noisy_j2;  // the armatures alone, with their diagnostics printed
     long fork_baseline_kb = 0;
 };
 
@@ -194,6 +195,10 @@ ThroughputRows measure_throughput(const Settings& s, const Inputs& in) {
     t.pack_j2 = {t.has_jobs ? "pack: armlint check -j 2 (whole process)" : no_jobs, 1e300,
                  pack_bytes, pack_n};
     t.pack_jar = {"pack.jar: armlint check -j 2 (whole process)", 1e300, pack_bytes, pack_n};
+    const double noisy_bytes = static_cast<double>(in.noisy_bytes);
+    const double noisy_n = static_cast<double>(in.noisy_files.size());
+    t.noisy_bare = {"noisy: bare SAX pass, one process", 1e300, noisy_bytes, noisy_n};
+    t.noisy_j2 = {"noisy: armlint check -j 2, printing", 1e300, noisy_bytes, noisy_n};
     auto process_row = [&](Row& row, const std::vector<std::string>& argv) {
         const ProcessResult p = timed(argv);
         row.keep(p.seconds);
@@ -208,6 +213,9 @@ ThroughputRows measure_throughput(const Settings& s, const Inputs& in) {
         process_row(t.pack_j1, pack_cmd("1", in.pack_dir));
         process_row(t.pack_j2, pack_cmd("2", in.pack_dir));
         process_row(t.pack_jar, pack_cmd("2", in.pack_jar));
+        t.noisy_bare.keep(bare_pass(in.noisy_files).seconds);
+        // Warnings only (K108, M601): exit 0, every diagnostic printed with its source line.
+        process_row(t.noisy_j2, {bin, "check", "-j", "2", in.noisy_dir});
     }
     // The checker's own peak: check_source in a forked child. A child that does nothing shows
     // how much of that it inherits from this process at fork.
@@ -231,6 +239,9 @@ int throughput_targets(const ThroughputRows& t) {
     failed += !print_target(t.has_jobs ? "pack: -j 2 process time / bare SAX pass"
                                        : "pack: process time (no -j) / bare SAX pass",
                             fmt::format("{:.2f}", pack_ratio), "<= 1.60", pack_ratio <= 1.6);
+    const double noisy_ratio = t.noisy_j2.seconds / t.noisy_bare.seconds;
+    failed += !print_target("noisy: -j 2 printing / bare SAX pass",
+                            fmt::format("{:.2f}", noisy_ratio), "<= 2.00", noisy_ratio <= 2.0);
     const double jar_ratio = t.pack_jar.seconds / t.pack_j2.seconds;
     failed += !print_target("pack.jar: process time / the folder's",
                             fmt::format("{:.2f}", jar_ratio), "<= 1.20", jar_ratio <= 1.2);
@@ -297,8 +308,9 @@ int run(Settings s) {
     fmt::print("  {:<42} {:>13} {:>9} {:>9} {:>10}\n", "measurement", "wall", "MB/s", "files/s",
                "peak RSS");
     if (!s.startup_only) {
-        for (const Row* r : {&t.large_bare, &t.large_check, &t.large_proc, &t.pack_bare,
-                             &t.pack_check, &t.pack_j1, &t.pack_j2, &t.pack_jar})
+        for (const Row* r :
+             {&t.large_bare, &t.large_check, &t.large_proc, &t.pack_bare, &t.pack_check, &t.pack_j1,
+              &t.pack_j2, &t.pack_jar, &t.noisy_bare, &t.noisy_j2})
             print_row(*r);
     }
     for (const Row* r : {&one, &version, &hello, &floor})
@@ -310,7 +322,7 @@ int run(Settings s) {
 
     fmt::print("\n  {:<44} {:>12} {:>10}   result\n", "target", "measured", "target");
     int failed = (s.startup_only ? 0 : throughput_targets(t)) + startup_targets(up);
-    int targets = s.startup_only ? 3 : 8;
+    int targets = s.startup_only ? 3 : 9;
     if (!s.startup_only) {
         fmt::print("  also: in-process check / bare pass time: large {:.2f}, pack {:.2f}\n",
                    t.large_check.seconds / t.large_bare.seconds,

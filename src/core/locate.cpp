@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -32,11 +33,11 @@ class BlockCache final : public Source {
     std::size_t read_at(std::size_t offset, char* buffer, std::size_t size) override {
         std::size_t copied = 0;
         while (copied < size) {
-            const std::string& block = block_at((offset + copied) / kBlock);
+            const Block& block = block_at((offset + copied) / kBlock);
             const std::size_t in_block = (offset + copied) % kBlock;
-            if (in_block >= block.size()) break;
-            const std::size_t n = std::min(size - copied, block.size() - in_block);
-            std::memcpy(buffer + copied, block.data() + in_block, n);
+            if (in_block >= block.size) break;
+            const std::size_t n = std::min(size - copied, block.size - in_block);
+            std::memcpy(buffer + copied, block.bytes.get() + in_block, n);
             copied += n;
         }
         return copied;
@@ -45,24 +46,27 @@ class BlockCache final : public Source {
   private:
     static constexpr std::size_t kBlock = 1 << 16;
     static constexpr std::size_t kBlocksKept = 8;
-    const std::string& block_at(std::size_t index) {
-        for (auto& [i, bytes] : blocks_) {
-            if (i == index) return bytes;
+    struct Block {
+        std::size_t index = 0;
+        std::unique_ptr<char[]> bytes;  // not zeroed first: a small file fills a sliver of it
+        std::size_t size = 0;
+    };
+    const Block& block_at(std::size_t index) {
+        for (const Block& b : blocks_) {
+            if (b.index == index) return b;
         }
         if (blocks_.size() == kBlocksKept) blocks_.erase(blocks_.begin());
-        std::string bytes(kBlock, '\0');
-        std::size_t n = 0;
-        while (n < kBlock) {
-            const std::size_t got =
-                inner_.read_at(index * kBlock + n, bytes.data() + n, kBlock - n);
+        Block block{index, std::make_unique_for_overwrite<char[]>(kBlock), 0};
+        while (block.size < kBlock) {
+            const std::size_t got = inner_.read_at(
+                index * kBlock + block.size, block.bytes.get() + block.size, kBlock - block.size);
             if (got == 0) break;
-            n += got;
+            block.size += got;
         }
-        bytes.resize(n);
-        return blocks_.emplace_back(index, std::move(bytes)).second;
+        return blocks_.emplace_back(std::move(block));
     }
     Source& inner_;
-    std::vector<std::pair<std::size_t, std::string>> blocks_;  // oldest first
+    std::vector<Block> blocks_;  // oldest first
 };
 
 std::string read_range(Source& source, std::size_t begin, std::size_t end) {
