@@ -51,9 +51,9 @@ TEST_P(RuleSample, FiresAtTheValueItsPointerNames) {
     bool at_expected_place = false;
     for (const Diagnostic* d : found)
         at_expected_place |= d->pointer == expected->pointer;
-    EXPECT_TRUE(at_expected_place) << rule.code << " expected at " << expected->pointer
-                                   << ", got:\n"
-                                   << checked.describe();
+    EXPECT_TRUE(at_expected_place)
+        << rule.code << " expected at " << expected->pointer << ", got:\n"
+        << checked.describe();
     EXPECT_EQ(found.front()->severity, rule.severity);
 }
 

@@ -81,8 +81,7 @@ OptionRef Command::option(const std::string& names, std::size_t& value, const st
     return OptionRef(app_->add_option(names, value, about));
 }
 
-OptionRef Command::option(const std::string& names, std::int64_t& value,
-                          const std::string& about) {
+OptionRef Command::option(const std::string& names, std::int64_t& value, const std::string& about) {
     return OptionRef(app_->add_option(names, value, about));
 }
 

@@ -81,7 +81,7 @@ class PackIndex {
     std::map<Key, PackEntry*> by_location_;
     std::map<FileId, PackEntry*> by_id_;
     std::map<std::string, bool> listed_;  // disk folders already listed
-    std::set<std::string> not_on_disk_;  // paths looked up and not found
+    std::set<std::string> not_on_disk_;   // paths looked up and not found
     std::size_t disk_reads_ = 0;
     std::vector<std::string> extra_trees_;
 };
