@@ -13,7 +13,10 @@
 #include <optional>
 #include <vector>
 
+#include "core/write_all.hpp"
+#include "lsp/framing.hpp"
 #include "measure.hpp"
+#include "report/escape.hpp"
 
 namespace armlint::bench {
 
@@ -88,14 +91,7 @@ class Server {
         close(to_), close(from_);
         waitpid(pid_, nullptr, 0);
     }
-    void send(const std::string& body) {
-        const std::string message = fmt::format("Content-Length: {}\r\n\r\n{}", body.size(), body);
-        for (std::size_t done = 0; done < message.size();) {
-            const ssize_t n = write(to_, message.data() + done, message.size() - done);
-            if (n <= 0) return;
-            done += static_cast<std::size_t>(n);
-        }
-    }
+    void send(const std::string& body) { write_all(to_, lsp::frame(body)); }
     // Reads until a publishDiagnostics for `uri` with `version`; false if the server ended.
     bool wait_for(const std::string& uri, long version) {
         for (;;) {
@@ -132,19 +128,6 @@ class Server {
     int to_ = -1, from_ = -1;
     std::string buffer_;
 };
-
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (c == '\n') {
-            out += "\\n";
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
-}
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 
 #include <thread>
 
+#include "core/write_all.hpp"
 #include "lsp/documents.hpp"
 #include "lsp/framing.hpp"
 #include "lsp/positions.hpp"

@@ -19,6 +19,7 @@
 #include "cli/sample_state_machine.hpp"
 #include "cli/sample_stream.hpp"
 #include "cli/usage.hpp"
+#include "core/name_list.hpp"
 #include "pack/input_path.hpp"
 
 namespace armlint::cli {
@@ -48,10 +49,7 @@ std::optional<float> parse_time(const std::string& text) {
 }
 
 std::string list_names(const std::set<std::string>& names) {
-    std::string out;
-    for (const std::string& n : names)
-        out += (out.empty() ? "" : ", ") + printable(n);
-    return out.empty() ? "(none)" : out;
+    return name_list({names.begin(), names.end()});
 }
 
 // Checks the requested clip and joint names against the armature; prints why not on failure.

@@ -85,11 +85,11 @@ bool params_given(const StateMachine& machine, const CustomParameters& custom,
 }
 
 std::string usable_states(const StateMachine& machine) {
-    std::string out;
+    std::vector<std::string> usable;
     for (const std::string& state : machine.states) {
-        if (usable_state(machine, state)) out += (out.empty() ? "" : ", ") + printable(state);
+        if (usable_state(machine, state)) usable.push_back(state);
     }
-    return out.empty() ? "(none)" : out;
+    return name_list(usable);
 }
 
 bool choose_state(const StateMachine& machine, const StateSampleSettings& s, std::string& state,
@@ -104,7 +104,6 @@ bool choose_state(const StateMachine& machine, const StateSampleSettings& s, std
 // --joint names a joint of the armature the state plays (as for `sample ARMATURE`).
 bool joints_exist(const Armature& armature, const std::vector<std::string>& wanted,
                   const std::string& file) {
-    std::string names;
     auto known = [&armature](const std::string& joint) {
         for (const Joint& j : armature.joints) {
             if (j.name == joint) return true;
@@ -118,11 +117,11 @@ bool joints_exist(const Armature& armature, const std::vector<std::string>& want
     };
     for (const std::string& joint : wanted) {
         if (known(joint)) continue;
+        std::vector<std::string> names;
         for (const Joint& j : armature.joints)
-            names += (names.empty() ? "" : ", ") + printable(j.name);
+            names.push_back(j.name);
         print_error("no joint `" + printable(joint) + "` in " + file +
-                    ", the armature the state plays; its joints are: " +
-                    (names.empty() ? "(none)" : names));
+                    ", the armature the state plays; its joints are: " + name_list(names));
         return false;
     }
     return true;

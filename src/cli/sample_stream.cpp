@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/terminal.hpp"
+#include "core/write_all.hpp"
 
 namespace armlint::cli {
 
@@ -23,15 +24,7 @@ namespace {
 class StdoutOutput : public TextOutput {
   public:
     StdoutOutput() { std::signal(SIGPIPE, SIG_IGN); }
-    bool write(std::string_view text) override {
-        while (!text.empty()) {
-            const ssize_t written = ::write(STDOUT_FILENO, text.data(), text.size());
-            if (written < 0 && errno == EINTR) continue;
-            if (written <= 0) return false;
-            text.remove_prefix(static_cast<std::size_t>(written));
-        }
-        return true;
-    }
+    bool write(std::string_view text) override { return write_all(STDOUT_FILENO, text); }
     // A pipe whose reader has gone polls as POLLERR on Linux, before anything is written.
     bool still_read() override {
         pollfd fd{STDOUT_FILENO, POLLOUT, 0};

@@ -11,11 +11,20 @@
 
 namespace armlint {
 
-std::size_t MemorySource::read_at(std::size_t offset, char* buffer, std::size_t size) {
-    if (offset >= bytes_.size()) return 0;
-    std::size_t n = std::min(size, bytes_.size() - offset);
-    std::memcpy(buffer, bytes_.data() + offset, n);
+namespace {
+
+// read_at over bytes held in memory.
+std::size_t copy_out(const std::string& bytes, std::size_t offset, char* buffer, std::size_t size) {
+    if (offset >= bytes.size()) return 0;
+    const std::size_t n = std::min(size, bytes.size() - offset);
+    std::memcpy(buffer, bytes.data() + offset, n);
     return n;
+}
+
+}  // namespace
+
+std::size_t MemorySource::read_at(std::size_t offset, char* buffer, std::size_t size) {
+    return copy_out(bytes_, offset, buffer, size);
 }
 
 std::unique_ptr<FileSource> FileSource::open(const std::string& path, std::string& error) {
@@ -70,10 +79,7 @@ std::size_t FileSource::read_at(std::size_t offset, char* buffer, std::size_t si
             bytes.resize(static_cast<std::size_t>(n));
             whole_ = std::move(bytes);
         }
-        if (offset >= whole_->size()) return 0;
-        const std::size_t n = std::min(size, whole_->size() - offset);
-        std::memcpy(buffer, whole_->data() + offset, n);
-        return n;
+        return copy_out(*whole_, offset, buffer, size);
     }
     return read_from_disk(offset, buffer, size);
 }

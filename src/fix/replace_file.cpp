@@ -9,22 +9,13 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/write_all.hpp"
+
 namespace armlint::fix {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-bool write_all(int fd, const std::string& text) {
-    std::size_t written = 0;
-    while (written < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        written += static_cast<std::size_t>(n);
-    }
-    return true;
-}
 
 int renamed(const std::string& from, const std::string& to, const ReplaceOptions& options) {
     if (options.fail_rename) {

@@ -15,6 +15,7 @@
 #include "json/frame.hpp"
 #include "json/key_set.hpp"
 #include "json/lenient.hpp"
+#include "json/token_start.hpp"
 
 namespace armlint::json {
 
@@ -101,16 +102,17 @@ class WalkerCore {
         return lenient_token_at(stream_.Tell());
     }
     void end_token() { last_token_end_ = stream_.Tell(); }
-    // The literal of the number RapidJSON has just read: the number bytes back from where it
-    // ended (never before the last token's end), in the stream's chunk or copied out of it.
+    // The literal of the number RapidJSON has just read, found back from where it ended as the
+    // locator finds a token (json/token_start.hpp), never before the last token's end: in the
+    // stream's chunk, or copied out of the chunks and the source.
     std::string_view number_literal() {
         const std::size_t end = stream_.Tell();
-        std::size_t begin = end;
-        char c = 0;
-        while (begin > last_token_end_ && stream_.byte_at(begin - 1, c) && is_number_byte(c))
-            --begin;
+        const std::size_t begin =
+            scalar_token_start(end, last_token_end_,
+                               [this](std::size_t at, char& c) { return stream_.byte_at(at, c); });
         if (const char* bytes = stream_.bytes_in_active(begin, end)) return {bytes, end - begin};
         number_bytes_.clear();
+        char c = 0;
         for (std::size_t at = begin; at < end && stream_.byte_at(at, c); ++at)
             number_bytes_ += c;
         return number_bytes_;
@@ -156,12 +158,6 @@ class WalkerCore {
     void rewrite_pair_key(JsonKind kind, std::string_view text, Span span);
 
   private:
-    // The bytes of a number literal: digits, sign, point, exponent, NaN and (-)Infinity.
-    static bool is_number_byte(char c) {
-        return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E' ||
-               c == 'N' || c == 'a' || c == 'I' || c == 'n' || c == 'f' || c == 'i' || c == 't' ||
-               c == 'y';
-    }
     void push(NodeId node, FrameMode mode, std::size_t begin);
     void check_depth();
     void set_key(Frame& frame, std::string_view key);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "kinds/state_machine/grammar.hpp"
 #include "lsp/grammar_path.hpp"
 #include "lsp/json_cursor.hpp"
 #include "pack/resource_location.hpp"
@@ -109,8 +110,9 @@ void machine_names(std::string_view text, const Place& p, const std::vector<Pack
         for (const PackClip& clip : clips)
             p.add(clip.reference, kReference, "clip of " + clip.armature, "", false);
         if (c.path.size() == 3 && c.path[2].is_index && c.path[2].index == 0) {
-            for (const char* head : {"apply", "slerp", "trigger_positive"})
-                p.add(head, kKeyword, "clip form", "", false);
+            const Grammar& asm_grammar = machine::grammar();
+            for (const TaggedForm& form : asm_grammar.node(machine::id(machine::Node::clip)).forms)
+                p.add(std::string(form.head), kKeyword, "clip form", "", false);
         }
     }
     for (const std::string& parameter : names_in(text, "parameters", true))

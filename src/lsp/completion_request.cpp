@@ -44,13 +44,12 @@ void write_item(JsonWriter& w, const CompletionItem& item, const LineIndex& inde
 }  // namespace
 
 Answer Session::completion(const Value* params) {
-    const auto uri = string_at(member(params, "textDocument"), "uri");
-    const std::optional<LspPosition> position = position_of(member(params, "position"));
-    if (!uri || !position) {
+    const std::optional<TextPosition> at = text_position(params);
+    if (!at) {
         return Answer::error(ErrorCode::invalid_params,
                              "completion needs textDocument and position");
     }
-    const std::optional<Document> doc = documents_.find(std::string(*uri));
+    const std::optional<Document> doc = documents_.find(at->uri);
     if (!doc) return Answer::of("[]");
     const FileKind kind = kind_of_document(doc->path, *doc->text);
     std::vector<PackClip> clips;
@@ -72,7 +71,7 @@ Answer Session::completion(const Value* params) {
     w.Key("items");
     w.StartArray();
     for (const CompletionItem& item :
-         completions(*doc->text, kind, index.offset(*position), clips)) {
+         completions(*doc->text, kind, index.offset(at->position), clips)) {
         write_item(w, item, index);
     }
     w.EndArray();

@@ -21,4 +21,11 @@ const IndexedText* FileTexts::of(const std::string& path) {
     return read_.emplace(path, std::make_unique<IndexedText>(std::move(text))).first->second.get();
 }
 
+TextOf text_of(FileTexts& texts) {
+    return [&texts](const std::string& path) -> std::shared_ptr<const std::string> {
+        const IndexedText* t = texts.of(path);
+        return t ? t->text : nullptr;
+    };
+}
+
 }  // namespace armlint::lsp

@@ -2,6 +2,7 @@
 // open buffer's (what was checked), else what the disk holds. Read once per check.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,5 +28,10 @@ class FileTexts {
     std::shared_ptr<const Overlays> overlays_;
     std::map<std::string, std::unique_ptr<IndexedText>> read_;
 };
+
+// The text of another file (an open buffer's or the disk's); null when it cannot be read.
+using TextOf = std::function<std::shared_ptr<const std::string>(const std::string& path)>;
+// TextOf over `texts`, which must outlive it.
+TextOf text_of(FileTexts& texts);
 
 }  // namespace armlint::lsp

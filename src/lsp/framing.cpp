@@ -125,7 +125,7 @@ ReadStatus MessageReader::next(std::string& body, std::string& error) {
         return skip(length) ? ReadStatus::bad_frame : ReadStatus::end;
     }
     body.clear();
-    body.reserve(length);
+    body.reserve(std::min(length, kChunk));  // the header alone does not get 512 MiB
     while (body.size() < length) {
         if (at_ == buffer_.size() && !fill()) return ReadStatus::end;
         const std::size_t n = std::min(length - body.size(), buffer_.size() - at_);
@@ -137,17 +137,6 @@ ReadStatus MessageReader::next(std::string& body, std::string& error) {
 
 std::string frame(const std::string& body) {
     return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
-}
-
-bool write_all(int fd, const std::string& bytes) {
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        done += static_cast<std::size_t>(n);
-    }
-    return true;
 }
 
 }  // namespace armlint::lsp

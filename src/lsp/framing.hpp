@@ -47,7 +47,4 @@ bool content_length(const std::string& header, std::size_t& length, std::string&
 // `body` framed as one message.
 std::string frame(const std::string& body);
 
-// Writes all of `bytes` to `fd`; false when the other end is gone.
-bool write_all(int fd, const std::string& bytes);
-
 }  // namespace armlint::lsp

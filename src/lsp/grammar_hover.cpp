@@ -1,5 +1,6 @@
 #include "lsp/grammar_hover.hpp"
 
+#include "armlint/rules.hpp"
 #include "lsp/grammar_path.hpp"
 
 namespace armlint::lsp {
@@ -31,7 +32,8 @@ std::string key_hover(const Grammar& grammar, NodeId container, const std::strin
     const Field* field = grammar.find_field(container, key);
     if (field == nullptr) {
         return "`" + key + "` is not a key Forge reads in a " + std::string(spec.label) +
-               ": it is ignored (armlint reports it, K102).";
+               ": it is ignored (armlint reports it, " +
+               std::string(rule_info(RuleId::unknown_key).code) + ").";
     }
     const NodeSpec& value = grammar.node(field->value);
     std::string text = "**`" + key + "`** (" + std::string(value.label) + ", " +

@@ -38,16 +38,15 @@ std::string hover_json(std::string_view kind, const std::string& text, LspPositi
 }  // namespace
 
 Answer Session::hover(const Value* params) {
-    const auto uri = string_at(member(params, "textDocument"), "uri");
-    const std::optional<LspPosition> position = position_of(member(params, "position"));
-    if (!uri || !position) {
+    const std::optional<TextPosition> at = text_position(params);
+    if (!at) {
         return Answer::error(ErrorCode::invalid_params, "hover needs textDocument and position");
     }
-    const std::optional<Document> doc = documents_.find(std::string(*uri));
+    const std::optional<Document> doc = documents_.find(at->uri);
     if (!doc) return {};
     const LineIndex index(*doc->text);
-    const std::size_t offset = index.offset(*position);
-    const std::shared_ptr<const Verdict> verdict = verdicts_.find(std::string(*uri));
+    const std::size_t offset = index.offset(at->position);
+    const std::shared_ptr<const Verdict> verdict = verdicts_.find(at->uri);
     if (verdict && verdict->text == doc->text) {
         std::string text;
         std::set<RuleId> explained;
@@ -69,10 +68,7 @@ Answer Session::hover(const Value* params) {
     if (kind == FileKind::armature) text = joint_clip_hover(*doc->text, cursor);
     if (kind == FileKind::state_machine) {
         FileTexts texts(documents_.overlays());
-        text = clip_reference_hover(doc->path, cursor, [&](const std::string& path) {
-            const IndexedText* t = texts.of(path);
-            return t ? t->text : nullptr;
-        });
+        text = clip_reference_hover(doc->path, cursor, text_of(texts));
     }
     if (!text) text = grammar_hover(grammar_of(kind), cursor);
     if (text) {

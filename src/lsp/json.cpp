@@ -31,6 +31,13 @@ std::optional<LspPosition> position_of(const Value* v) {
     return LspPosition{line->GetUint(), character->GetUint()};
 }
 
+std::optional<TextPosition> text_position(const Value* params) {
+    const std::optional<std::string_view> uri = string_at(member(params, "textDocument"), "uri");
+    const std::optional<LspPosition> position = position_of(member(params, "position"));
+    if (!uri || !position) return std::nullopt;
+    return TextPosition{std::string(*uri), *position};
+}
+
 void write_string(JsonWriter& w, std::string_view s) {
     // A file's bytes may be any bytes; the protocol's strings are UTF-8.
     if (!is_valid_utf8(s)) {

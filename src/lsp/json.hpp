@@ -24,6 +24,12 @@ std::optional<std::string_view> string_at(const Value* v, const char* name);
 std::optional<std::int64_t> integer_at(const Value* v, const char* name);
 // A Position object ({"line", "character"}, both unsigned integers).
 std::optional<LspPosition> position_of(const Value* v);
+// What every request about a place in a document names: textDocument.uri and position.
+struct TextPosition {
+    std::string uri;
+    LspPosition position;
+};
+std::optional<TextPosition> text_position(const Value* params);
 
 void write_string(JsonWriter& w, std::string_view s);
 void write_key(JsonWriter& w, std::string_view key);

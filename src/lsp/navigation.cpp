@@ -29,15 +29,15 @@ std::optional<Place> key_in(const std::string& path, std::string_view text,
 // `<model>@<clip>`: the clip's key in the armature of that location, in the ASM's pack.
 std::optional<Place> clip_in_armature(const std::string& asm_path, const std::string& reference,
                                       const TextOf& text_of) {
-    const std::size_t at = reference.rfind('@');
+    const std::optional<pack::ModelClipReference> split = pack::split_model_clip(reference);
     const std::optional<pack::AssetFile> asm_file = pack::split_asset_path(asm_path, "", ".json");
-    if (at == std::string::npos || !asm_file) return std::nullopt;
+    if (!split || !asm_file) return std::nullopt;
     const pack::AssetFile armature{asm_file->pack_root, "armatures",
-                                   pack::parse_resource_location(reference.substr(0, at))};
+                                   pack::parse_resource_location(split->location)};
     const std::string path = pack::asset_path(armature, ".json");
     const std::shared_ptr<const std::string> text = text_of(path);
     if (!text) return std::nullopt;
-    if (auto clip = key_in(path, *text, keys({"clips", reference.substr(at + 1)}))) return clip;
+    if (auto clip = key_in(path, *text, keys({"clips", split->clip}))) return clip;
     return Place{path, 0, 0};  // the armature, when it has no such clip
 }
 

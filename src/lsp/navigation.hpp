@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "armlint/facts.hpp"
+#include "lsp/file_texts.hpp"
 
 namespace armlint::lsp {
 
@@ -20,9 +21,6 @@ struct Place {
     std::string path;  // absolute
     std::size_t begin = 0, end = 0;
 };
-
-// The text of another file (an open buffer's or the disk's); null when it cannot be read.
-using TextOf = std::function<std::shared_ptr<const std::string>(const std::string& path)>;
 
 std::optional<Place> definition_at(const std::string& path, std::string_view text, FileKind kind,
                                    std::size_t offset, const TextOf& text_of);

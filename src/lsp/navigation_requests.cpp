@@ -46,28 +46,20 @@ void write_location(JsonWriter& w, const Place& place, FileTexts& texts, const D
     w.EndObject();
 }
 
-TextOf text_of(FileTexts& texts) {
-    return [&texts](const std::string& path) -> std::shared_ptr<const std::string> {
-        const IndexedText* t = texts.of(path);
-        return t ? t->text : nullptr;
-    };
-}
-
 }  // namespace
 
 Answer Session::definition(const Value* params) {
-    const auto uri = string_at(member(params, "textDocument"), "uri");
-    const std::optional<LspPosition> position = position_of(member(params, "position"));
-    if (!uri || !position) {
+    const std::optional<TextPosition> at = text_position(params);
+    if (!at) {
         return Answer::error(ErrorCode::invalid_params,
                              "definition needs textDocument and position");
     }
-    const std::optional<Document> doc = documents_.find(std::string(*uri));
+    const std::optional<Document> doc = documents_.find(at->uri);
     if (!doc) return {};
     FileTexts texts(documents_.overlays());
     const std::optional<Place> place =
         definition_at(doc->path, *doc->text, kind_of_document(doc->path, *doc->text),
-                      LineIndex(*doc->text).offset(*position), text_of(texts));
+                      LineIndex(*doc->text).offset(at->position), text_of(texts));
     if (!place || texts.of(place->path) == nullptr) return {};
     rapidjson::StringBuffer buffer;
     JsonWriter w(buffer);
@@ -76,15 +68,14 @@ Answer Session::definition(const Value* params) {
 }
 
 Answer Session::references(const Value* params) {
-    const auto uri = string_at(member(params, "textDocument"), "uri");
-    const std::optional<LspPosition> position = position_of(member(params, "position"));
-    if (!uri || !position) {
+    const std::optional<TextPosition> at = text_position(params);
+    if (!at) {
         return Answer::error(ErrorCode::invalid_params,
                              "references needs textDocument and position");
     }
     const Value* declaration = member(member(params, "context"), "includeDeclaration");
     const bool include = declaration != nullptr && declaration->IsBool() && declaration->GetBool();
-    const std::optional<Document> doc = documents_.find(std::string(*uri));
+    const std::optional<Document> doc = documents_.find(at->uri);
     if (!doc) return Answer::of("[]");
     FileTexts texts(documents_.overlays());
     rapidjson::StringBuffer buffer;
@@ -92,7 +83,7 @@ Answer Session::references(const Value* params) {
     w.StartArray();
     for (const Place& p :
          references_at(doc->path, *doc->text, kind_of_document(doc->path, *doc->text),
-                       LineIndex(*doc->text).offset(*position), include, text_of(texts))) {
+                       LineIndex(*doc->text).offset(at->position), include, text_of(texts))) {
         write_location(w, p, texts, documents_);
     }
     w.EndArray();

@@ -70,9 +70,10 @@ void pack_uses(const std::string& armature_path, const std::string& clip, const 
             const std::shared_ptr<const std::string> text = text_of(path);
             if (!text) continue;
             for (const Token& t : string_tokens(*text)) {
-                const std::size_t at = t.text.rfind('@');
-                if (t.is_key || at == std::string::npos || t.text.substr(at + 1) != clip) continue;
-                if (pack::parse_resource_location(t.text.substr(0, at)) == wanted) {
+                const std::optional<pack::ModelClipReference> reference =
+                    t.is_key ? std::nullopt : pack::split_model_clip(t.text);
+                if (!reference || reference->clip != clip) continue;
+                if (pack::parse_resource_location(reference->location) == wanted) {
                     out.push_back({path, t.begin, t.end});
                 }
             }

@@ -1,5 +1,6 @@
 #include "lsp/transport.hpp"
 
+#include "core/write_all.hpp"
 #include "lsp/framing.hpp"
 
 namespace armlint::lsp {

@@ -63,12 +63,12 @@ std::optional<std::string> clip_reference_hover(const std::string& asm_path, con
     }
     const std::optional<pack::AssetFile> asm_file = pack::split_asset_path(asm_path, "", ".json");
     if (!asm_file) return std::nullopt;
-    const std::size_t at = cursor.text.rfind('@');
+    const std::optional<pack::ModelClipReference> reference = pack::split_model_clip(cursor.text);
     const pack::AssetFile armature{asm_file->pack_root, "armatures",
-                                   pack::parse_resource_location(cursor.text.substr(0, at))};
+                                   pack::parse_resource_location(reference->location)};
     const std::string path = pack::asset_path(armature, ".json");
     const std::string shown = path.substr(asm_file->pack_root.size());
-    const std::string clip = cursor.text.substr(at + 1);
+    const std::string& clip = reference->clip;
     const std::shared_ptr<const std::string> text = text_of(path);
     if (!text) return "No armature `" + shown + "`: Forge finds no clip here.";
     std::vector<PathStep> clip_path = {{false, "clips", 0}, {false, clip, 0}};

@@ -95,6 +95,11 @@ class Run {
         return ref;
     }
 
+    // A file of the index, to be read as `kind`.
+    TrackedFile& track(const pack::PackEntry& e, FileKind kind, bool reported) {
+        return add({e.id, kind, sources_.display(e.id), sources_.path(e.id)}, reported);
+    }
+
     void index_facts(TrackedFile& c) {
         if (!c.check) return;
         const FileFacts& facts = c.check->facts;
@@ -123,9 +128,7 @@ class Run {
             if (e == nullptr) continue;
             pack::PackEntry* m = index_.find(e->tree, "models", e->asset.location);
             if (m == nullptr || checked_.count(m->id)) continue;
-            TrackedFile& c =
-                add({m->id, FileKind::block_model, sources_.display(m->id), sources_.path(m->id)},
-                    false);
+            TrackedFile& c = track(*m, FileKind::block_model, false);
             c.speculative = true;
             batch.push_back(&c);
         }
@@ -171,9 +174,7 @@ class Run {
     TrackedFile& promote(pack::PackEntry& e, bool reported = true) {
         e.facts = nullptr;
         e.quiet = false;
-        return add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
-                    Placement::kind_folder, false},
-                   reported);
+        return track(e, e.kind, reported);
     }
 
     // dependents_of asks of each file of the named files' trees what it is: an ASM (judged from
@@ -192,9 +193,7 @@ class Run {
                     continue;
                 }
                 if (model_named && e->asset.folder == "armatures") {
-                    TrackedFile& c = add({e->id, e->kind, sources_.display(e->id),
-                                          sources_.path(e->id), Placement::kind_folder, false},
-                                         false);
+                    TrackedFile& c = track(*e, e->kind, false);
                     c.quiet = true;
                     armatures.push_back(&c);
                 } else {
@@ -212,6 +211,7 @@ class Run {
             sniffed_[unread[i]->id] = asm_content[i] != 0;
     }
 
+    // Whether a file not read yet holds an ASM, from its first keys (kinds/sniff_kind.hpp).
     bool holds_state_machine(const pack::PackEntry& e) const {
         std::string error;
         std::unique_ptr<Source> source = sources_.open(e.id, error);
@@ -219,15 +219,11 @@ class Run {
         return judge_kind(*source, e.kind, Placement::kind_folder).kind == FileKind::state_machine;
     }
 
-    // Whether a file not read yet holds an ASM, from its first keys (kinds/sniff_kind.hpp).
+    // holds_state_machine, answered ahead for the files of the named files' trees.
     pack::IsStateMachine is_state_machine() {
         return [this](pack::PackEntry& e) {
             if (auto it = sniffed_.find(e.id); it != sniffed_.end()) return it->second;
-            std::string error;
-            std::unique_ptr<Source> source = sources_.open(e.id, error);
-            if (!source) return true;  // read it, so that its problem is said where it belongs
-            return judge_kind(*source, e.kind, Placement::kind_folder).kind ==
-                   FileKind::state_machine;
+            return holds_state_machine(e);
         };
     }
 
@@ -236,9 +232,7 @@ class Run {
         return [this](pack::PackEntry& e) -> const FileFacts* {
             if (e.facts != nullptr) return e.facts;
             if (checked_.count(e.id)) return nullptr;  // read before, and unreadable
-            TrackedFile& c = add({e.id, e.kind, sources_.display(e.id), sources_.path(e.id),
-                                  Placement::kind_folder, false},
-                                 false);
+            TrackedFile& c = track(e, e.kind, false);
             c.quiet = true;
             check_one(sources_, options_, c);
             index_facts(c);
@@ -270,9 +264,7 @@ class Run {
                     continue;
                 }
                 if (m->facts != nullptr || checked_.count(m->id)) continue;
-                batch.push_back(&add(
-                    {m->id, FileKind::block_model, sources_.display(m->id), sources_.path(m->id)},
-                    false));
+                batch.push_back(&track(*m, FileKind::block_model, false));
             }
             check_all(sources_, options_, batch);
             wanted.clear();
@@ -335,8 +327,7 @@ class Run {
             std::vector<TrackedFile*> batch;
             for (pack::PackEntry* e : missing) {
                 const FileKind kind = how == Asked::model ? FileKind::block_model : e->kind;
-                TrackedFile& c =
-                    add({e->id, kind, sources_.display(e->id), sources_.path(e->id)}, false);
+                TrackedFile& c = track(*e, kind, false);
                 c.quiet = how == Asked::quietly;
                 batch.push_back(&c);
             }

@@ -13,6 +13,7 @@
 #include "armlint/float_format.hpp"
 #include "armlint/sample_report.hpp"
 #include "render/sample/buffered_output.hpp"
+#include "render/sample/json_pieces.hpp"
 #include "report/escape.hpp"
 
 namespace armlint::render {
@@ -21,23 +22,6 @@ namespace {
 
 void json_float(std::string& out, float value) {
     append_float_json(out, value);
-}
-
-void json_matrix(std::string& out, const Matrix4& m) {
-    out += '[';
-    for (std::size_t i = 0; i < m.size(); ++i) {
-        if (i > 0) out += ',';
-        json_float(out, m[i]);
-    }
-    out += ']';
-}
-
-void json_error(std::string& out, const EvalError& error) {
-    out += ",\"error\":{\"kind\":";
-    json_string(out, eval_error_kind_name(error.kind));
-    out += ",\"message\":";
-    json_string(out, error.message());
-    out += '}';
 }
 
 void json_joint(std::string& out, const JointSample& joint, bool with_matrix) {

@@ -4,6 +4,7 @@
 
 #include "armlint/float_format.hpp"
 #include "armlint/utf8.hpp"
+#include "render/sample/json_pieces.hpp"
 #include "render/sample/text_table.hpp"
 #include "report/escape.hpp"
 
@@ -65,18 +66,10 @@ void render_blend_json(std::string& out, const StateSampleReport& report) {
             out += j == 0 ? "{\"joint\":" : ",{\"joint\":";
             json_string(out, joint.joint);
             if (joint.matrix) {
-                out += ",\"matrix\":[";
-                for (std::size_t i = 0; i < 16; ++i) {
-                    if (i > 0) out += ',';
-                    append_float_json(out, (*joint.matrix)[i]);
-                }
-                out += "]";
+                out += ",\"matrix\":";
+                json_matrix(out, *joint.matrix);
             } else if (joint.error) {
-                out += ",\"error\":{\"kind\":";
-                json_string(out, eval_error_kind_name(joint.error->kind));
-                out += ",\"message\":";
-                json_string(out, joint.error->message());
-                out += "}";
+                json_error(out, *joint.error);
             }
             out += "}";
         }

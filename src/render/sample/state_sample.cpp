@@ -15,6 +15,7 @@
 #include "armlint/state_sample_report.hpp"
 #include "armlint/utf8.hpp"
 #include "render/sample/buffered_output.hpp"
+#include "render/sample/json_pieces.hpp"
 #include "render/sample/state_blend.hpp"
 #include "render/sample/text_table.hpp"
 #include "report/escape.hpp"
@@ -127,14 +128,6 @@ std::string render_table(const StateSampleReport& report) {
         out += errors;
     }
     return out;
-}
-
-void json_error(std::string& out, const EvalError& error) {
-    out += ",\"error\":{\"kind\":";
-    json_string(out, eval_error_kind_name(error.kind));
-    out += ",\"message\":";
-    json_string(out, error.message());
-    out += "}";
 }
 
 void json_times(std::string& out, const StateSampleReport& report) {
