@@ -129,7 +129,10 @@ ProcessResult run_until_lines(const std::vector<std::string>& argv, const std::s
     shrink_before_fork();
     const double start = now_seconds();
     const pid_t pid = fork();
-    if (pid < 0) return {};
+    if (pid < 0) {
+        close(out[0]), close(out[1]);
+        return {};
+    }
     if (pid == 0) {
         if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
         dup2(out[1], STDOUT_FILENO);

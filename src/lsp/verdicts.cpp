@@ -26,7 +26,12 @@ std::set<std::string> Verdicts::replace_published(const std::string& root,
     for (const std::string& uri : before) {
         if (!uris.count(uri)) gone.insert(uri);
     }
-    before = std::move(uris);
+    // A closed document's empty set is not kept: the map holds only what is published now.
+    if (uris.empty()) {
+        published_by_root_.erase(root);
+    } else {
+        before = std::move(uris);
+    }
     return gone;
 }
 

@@ -17,7 +17,6 @@ class BufferedOutput {
     BufferedOutput& operator=(const BufferedOutput&) = delete;
 
     std::string& text() { return buffer_; }
-    TextOutput& output() { return out_; }
 
     // Called once per time sample: hands a full buffer on, and now and then (a walk may write
     // nothing for a long time) asks whether anybody still reads. False: stop.
