@@ -32,6 +32,13 @@ class ChunkedStream {
         return base_[active_] + static_cast<std::size_t>(current_ - buffer(active_));
     }
 
+    // The bytes RapidJSON may read next without a refill: from the cursor to `window_last()`
+    // inclusive. A scanner that reads a run of tokens in place (the walker's number lists)
+    // moves the cursor forward within them with `skip_to`.
+    const char* cursor() const { return current_; }
+    const char* window_last() const { return last_; }
+    void skip_to(const char* p) { current_ += p - current_; }
+
     // Output-stream half of RapidJSON's stream concept; never used for non-insitu parsing.
     Ch* PutBegin() { return nullptr; }
     void Put(Ch) {}

@@ -11,10 +11,17 @@
 #include <rapidjson/reader.h>
 
 #include "armlint/java_numbers.hpp"
+#include "json/plain_decimal.hpp"
 #include "json/reader_flags.hpp"
 #include "json/walker_core.hpp"
 
 namespace armlint::json {
+
+// A number whose value RapidJSON has already given, for KindHandler::list_number.
+struct KnownNumber {
+    double number;
+    double value() const { return number; }
+};
 
 class KindHandler {
   public:
@@ -28,7 +35,10 @@ class KindHandler {
     // A key of a map; `key_ok`: it matches the node's key pattern.
     void map_key(Frame&, std::string_view, KeyEntry&, bool /*duplicate*/, bool /*key_ok*/) {}
     void scalar(NodeId, const Scalar&) {}
-    void list_number(Frame&, double) {}  // an in-range number of a number list (fast path)
+    // An in-range number of a number list (the fast path): `number.value()` is its double,
+    // computed only if the handler asks (a KnownNumber or a PlainDecimal).
+    template <typename Number>
+    void list_number(Frame&, const Number& /*number*/) {}
     bool null_value(NodeId, Span) { return false; }  // true: reported; false: the generic K104
     void end_document() {}                           // the whole file was read as JSON
     // How a missing-key message names this object ("clip `open`"); empty: its label.
@@ -176,9 +186,45 @@ class Walker : public WalkerCore {
             return false;
         }
         ++frame.count;
-        handler_.list_number(frame, value);
+        handler_.list_number(frame, KnownNumber{value});
         end_token();
+        if (runs_allowed()) number_run(frame);
         return true;
+    }
+
+    // The rest of the list after a number on the fast path, read in place: `, <plain decimal>`
+    // again and again, while each is in the list's range and ends inside the stream's chunk.
+    // The stream is left just after the last number taken, where RapidJSON expects a comma or
+    // the `]`, and reads on from there. No '/' is pending (runs_allowed), so there is no
+    // comment in the chunk and none is skipped.
+    void number_run(Frame& frame) {
+        ChunkedStream& in = stream();
+        const char* const last = in.window_last();
+        const char* taken = in.cursor();
+        // A range as wide as any plain decimal (a float's, for samples) needs no value.
+        const bool any_fits = frame.fast_lowest <= -PlainDecimal::kBound &&
+                              frame.fast_highest >= PlainDecimal::kBound;
+        std::uint32_t count = 0;
+        for (;;) {
+            const char* p = skip_json_space(taken, last);
+            if (p > last || *p != ',') break;
+            p = skip_json_space(p + 1, last);
+            PlainDecimal number;
+            const char* const end = plain_decimal(p, last, number);
+            if (end == nullptr) break;
+            if (!any_fits) {
+                const double value = number.value();
+                if (!(value >= frame.fast_lowest && value <= frame.fast_highest)) break;
+            }
+            handler_.list_number(frame, number);
+            ++count;
+            taken = end;
+        }
+        if (count != 0) {
+            frame.count += count;
+            in.skip_to(taken);
+            end_token();
+        }
     }
 
     [[gnu::noinline]] bool number_slow(double value, std::string_view text, Span span) {

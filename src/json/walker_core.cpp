@@ -4,7 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "armlint/utf8.hpp"
 
@@ -130,6 +133,17 @@ bool WalkerCore::open_container(JsonKind kind, NodeId slot, std::size_t begin) {
     return false;
 }
 
+namespace {
+// std::nextafter(x, INFINITY) for a finite x, without the library call (a list is opened for
+// every track).
+double next_double_up(double x) {
+    if (x == 0) return std::numeric_limits<double>::denorm_min();
+    if (!std::isfinite(x)) return x;
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    return std::bit_cast<double>(x > 0 ? bits + 1 : bits - 1);
+}
+}  // namespace
+
 void WalkerCore::push(NodeId node, FrameMode mode, std::size_t begin) {
     Frame frame;
     frame.node = node;
@@ -153,10 +167,8 @@ void WalkerCore::push(NodeId node, FrameMode mode, std::size_t begin) {
         if (element.shape == Shape::number && element.range) {
             const NumberRange& r = *element.range;
             frame.fast_numbers = true;
-            frame.fast_lowest =
-                r.minimum_exclusive ? std::nextafter(r.minimum, INFINITY) : r.minimum;
-            frame.fast_highest =
-                r.maximum_exclusive ? std::nextafter(r.maximum, -INFINITY) : r.maximum;
+            frame.fast_lowest = r.minimum_exclusive ? next_double_up(r.minimum) : r.minimum;
+            frame.fast_highest = r.maximum_exclusive ? -next_double_up(-r.maximum) : r.maximum;
         }
     }
     frames_.push_back(frame);

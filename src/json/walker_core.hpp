@@ -80,6 +80,8 @@ class WalkerCore {
     bool read_to_end() const { return read_to_end_; }
     // The deepest nesting below the root that rule S008 accepts (--max-depth).
     void set_max_depth(std::size_t depth) { max_depth_ = depth; }
+    // Whether number lists are read in place (CheckOptions::number_runs).
+    void set_number_runs(bool on) { number_runs_ = on; }
     std::size_t root_begin() const { return root_begin_; }
     // The file is read through the patches of this lenient reading (json/lenient.hpp): the
     // walker reports its forms and takes the texts of its tokens.
@@ -102,6 +104,12 @@ class WalkerCore {
         return lenient_token_at(stream_.Tell());
     }
     void end_token() { last_token_end_ = stream_.Tell(); }
+    // Whether a run of numbers may be read in place here: not in a lenient reading (its patched
+    // tokens are found by offset), nor with a '/' pending (a comment may be in the chunk).
+    bool runs_allowed() const {
+        return number_runs_ && lenient_ == nullptr && !stream_.has_pending_slashes();
+    }
+    ChunkedStream& stream() { return stream_; }
     // The literal of the number RapidJSON has just read, found back from where it ended as the
     // locator finds a token (json/token_start.hpp), never before the last token's end: in the
     // stream's chunk, or copied out of the chunks and the source.
@@ -217,6 +225,7 @@ class WalkerCore {
     std::string number_bytes_;            // a number literal that is not in the stream's chunk
     std::size_t comment_gap_ = SIZE_MAX;  // token end before the last reported comment
     std::size_t max_depth_ = kDefaultMaxDepth;
+    bool number_runs_ = true;
     bool nesting_reported_ = false;
     bool root_is_object_ = false;
     bool syntax_ok_ = false;

@@ -14,6 +14,7 @@ FileCheck check(Source& source, const json::LenientReading* lenient, const Check
     json::Walker<Handler> walker(stream, grammar(), out.sink, options.build_armature,
                                  options.forge);
     walker.set_max_depth(options.max_depth);
+    walker.set_number_runs(options.number_runs);
     walker.set_lenient(lenient);
     walker.run(stream);
     if (walker.handler().is_state_machine()) {

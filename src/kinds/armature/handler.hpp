@@ -45,10 +45,11 @@ class Handler : public json::KindHandler {
     void scalar(NodeId slot, const json::Scalar& value);
     // A sample inside float range: counted, and kept when building (out of line, so that the
     // walker's fast path makes no call).
-    void list_number(json::Frame&, double sample) {
+    template <typename Number>
+    void list_number(json::Frame&, const Number& sample) {
         ++track_.sample_count;
         if (build_) [[unlikely]]
-            keep_sample(sample);
+            keep_sample(sample.value());
     }
     bool null_value(NodeId slot, Span span);
     std::string name_of(const json::Frame& frame);
@@ -92,6 +93,7 @@ class Handler : public json::KindHandler {
         std::uint32_t variables = 0;  // bit per Variable
         Span first_span[kVariableCount];
         std::uint32_t first_track[kVariableCount] = {};  // index in the list, for the pointer
+        bool animated = false;                           // its joint is in animated_joints_
     };
     struct TrackState {
         std::optional<Variable> variable;

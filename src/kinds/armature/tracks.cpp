@@ -146,9 +146,13 @@ void Handler::end_samples(const json::Frame& frame) {
 
 void Handler::end_track() {
     ++clip_.track_count;
-    // Looked up first: a joint animated before (nearly every track's) costs no allocation.
-    if (!animated_joints_.contains(current_joint_clip_name_)) {
-        animated_joints_.insert(current_joint_clip_name_);
+    // Once per joint clip; looked up first: a joint animated in an earlier clip (nearly every
+    // one) costs no allocation.
+    if (!track_list_.animated) {
+        track_list_.animated = true;
+        if (!animated_joints_.contains(current_joint_clip_name_)) {
+            animated_joints_.insert(current_joint_clip_name_);
+        }
     }
     if (track_.variable) {
         const auto v = static_cast<std::size_t>(*track_.variable);

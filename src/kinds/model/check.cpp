@@ -41,6 +41,7 @@ FileCheck check(Source& source, const json::LenientReading* lenient, const Check
     json::ChunkedStream stream(source, options.chunk_size);
     json::Walker<Handler> walker(stream, grammar(), errors, options.build_model_geometry);
     walker.set_max_depth(options.max_depth);
+    walker.set_number_runs(options.number_runs);
     walker.set_lenient(lenient);
     walker.run(stream);
     FileCheck out{

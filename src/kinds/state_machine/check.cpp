@@ -23,6 +23,7 @@ FileCheck check_machine(Source& source, const json::LenientReading* lenient,
     HandlerOptions handler_options{options.asm_parameters_declared, &options.asm_parameters};
     json::Walker<Handler> walker(stream, grammar(), out.sink, handler_options);
     walker.set_max_depth(options.max_depth);
+    walker.set_number_runs(options.number_runs);
     walker.set_lenient(lenient);
     walker.run(stream);
     if (options.kept_in_other_folder && !found_in_armatures && walker.syntax_ok()) {
