@@ -81,3 +81,23 @@ TEST(Startup, VersionAloneOrWithOtherWordsPrintsTheVersion) {
 
 }  // namespace
 }  // namespace armlint
+
+namespace armlint {
+namespace {
+
+// ARMLINT_TIMINGS=1 says on standard error how long each phase of a check took (what the
+// bench's notes quote), and changes nothing else.
+TEST(Startup, TimingsGoToStandardErrorAndChangeNothingElse) {
+    const auto plain = testing::run_armlint({"check", "samples"});
+    const auto timed = testing::run_armlint({"check", "samples"}, "", {"ARMLINT_TIMINGS=1"});
+    EXPECT_EQ(timed.exit_code, plain.exit_code);
+    EXPECT_EQ(timed.out, plain.out);
+    EXPECT_EQ(plain.err.find("timings"), std::string::npos) << plain.err;
+    for (const char* phase : {"armlint: timings: discovery ", "; phase 1: the files ",
+                              "; phase 2: the pack rules ", "; output "}) {
+        EXPECT_NE(timed.err.find(phase), std::string::npos) << phase << "\n" << timed.err;
+    }
+}
+
+}  // namespace
+}  // namespace armlint

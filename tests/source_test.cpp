@@ -1,6 +1,7 @@
 // Where a file's bytes come from (core/source.cpp): a small regular file is read whole on its
 // first read, so every later reader (the sniff, the check, the locator) sees those bytes; a big
-// one is read where asked; either way a file rewritten meanwhile is said to have changed.
+// one is read where asked. A file rewritten between its open and its (first) read is said to
+// have changed; a big one, rewritten at any time while it is read.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -20,7 +21,7 @@ std::string read_all(Source& source) {
     return out;
 }
 
-TEST(FileSource, ASmallFileIsOneSnapshotAndAChangeIsSaid) {
+TEST(FileSource, ASmallFileIsOneSnapshot) {
     testing::TempDir dir("source-small");
     const std::string path = dir.write("a.json", R"({"joints": {}, "clips": {}})");
     std::string error;
@@ -29,8 +30,20 @@ TEST(FileSource, ASmallFileIsOneSnapshotAndAChangeIsSaid) {
     EXPECT_EQ(read_all(*source), R"({"joints": {}, "clips": {}})");
     EXPECT_EQ(source->read_problem(), "");
     std::ofstream(path, std::ios::binary | std::ios::trunc) << R"({"other": 1})";
-    // The bytes the check read are the ones placed, and the run says the file changed.
+    // The bytes the check read are the ones placed: one read, one snapshot, as if the file had
+    // changed after the run (no second fstat per file).
     EXPECT_EQ(read_all(*source), R"({"joints": {}, "clips": {}})");
+    EXPECT_EQ(source->read_problem(), "");
+}
+
+TEST(FileSource, ASmallFileChangedBeforeItsReadIsSaid) {
+    testing::TempDir dir("source-small-changed");
+    const std::string path = dir.write("a.json", R"({"joints": {}, "clips": {}})");
+    std::string error;
+    auto source = FileSource::open(path, error);
+    ASSERT_TRUE(source) << error;
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << R"({"other": 1})";
+    EXPECT_EQ(read_all(*source), R"({"other": 1})");
     EXPECT_EQ(source->read_problem(), "the file changed while it was read");
 }
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -143,6 +144,19 @@ std::vector<FileReport> with_fixed_unreported(const RunResult& result) {
     return all;
 }
 
+// ARMLINT_TIMINGS=1: how long each phase of the run took, on standard error (bench/README.md).
+void print_timings(const std::vector<std::pair<const char*, double>>& timings,
+                   std::chrono::steady_clock::time_point output_started) {
+    if (std::getenv("ARMLINT_TIMINGS") == nullptr) return;
+    const double output =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - output_started).count();
+    std::string line = "armlint: timings:";
+    for (const auto& [phase, seconds] : timings)
+        line += fmt::format(" {} {:.2f} ms;", phase, seconds * 1e3);
+    line += fmt::format(" output {:.2f} ms\n", output * 1e3);
+    std::fputs(line.c_str(), stderr);
+}
+
 int run_check_command(const CheckSettings& settings) {
     RunSettings run;
     if (!resolve(settings, run)) return kExitUsage;
@@ -188,6 +202,7 @@ int run_check_command(const CheckSettings& settings) {
         std::fprintf(stderr, "armlint: warning: %s\n", warning.c_str());
     warn_if_nothing_found(run, result);
     const std::vector<FileReport>& reports = result.reports;
+    const auto output_started = std::chrono::steady_clock::now();
     std::string after_summary = pack_line(result.pack);
     if (fixes) after_summary += fixed_line(*fixes, false);
     if (!write_reports(settings, run, reports, after_summary, fixes && from_stdin,
@@ -195,6 +210,7 @@ int run_check_command(const CheckSettings& settings) {
         std::fputs("armlint: exit 2: a report could not be written\n", stderr);
         return kExitUsage;
     }
+    print_timings(result.timings, output_started);
     const bool people_see_it =
         std::any_of(run.outputs.begin(), run.outputs.end(),
                     [](const auto& t) { return t.path.empty() && t.format->for_people; });

@@ -53,7 +53,10 @@ bool FileSource::changed() const {
 
 std::string FileSource::read_problem() const {
     if (failed_) return error_;
-    return changed() ? "the file changed while it was read" : std::string();
+    // A small file read whole is what one pread found: it changed only if that read did not
+    // find the size it was opened with (no second fstat for the thousands of a pack).
+    const bool changed_now = whole_ ? whole_->size() != opened_.size : changed();
+    return changed_now ? "the file changed while it was read" : std::string();
 }
 
 FileSource::~FileSource() {

@@ -1,6 +1,7 @@
 #include "pack/pipeline.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
@@ -20,14 +21,30 @@ namespace armlint {
 
 namespace {
 
+// Notes the wall time since the previous lap under a phase's name.
+class Stopwatch {
+  public:
+    explicit Stopwatch(std::vector<std::pair<const char*, double>>& laps) : laps_(laps) {}
+    void lap(const char* phase) {
+        const auto now = std::chrono::steady_clock::now();
+        laps_.emplace_back(phase, std::chrono::duration<double>(now - last_).count());
+        last_ = now;
+    }
+
+  private:
+    std::vector<std::pair<const char*, double>>& laps_;
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 class Run {
   public:
     explicit Run(const RunOptions& options) : options_(options), index_(sources_) {}
 
     RunResult go() {
+        RunResult result;
+        Stopwatch clock(result.timings);
         sources_.set_max_member_size(options_.discovery.max_file_size);
         sources_.set_overlays(options_.overlays);
-        RunResult result;
         result.discovery = discover(options_.paths, options_.stdin_name, options_.discovery,
                                     sources_, options_.stdin_bytes);
         for (const std::string& dir : options_.asset_folders)
@@ -42,18 +59,24 @@ class Run {
         for (Input& file : result.discovery.context)
             index_.add(file.id, file.kind, file.path);
         result.discovery.context.clear();
+        clock.lap("discovery");
         read_models_ahead(batch);
+        clock.lap("models to read ahead");
         check_all(sources_, options_, batch);  // phase 1
         for (TrackedFile* c : batch)
             index_facts(*c);
+        clock.lap("phase 1: the files");
         bring_dependents(batch);
+        clock.lap("dependents");
         read_needed_models();  // phase 2: the cross-file rules, on facts only
+        clock.lap("models the rules need");
         run_on_facts(Asked::model, [this](const pack::FactsOf& facts_of) {
             pack::check_models(index_, facts_of, sink_of());
         });
         run_on_facts(Asked::quietly, [this](const pack::FactsOf& facts_of) {
             pack::check_state_machines(index_, facts_of, sink_of());
         });
+        clock.lap("phase 2: the pack rules");
         summary_.skipped = result.discovery.skipped;
         for (auto& [id, c] : checked_) {  // phase 3
             if (c->skipped) {
@@ -82,6 +105,7 @@ class Run {
                          [](const FileReport& a, const FileReport& b) { return a.path < b.path; });
         result.pack = summary_;
         result.pack.archives = result.discovery.archives;
+        clock.lap("phase 3: placed and reported");
         return result;
     }
 
@@ -205,8 +229,10 @@ class Run {
         for (TrackedFile* c : armatures)
             index_facts(*c);
         std::vector<char> asm_content(unread.size(), 0);
-        parallel_for(unread.size(), options_.jobs,
-                     [&](std::size_t i) { asm_content[i] = holds_state_machine(*unread[i]); });
+        // A sniff is one small read: a thread pays for itself from a few dozen files on.
+        parallel_for(
+            unread.size(), options_.jobs,
+            [&](std::size_t i) { asm_content[i] = holds_state_machine(*unread[i]); }, 32);
         for (std::size_t i = 0; i < unread.size(); ++i)
             sniffed_[unread[i]->id] = asm_content[i] != 0;
     }

@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "armlint/armature.hpp"
@@ -70,6 +71,8 @@ struct RunResult {
     // With RunOptions::fix: files fixed that have nothing left to report (a model read for the
     // pack rules), for the count of fixes.
     std::vector<FileReport> fixed_unreported;
+    // How long each phase took, in order (seconds of wall time): what ARMLINT_TIMINGS=1 prints.
+    std::vector<std::pair<const char*, double>> timings;
 };
 
 RunResult run_check(const RunOptions& options);

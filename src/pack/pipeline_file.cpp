@@ -125,11 +125,15 @@ void check_one(const SourceManager& sources, const RunOptions& options, TrackedF
 void check_all(const SourceManager& sources, const RunOptions& options,
                std::vector<TrackedFile*>& files) {
     std::atomic<std::size_t> done{0};
-    parallel_for(files.size(), options.jobs, [&](std::size_t i) {
-        check_one(sources, options, *files[i]);
-        const std::size_t n = ++done;
-        if (options.progress) options.progress(n, files.size());
-    });
+    // Two files a thread at least: a one-file run's armature and its model stay on one.
+    parallel_for(
+        files.size(), options.jobs,
+        [&](std::size_t i) {
+            check_one(sources, options, *files[i]);
+            const std::size_t n = ++done;
+            if (options.progress) options.progress(n, files.size());
+        },
+        2);
 }
 
 FileReport finish_file(const SourceManager& sources, const RunOptions& options, TrackedFile& c) {
