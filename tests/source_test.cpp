@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "armlint/source.hpp"
@@ -45,6 +46,25 @@ TEST(FileSource, ASmallFileChangedBeforeItsReadIsSaid) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << R"({"other": 1})";
     EXPECT_EQ(read_all(*source), R"({"other": 1})");
     EXPECT_EQ(source->read_problem(), "the file changed while it was read");
+}
+
+// The pipeline keeps a small file's bytes from its check to its report: given away once, they
+// are the bytes read, and the source reads nothing after.
+TEST(FileSource, ASmallFilesBytesAreGivenAwayOnce) {
+    testing::TempDir dir("source-release");
+    const std::string path = dir.write("a.json", R"({"joints": {}})");
+    std::string error;
+    auto source = FileSource::open(path, error);
+    ASSERT_TRUE(source) << error;
+    EXPECT_FALSE(source->release_bytes());  // not read yet: nothing held
+    EXPECT_EQ(read_all(*source), R"({"joints": {}})");
+    const std::optional<std::string> bytes = source->release_bytes();
+    ASSERT_TRUE(bytes);
+    EXPECT_EQ(*bytes, R"({"joints": {}})");
+    EXPECT_FALSE(source->release_bytes());
+    char c = 0;
+    EXPECT_EQ(source->read_at(0, &c, 1), 0u);
+    EXPECT_EQ(source->read_problem(), "");
 }
 
 TEST(FileSource, ABigFileIsReadWhereAsked) {

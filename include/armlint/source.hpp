@@ -22,6 +22,10 @@ class Source {
     // Why what was read cannot be trusted (a read failed, the file changed while it was
     // read); empty when it can. A source in memory is always whole.
     virtual std::string read_problem() const { return {}; }
+    // The whole file's bytes when the source holds them in memory (a small file, once read),
+    // given away: the locator places diagnostics in them without opening the file again.
+    // Nothing otherwise. The source reads nothing after.
+    virtual std::optional<std::string> release_bytes() { return std::nullopt; }
 
   protected:
     explicit Source(std::string name) : name_(std::move(name)) {}
@@ -57,6 +61,7 @@ class FileSource final : public Source {
     // something wrote to it while it was read, and what was read may be half of each.
     bool changed() const;
     std::string read_problem() const override;
+    std::optional<std::string> release_bytes() override;
 
   private:
     struct Version {
@@ -74,6 +79,7 @@ class FileSource final : public Source {
     int fd_;
     Version opened_;
     std::optional<std::string> whole_;  // a small file's bytes, once read
+    bool released_ = false;             // whole_ was given away (release_bytes)
     bool failed_ = false;
     std::string error_;
 };

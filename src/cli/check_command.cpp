@@ -183,7 +183,8 @@ int run_check_command(const CheckSettings& settings) {
     }
     // --fix: each file is fixed as it is checked, in one run, and reported as fixed.
     if (settings.fix) options.write_fixed = write_fixed_file;
-    RunResult result;
+    // Kept past the return: main ends the process without freeing it (main.cpp, end()).
+    static RunResult result;
     {
         Progress progress;
         if (progress.enabled()) {

@@ -53,6 +53,18 @@ int usage_error(const Parser& parser, const std::vector<std::string>& args,
     return kExitUsage;
 }
 
+// The end of a command's run. Its memory (a pack's facts and diagnostics, the option tables) is
+// given back to the system with the process instead of being freed object by object, as
+// clang's -disable-free does: a tenth of a 4,000-file check was its teardown. The sanitizer
+// builds free everything, so that LeakSanitizer still sees every leak.
+int end(int status) {
+#if !defined(__SANITIZE_ADDRESS__)
+    std::fflush(nullptr);
+    std::_Exit(status);
+#endif
+    return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -83,7 +95,7 @@ int main(int argc, char** argv) {
     if (outcome.exit_status) return *outcome.exit_status;
     if (outcome.failed) return usage_error(parser, args, outcome);
     for (const Command& sub : parser.selected()) {
-        if (auto it = runners.find(sub.name()); it != runners.end()) return it->second(args);
+        if (auto it = runners.find(sub.name()); it != runners.end()) return end(it->second(args));
     }
     return kExitUsage;
 }

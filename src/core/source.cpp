@@ -55,8 +55,16 @@ std::string FileSource::read_problem() const {
     if (failed_) return error_;
     // A small file read whole is what one pread found: it changed only if that read did not
     // find the size it was opened with (no second fstat for the thousands of a pack).
-    const bool changed_now = whole_ ? whole_->size() != opened_.size : changed();
+    const bool changed_now = whole_ ? whole_->size() != opened_.size : !released_ && changed();
     return changed_now ? "the file changed while it was read" : std::string();
+}
+
+std::optional<std::string> FileSource::release_bytes() {
+    if (!whole_ || failed_) return std::nullopt;
+    std::optional<std::string> out = std::move(whole_);
+    whole_.reset();
+    released_ = true;
+    return out;
 }
 
 FileSource::~FileSource() {
@@ -64,6 +72,7 @@ FileSource::~FileSource() {
 }
 
 std::size_t FileSource::read_at(std::size_t offset, char* buffer, std::size_t size) {
+    if (released_) return 0;
     if (opened_.regular && opened_.size < kReadWholeBelow) {
         if (!whole_) {
             // One byte more than the size opened: a file that grew since is read as it is now,

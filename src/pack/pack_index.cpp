@@ -107,7 +107,7 @@ PackEntry* PackIndex::find(const std::string& tree, std::string_view folder,
         const std::string path = asset_path({tree, std::string(folder), location}, ".json");
         // A path asked about and not found is not asked again (one stat per file).
         if (listed_.count(tree + std::string(folder) + "/" + location.domain) == 0 &&
-            not_on_disk_.insert(path).second) {
+            not_on_disk_.insert(path).second && folder_exists(path.substr(0, path.rfind('/')))) {
             ++disk_reads_;
             std::error_code ec;
             if (fs::is_regular_file(path, ec)) {
@@ -117,6 +117,16 @@ PackEntry* PackIndex::find(const std::string& tree, std::string_view folder,
         }
     }
     return nullptr;
+}
+
+bool PackIndex::folder_exists(const std::string& folder) {
+    auto [it, is_new] = folder_on_disk_.try_emplace(folder, false);
+    if (is_new) {
+        ++disk_reads_;
+        std::error_code ec;
+        it->second = fs::is_directory(folder, ec);
+    }
+    return it->second;
 }
 
 std::vector<const PackEntry*> PackIndex::in_folder(const std::string& tree, std::string_view folder,

@@ -73,6 +73,8 @@ class PackIndex {
 
   private:
     using Key = std::string;  // tree + '\n' + folder + '\n' + domain + '\n' + path
+    // Whether a folder is on disk, asked once per folder (folder_on_disk_).
+    bool folder_exists(const std::string& folder);
     void list_disk_folder(const std::string& tree, std::string_view folder,
                           std::string_view domain);
 
@@ -82,6 +84,9 @@ class PackIndex {
     std::map<FileId, PackEntry*> by_id_;
     std::map<std::string, bool> listed_;  // disk folders already listed
     std::set<std::string> not_on_disk_;   // paths looked up and not found
+    // Folders of paths looked up: whether each is on disk (one stat for all the files that a
+    // missing folder would hold: a pack without models/ costs one, not one per armature).
+    std::map<std::string, bool> folder_on_disk_;
     std::size_t disk_reads_ = 0;
     std::vector<std::string> extra_trees_;
 };

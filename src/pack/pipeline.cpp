@@ -78,7 +78,10 @@ class Run {
         });
         clock.lap("phase 2: the pack rules");
         summary_.skipped = result.discovery.skipped;
-        for (auto& [id, c] : checked_) {  // phase 3
+        // Phase 3: each file's diagnostics placed and its report made, in parallel, in the
+        // order of the files' ids.
+        std::vector<TrackedFile*> reported, fixed_unreported;
+        for (auto& [id, c] : checked_) {
             if (c->skipped) {
                 summary_.skipped += c->input.named;
                 continue;
@@ -86,12 +89,13 @@ class Run {
             if (c->quiet || c->speculative) continue;
             if (!c->reported && c->check && c->check->sink.kept_count() == 0) {
                 // A model read for the pack rules, clean once fixed: its fixes still count.
-                if (c->fixed)
-                    result.fixed_unreported.push_back(finish_file(sources_, options_, *c));
+                if (c->fixed) fixed_unreported.push_back(c.get());
                 continue;
             }
-            result.reports.push_back(finish_file(sources_, options_, *c));
+            reported.push_back(c.get());
         }
+        result.reports = finish_all(reported);
+        result.fixed_unreported = finish_all(fixed_unreported);
         for (const Unreadable& u : result.discovery.unreadable) {
             FileReport r;
             r.path = u.display;
@@ -110,6 +114,14 @@ class Run {
     }
 
   private:
+    std::vector<FileReport> finish_all(const std::vector<TrackedFile*>& files) {
+        std::vector<FileReport> reports(files.size());
+        parallel_for(
+            files.size(), options_.jobs,
+            [&](std::size_t i) { reports[i] = finish_file(sources_, options_, *files[i]); }, 16);
+        return reports;
+    }
+
     TrackedFile& add(Input input, bool reported) {
         auto c = std::make_unique<TrackedFile>();
         c->input = std::move(input);

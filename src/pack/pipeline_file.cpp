@@ -120,6 +120,9 @@ void check_one(const SourceManager& sources, const RunOptions& options, TrackedF
         return;
     }
     c.check = std::make_unique<FileCheck>(std::move(check));
+    if (!fixed_source && !c.quiet && c.check->sink.kept_count() > 0) {
+        c.bytes = source->release_bytes();
+    }
 }
 
 void check_all(const SourceManager& sources, const RunOptions& options,
@@ -151,12 +154,17 @@ FileReport finish_file(const SourceManager& sources, const RunOptions& options, 
     if (!all.empty()) {
         // The bytes the diagnostics were found in: the fixed text, when the fix was applied.
         std::string error;
-        std::unique_ptr<Source> source =
-            c.fixed && c.fixed->applied
-                ? std::make_unique<MemorySource>(c.input.display, c.fixed->text)
-                : sources.open(c.input.id, error);
+        std::unique_ptr<Source> source;
+        if (c.fixed && c.fixed->applied) {
+            source = std::make_unique<MemorySource>(c.input.display, c.fixed->text);
+        } else if (c.bytes) {
+            source = std::make_unique<MemorySource>(c.input.display, std::move(*c.bytes));
+        } else {
+            source = sources.open(c.input.id, error);
+        }
         if (source) locate(*source, all);
     }
+    c.bytes.reset();
     locate_related(sources, all);
     std::stable_sort(all.begin(), all.end(), [](const Diagnostic& a, const Diagnostic& b) {
         return std::tie(a.location.start.line, a.location.start.column) <

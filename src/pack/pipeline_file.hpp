@@ -36,6 +36,10 @@ struct TrackedFile {
     bool speculative = false;
     bool skipped = false;  // a named file that is no armature, ASM or model
     std::optional<FixedFile> fixed;
+    // A small file with diagnostics keeps the bytes it was checked in until its report
+    // places them (one open per file); a file that gets its first ones in phase 2 is read
+    // again then.
+    std::optional<std::string> bytes;
 };
 
 // Reads and checks one file (its diagnostics are placed at the end, in finish_file()). With

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <iterator>
 #include <set>
 
 #include "armlint/report.hpp"
@@ -41,60 +42,69 @@ std::string caret_line(const Location& loc) {
 }
 
 // `explained`: the codes whose `= see:` line was printed already (once per code per run).
+// `text` itself when it is valid UTF-8 (nearly always), else valid_utf8's copy in `storage`.
+std::string_view utf8_view(std::string_view text, std::string& storage) {
+    if (is_valid_utf8(text)) return text;
+    storage = valid_utf8(text);
+    return storage;
+}
+
 void render_diagnostic(std::string& out, const std::string& path, const Diagnostic& d,
                        const Palette& p, std::set<RuleId>* explained) {
+    auto to = std::back_inserter(out);  // each line formatted into `out`, no temporary
+    std::string storage;
     const Rule& rule = rule_info(d.rule);
     const Location& loc = d.location;
     const std::string_view color = p.of(d.severity);
-    out += fmt::format("{}{}:{}:{}:{} {}{}[{}]{}: {}{}{}\n", p.bold, path, loc.start.line,
-                       loc.start.column, p.reset, color, severity_name(d.severity), rule.code,
-                       p.reset, p.bold, valid_utf8(d.message), p.reset);
+    fmt::format_to(to, "{}{}:{}:{}:{} {}{}[{}]{}: {}{}{}\n", p.bold, path, loc.start.line,
+                   loc.start.column, p.reset, color, severity_name(d.severity), rule.code, p.reset,
+                   p.bold, utf8_view(d.message, storage), p.reset);
     const std::string gutter(std::to_string(loc.start.line).size(), ' ');
     if (!loc.line_text.empty()) {
-        out += fmt::format("{}{} |{}\n", p.blue, gutter, p.reset);
-        out += fmt::format("{}{} |{} {}\n", p.blue, loc.start.line, p.reset,
-                           printable_excerpt(loc.line_text));
-        out += fmt::format("{}{} |{} {}{}{} {}\n", p.blue, gutter, p.reset, color, caret_line(loc),
-                           p.reset, rule.name);
+        fmt::format_to(to, "{}{} |{}\n", p.blue, gutter, p.reset);
+        fmt::format_to(to, "{}{} |{} {}\n", p.blue, loc.start.line, p.reset,
+                       printable_excerpt(loc.line_text));
+        fmt::format_to(to, "{}{} |{} {}{}{} {}\n", p.blue, gutter, p.reset, color, caret_line(loc),
+                       p.reset, rule.name);
     }
     for (const Related& r : d.related) {
         if (r.path.empty()) {
-            out += fmt::format("{}{} = {}{}:{}:{}: {}\n", p.blue, gutter, p.reset, path,
-                               r.location.start.line, r.location.start.column, r.message);
+            fmt::format_to(to, "{}{} = {}{}:{}:{}: {}\n", p.blue, gutter, p.reset, path,
+                           r.location.start.line, r.location.start.column, r.message);
             continue;
         }
         // A place in another file: its own excerpt, under its path. A file that does not
         // exist has its path alone.
         const Location& at = r.location;
         if (at.start.line == 0) {
-            out += fmt::format("{}{}::: {}{}\n{}{} = {}{}\n", p.blue, gutter, p.reset, r.path,
-                               p.blue, gutter, p.reset, r.message);
+            fmt::format_to(to, "{}{}::: {}{}\n{}{} = {}{}\n", p.blue, gutter, p.reset, r.path,
+                           p.blue, gutter, p.reset, r.message);
             continue;
         }
         const std::string line_number = std::to_string(at.start.line);
         const std::string pad(std::max(gutter.size(), line_number.size()), ' ');
-        out += fmt::format("{}{}::: {}{}:{}:{}\n", p.blue, pad, p.reset, r.path, at.start.line,
-                           at.start.column);
+        fmt::format_to(to, "{}{}::: {}{}:{}:{}\n", p.blue, pad, p.reset, r.path, at.start.line,
+                       at.start.column);
         if (at.line_text.empty()) {
-            out += fmt::format("{}{} = {}{}\n", p.blue, pad, p.reset, r.message);
+            fmt::format_to(to, "{}{} = {}{}\n", p.blue, pad, p.reset, r.message);
             continue;
         }
-        out += fmt::format("{}{} |{}\n", p.blue, pad, p.reset);
-        out += fmt::format("{}{:>{}} |{} {}\n", p.blue, line_number, pad.size(), p.reset,
-                           printable_excerpt(at.line_text));
-        out += fmt::format("{}{} |{} {}{}{} {}\n", p.blue, pad, p.reset, p.blue, caret_line(at),
-                           p.reset, r.message);
+        fmt::format_to(to, "{}{} |{}\n", p.blue, pad, p.reset);
+        fmt::format_to(to, "{}{:>{}} |{} {}\n", p.blue, line_number, pad.size(), p.reset,
+                       printable_excerpt(at.line_text));
+        fmt::format_to(to, "{}{} |{} {}{}{} {}\n", p.blue, pad, p.reset, p.blue, caret_line(at),
+                       p.reset, r.message);
     }
     if (!d.help.empty()) {
-        out += fmt::format("{}{} = {}help{}: {}\n", p.blue, gutter, p.bold, p.reset,
-                           valid_utf8(d.help));
+        fmt::format_to(to, "{}{} = {}help{}: {}\n", p.blue, gutter, p.bold, p.reset,
+                       utf8_view(d.help, storage));
     }
     if (!d.note.empty()) {
-        out += fmt::format("{}{} = {}note{}: {}\n", p.blue, gutter, p.bold, p.reset, d.note);
+        fmt::format_to(to, "{}{} = {}note{}: {}\n", p.blue, gutter, p.bold, p.reset, d.note);
     }
     if (explained != nullptr && explained->insert(d.rule).second) {
-        out += fmt::format("{}{} = {}see{}: armlint explain {}\n", p.blue, gutter, p.bold, p.reset,
-                           rule.code);
+        fmt::format_to(to, "{}{} = {}see{}: armlint explain {}\n", p.blue, gutter, p.bold, p.reset,
+                       rule.code);
     }
     out += '\n';
 }
