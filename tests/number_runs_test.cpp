@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -96,9 +97,11 @@ std::vector<std::uint32_t> kept_bits(const testing::Checked& checked) {
 
 TEST(NumberRuns, SayAndKeepWhatRapidJsonsEventsDo) {
     std::mt19937_64 random(20261224);
-    for (int round = 0; round < 300; ++round) {
-        const std::string text =
-            armature_with_samples_text(random_list(random, 1 + static_cast<int>(random() % 60)));
+    for (int round = 0; round < 600; ++round) {
+        // Short lists as often as long ones: the first element and the `]` are where the runs
+        // hand the stream back to RapidJSON.
+        const int count = static_cast<int>(random() % 2 ? random() % 4 : random() % 60);
+        const std::string text = armature_with_samples_text(random_list(random, count));
         for (bool build : {false, true}) {
             CheckOptions reference;
             reference.build_armature = build;
@@ -151,22 +154,35 @@ TEST(PlainDecimal, TakesOnlyWhatItsValueIsCertainFor) {
         {"1e3,", false, 0},
         {"1.5x", false, 0},
         {"-,", false, 0},
-        {"1.5", false, 0},  // nothing after it to say where it ends
+        {"--1,", false, 0},
     };
+    // The scanner needs kLookahead bytes after a literal's start (the chunk's rest): padded.
+    const std::string padding(json::kLookahead, ' ');
     for (const Case& c : cases) {
-        const std::string text = c.text;
+        const std::string text = c.text + padding;
+        const char* last = text.data() + text.size() - 1;
         json::PlainDecimal number;
-        const char* end = json::plain_decimal(text.data(), text.data() + text.size() - 1, number);
+        const char* end = json::plain_decimal(text.data(), last, number);
         EXPECT_EQ(end != nullptr, c.taken) << c.text;
         if (end != nullptr && c.taken) {
             EXPECT_EQ(number.value(), c.value) << c.text;
+            EXPECT_EQ(end - text.data(), static_cast<long>(std::strcspn(c.text, " ,]")));
         }
+        // Its shape alone: the same verdict.
+        EXPECT_EQ(json::plain_decimal<false>(text.data(), last, number), end) << c.text;
     }
+    // Fewer bytes left than the longest literal may need: left to RapidJSON.
+    const std::string near_end = "1.5," + std::string(json::kLookahead - 5, ' ');
+    json::PlainDecimal number;
+    EXPECT_EQ(json::plain_decimal(near_end.data(), near_end.data() + near_end.size() - 1, number),
+              nullptr);
     json::PlainDecimal minus_zero;
-    const std::string integer = "-0,", decimal = "-0.0,";
-    ASSERT_TRUE(json::plain_decimal(integer.data(), integer.data() + 2, minus_zero));
+    const std::string integer = "-0," + padding, decimal = "-0.0," + padding;
+    ASSERT_TRUE(
+        json::plain_decimal(integer.data(), integer.data() + integer.size() - 1, minus_zero));
     EXPECT_FALSE(std::signbit(minus_zero.value()));  // a long to Gson: +0.0
-    ASSERT_TRUE(json::plain_decimal(decimal.data(), decimal.data() + 4, minus_zero));
+    ASSERT_TRUE(
+        json::plain_decimal(decimal.data(), decimal.data() + decimal.size() - 1, minus_zero));
     EXPECT_TRUE(std::signbit(minus_zero.value()));
 }
 

@@ -1,10 +1,12 @@
 #include "armlint/grammar.hpp"
 
+#include "core/same_text.hpp"
+
 namespace armlint {
 
 const Field* Grammar::find_field(NodeId object, std::string_view key) const {
     for (const Field& f : node(object).fields) {
-        if (f.key == key) return &f;
+        if (same_text(f.key, key)) return &f;
     }
     return nullptr;
 }

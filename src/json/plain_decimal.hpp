@@ -49,36 +49,47 @@ struct PlainDecimal {
 
 // One literal at `p` of the form -?(0|[1-9][0-9]*)(\.[0-9]+)? with at most 15 digits, followed
 // by white space, a comma or `]`: the byte after it, with its digits in `out`; nullptr for any
-// other bytes (RapidJSON reads those and reports what is wrong). Never reads past `last`.
+// other bytes (RapidJSON reads those and reports what is wrong).
+//
+// It reads at most kLookahead bytes from `p`, and takes nothing when fewer than that are left
+// before `last` (the last byte that may be read): so no byte is tested against `last`, and the
+// loops are a compare and an increment a digit. Without kValues only the literal's shape is
+// read (`out` keeps no digits): a list that needs no value counts its elements.
+inline constexpr long kLookahead = 40;  // '-', 16 digits, '.', 16 digits, the byte after: 35
+
+template <bool kValues = true>
 inline const char* plain_decimal(const char* p, const char* last, PlainDecimal& out) {
-    if (p > last) return nullptr;
+    if (p > last || last - p < kLookahead) return nullptr;
     const bool negative = *p == '-';
-    if (negative && ++p > last) return nullptr;
+    p += negative;
     const char* const first_digit = p;
     unsigned long long digits = 0;
-    while (p <= last && static_cast<unsigned char>(*p - '0') < 10) {
-        digits = digits * 10 + static_cast<unsigned>(*p - '0');
-        ++p;
+    // At most kMaxDigits + 1 digits are read: one more says there are too many.
+    const char* stop = p + PlainDecimal::kMaxDigits + 1;
+    for (; p != stop && static_cast<unsigned char>(*p - '0') < 10; ++p) {
+        if constexpr (kValues) digits = digits * 10 + static_cast<unsigned>(*p - '0');
     }
-    const long integer_digits = p - first_digit;
+    const auto integer_digits = p - first_digit;
     if (integer_digits == 0 || integer_digits > PlainDecimal::kMaxDigits) return nullptr;
     if (*first_digit == '0' && integer_digits > 1) return nullptr;  // a leading zero
     int fraction_digits = -1;
-    if (p <= last && *p == '.') {
+    if (*p == '.') {
         const char* const fraction = ++p;
-        while (p <= last && static_cast<unsigned char>(*p - '0') < 10) {
-            digits = digits * 10 + static_cast<unsigned>(*p - '0');
-            ++p;
+        stop = p + PlainDecimal::kMaxDigits + 1;
+        for (; p != stop && static_cast<unsigned char>(*p - '0') < 10; ++p) {
+            if constexpr (kValues) digits = digits * 10 + static_cast<unsigned>(*p - '0');
         }
         fraction_digits = static_cast<int>(p - fraction);
         if (fraction_digits == 0 || integer_digits + fraction_digits > PlainDecimal::kMaxDigits) {
             return nullptr;
         }
     }
-    if (p > last || !(is_json_space(*p) || *p == ',' || *p == ']')) return nullptr;
-    out.digits = digits;
-    out.fraction_digits = fraction_digits;
-    out.negative = negative;
+    if (!(is_json_space(*p) || *p == ',' || *p == ']')) return nullptr;
+    if constexpr (kValues) {
+        out.digits = digits;
+        out.fraction_digits = fraction_digits;
+        out.negative = negative;
+    }
     return p;
 }
 

@@ -181,7 +181,7 @@ std::string WalkerCore::null_element_note() const {
     return std::string(grammar_.null_note);
 }
 
-void WalkerCore::check_utf8(std::string_view text, std::size_t end) {
+void WalkerCore::check_non_ascii(std::string_view text, std::size_t end) {
     if (is_valid_utf8(text)) [[likely]] {
         return;
     }

@@ -10,6 +10,8 @@
 #include "fix/make_fix.hpp"
 #include "json/walker_core.hpp"
 
+#include "core/same_text.hpp"
+
 namespace armlint::json {
 
 namespace {
@@ -100,7 +102,9 @@ bool WalkerCore::classify(NodeId slot, Scalar& s) {
             }
             // Gson reads a number or boolean in a string's place as its literal text (s.text).
             if (node.shape == Shape::enumeration) {
-                const auto it = std::find(node.values.begin(), node.values.end(), s.text);
+                const auto it =
+                    std::find_if(node.values.begin(), node.values.end(),
+                                 [&](std::string_view value) { return same_text(value, s.text); });
                 s.value_index =
                     it == node.values.end() ? -1 : static_cast<int>(it - node.values.begin());
             } else {

@@ -39,6 +39,10 @@ class KindHandler {
     // computed only if the handler asks (a KnownNumber or a PlainDecimal).
     template <typename Number>
     void list_number(Frame&, const Number& /*number*/) {}
+    // Whether list_number needs each number's value. False: a run of plain decimals in a list
+    // whose range holds any of them is only counted (list_numbers_counted).
+    bool keeps_list_numbers() const { return true; }
+    void list_numbers_counted(Frame&, std::uint32_t /*count*/) {}
     bool null_value(NodeId, Span) { return false; }  // true: reported; false: the generic K104
     void end_document() {}                           // the whole file was read as JSON
     // How a missing-key message names this object ("clip `open`"); empty: its label.
@@ -198,29 +202,87 @@ class Walker : public WalkerCore {
     // the `]`, and reads on from there. No '/' is pending (runs_allowed), so there is no
     // comment in the chunk and none is skipped.
     void number_run(Frame& frame) {
+        // A range as wide as any plain decimal (a float's, for samples) needs no value, and a
+        // handler that keeps none is only told how many there were.
+        const bool any_fits = frame.fast_lowest <= -PlainDecimal::kBound &&
+                              frame.fast_highest >= PlainDecimal::kBound;
+        if (any_fits && !handler_.keeps_list_numbers()) {
+            number_run<false>(frame);
+        } else {
+            number_run<true>(frame);
+        }
+    }
+    // A number list read in place at its StartArray, which RapidJSON calls before it consumes
+    // the `[` with one Take(): each plain decimal followed by a comma or the `]` is taken, and
+    // the stream is left one byte before where RapidJSON is to read on (the first element not
+    // taken, or the `]`), so that its Take() lands there. RapidJSON then sees that element as
+    // the list's first, or an empty list; the walker has counted what it took.
+    void first_numbers(Frame& frame) {
+        if (!handler_.keeps_list_numbers() && frame.fast_lowest <= -PlainDecimal::kBound &&
+            frame.fast_highest >= PlainDecimal::kBound) {
+            first_numbers<false>(frame);
+        } else {
+            first_numbers<true>(frame);
+        }
+    }
+    template <bool kValues>
+    void first_numbers(Frame& frame) {
+        ChunkedStream& in = stream();
+        const char* const last = in.window_last();
+        const char* next = skip_json_space(in.cursor() + 1, last);  // where RapidJSON reads on
+        const char* taken_end = nullptr;
+        std::uint32_t count = 0;
+        for (;;) {
+            PlainDecimal number;
+            const char* const end = plain_decimal<kValues>(next, last, number);
+            if (end == nullptr) break;
+            if constexpr (kValues) {
+                if (!in_range(frame, number)) break;
+            }
+            const char* const after = skip_json_space(end, last);
+            if (after > last || (*after != ',' && *after != ']')) break;
+            if constexpr (kValues) handler_.list_number(frame, number);
+            ++count;
+            taken_end = end;
+            if (*after == ']') {
+                next = after;
+                break;
+            }
+            next = skip_json_space(after + 1, last);
+        }
+        if (count == 0) return;
+        if constexpr (!kValues) handler_.list_numbers_counted(frame, count);
+        frame.count += count;
+        set_last_token_end(offset() + static_cast<std::size_t>(taken_end - in.cursor()));
+        in.skip_to(next - 1);
+    }
+    static bool in_range(const Frame& frame, const PlainDecimal& number) {
+        const double value = number.value();
+        return value >= frame.fast_lowest && value <= frame.fast_highest;
+    }
+
+    template <bool kValues>
+    void number_run(Frame& frame) {
         ChunkedStream& in = stream();
         const char* const last = in.window_last();
         const char* taken = in.cursor();
-        // A range as wide as any plain decimal (a float's, for samples) needs no value.
-        const bool any_fits = frame.fast_lowest <= -PlainDecimal::kBound &&
-                              frame.fast_highest >= PlainDecimal::kBound;
         std::uint32_t count = 0;
         for (;;) {
             const char* p = skip_json_space(taken, last);
             if (p > last || *p != ',') break;
             p = skip_json_space(p + 1, last);
             PlainDecimal number;
-            const char* const end = plain_decimal(p, last, number);
+            const char* const end = plain_decimal<kValues>(p, last, number);
             if (end == nullptr) break;
-            if (!any_fits) {
-                const double value = number.value();
-                if (!(value >= frame.fast_lowest && value <= frame.fast_highest)) break;
+            if constexpr (kValues) {
+                if (!in_range(frame, number)) break;
+                handler_.list_number(frame, number);
             }
-            handler_.list_number(frame, number);
             ++count;
             taken = end;
         }
         if (count != 0) {
+            if constexpr (!kValues) handler_.list_numbers_counted(frame, count);
             frame.count += count;
             in.skip_to(taken);
             end_token();
@@ -286,14 +348,17 @@ class Walker : public WalkerCore {
         const std::size_t begin = offset();
         const Slot slot = next_slot(kind, Span::exact_range(begin, begin + 1));
         check_too_many(Span::exact_range(begin, begin + 1));
+        bool opened = false;
         if (slot.kind == SlotKind::value) {
-            if (open_container(kind, slot.node, begin)) handler_.open(top());
+            opened = open_container(kind, slot.node, begin);
+            if (opened) handler_.open(top());
         } else if (slot.kind == SlotKind::pair_key) {
             // An object or array as a pair's key: Gson's String adapter rejects it.
             wrong_kind(grammar().ignored, kind, Span::exact_range(begin, begin + 1));
             open_container(kind, grammar().ignored, begin);
         }
         after_bracket();
+        if (opened && top().fast_numbers && runs_allowed()) first_numbers(top());
         return true;
     }
 

@@ -104,6 +104,7 @@ class WalkerCore {
         return lenient_token_at(stream_.Tell());
     }
     void end_token() { last_token_end_ = stream_.Tell(); }
+    void set_last_token_end(std::size_t end) { last_token_end_ = end; }
     // Whether a run of numbers may be read in place here: not in a lenient reading (its patched
     // tokens are found by offset), nor with a '/' pending (a comment may be in the chunk).
     bool runs_allowed() const {
@@ -161,7 +162,16 @@ class WalkerCore {
     // document was read as JSON.
     bool finish(bool parse_ok, int error_code, std::size_t error_offset);
     void check_trailing_comma(std::size_t close_offset);
-    void check_utf8(std::string_view text, std::size_t end);
+    // A string's bytes: reported (K-rule invalid-utf8) unless they are UTF-8. ASCII, which
+    // keys and enumeration values nearly always are, is seen here, without a call.
+    void check_utf8(std::string_view text, std::size_t end) {
+        unsigned char any = 0;
+        for (char c : text)
+            any |= static_cast<unsigned char>(c);
+        if (any >= 0x80) [[unlikely]]
+            check_non_ascii(text, end);
+    }
+    void check_non_ascii(std::string_view text, std::size_t end);
     // A pair's key, for the K106 fix (pair_rewrite.cpp).
     void rewrite_pair_key(JsonKind kind, std::string_view text, Span span);
 

@@ -51,6 +51,8 @@ class Handler : public json::KindHandler {
         if (build_) [[unlikely]]
             keep_sample(sample.value());
     }
+    bool keeps_list_numbers() const { return build_; }
+    void list_numbers_counted(json::Frame&, std::uint32_t count) { track_.sample_count += count; }
     bool null_value(NodeId slot, Span span);
     std::string name_of(const json::Frame& frame);
     void end_document();
