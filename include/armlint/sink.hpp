@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -71,8 +72,9 @@ class FileRules {
 
   private:
     static std::size_t index(RuleId rule) { return static_cast<std::size_t>(rule); }
-    std::vector<bool> on_;
-    std::vector<Severity> severity_;
+    // In place, not on the heap: every file of a pack gets its own copy.
+    std::array<bool, kRuleCount> on_;
+    std::array<Severity, kRuleCount> severity_;
     Severity lowest_shown_ = Severity::info;
 };
 

@@ -21,9 +21,10 @@ std::uint64_t messages_formatted_on_this_thread() {
     return messages_formatted;
 }
 
-FileRules::FileRules() : on_(all_rules().size(), true) {
+FileRules::FileRules() {
+    on_.fill(true);
     for (const Rule& r : all_rules())
-        severity_.push_back(r.severity);
+        severity_[index(r.id)] = r.severity;
 }
 
 void FileRules::set(RuleId rule, Severity severity) {
