@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <dirent.h>
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -247,31 +251,38 @@ class DirectoryWalk {
         root_text_ = display_name(root_);
     }
 
+    // Listed with readdir: the listing's own file type is all a plain entry needs, and a path
+    // is built by appending a name (std::filesystem's iterator splits every path it makes into
+    // components, which was most of the walk's time).
     void run() {
-        std::vector<fs::path> folders{root_};
+        std::vector<std::string> folders{root_.native()};
         while (!folders.empty()) {
-            const fs::path folder = std::move(folders.back());
+            const std::string folder = std::move(folders.back());
             folders.pop_back();
-            std::error_code ec;
-            fs::directory_iterator it(folder, ec), end;
-            for (; !ec && it != end; it.increment(ec)) {
-                const fs::directory_entry& entry = *it;
-                std::error_code type_ec;
-                const bool link = entry.is_symlink(type_ec);
-                if (!link && entry.is_directory(type_ec)) {
-                    if (skip_folder(entry.path())) {
-                        ++out_.skipped_folders;
-                    } else {
-                        folders.push_back(entry.path());
+            const std::string prefix = folder.ends_with('/') ? folder : folder + '/';
+            int error = 0;
+            if (DIR* dir = ::opendir(folder.c_str())) {
+                for (;;) {
+                    errno = 0;
+                    const dirent* entry = ::readdir(dir);
+                    if (entry == nullptr) {
+                        error = errno;
+                        break;
                     }
-                } else {
-                    visit_file(entry, link);
+                    const std::string_view name = entry->d_name;
+                    if (name == "." || name == "..") continue;
+                    visit(prefix + std::string(name), name, entry->d_type, folders);
                 }
+                ::closedir(dir);
+            } else {
+                error = errno;
             }
-            if (ec) {
+            if (error != 0) {
                 const std::string rest = below(folder);
                 const std::string shown = rest.empty() ? root_text_ : display_of(rest) + "/";
-                out_.unreadable.push_back({shown, ec.message(), !rest.empty()});
+                out_.unreadable.push_back(
+                    {shown, std::error_code(error, std::generic_category()).message(),
+                     !rest.empty()});
             }
         }
     }
@@ -285,8 +296,7 @@ class DirectoryWalk {
     }
 
     // The part of `path` below the root, starting with '/' (empty for the root).
-    std::string below(const fs::path& path) const {
-        const std::string& native = path.native();
+    std::string below(const std::string& native) const {
         return native.substr(std::min(native.size(), root_.native().size()));
     }
     std::string real_of(const std::string& rest) const { return real_root_ + rest; }
@@ -294,8 +304,32 @@ class DirectoryWalk {
         return root_text_ == "." ? printable(rest.substr(1)) : root_text_ + printable(rest);
     }
 
-    bool skip_folder(const fs::path& path) {
-        const std::string name = path.filename().string();
+    // One entry of a listing: a folder to walk, or a file to look at. A file system that does
+    // not say the type in its listing is asked (lstat).
+    void visit(std::string path, std::string_view name, unsigned char type,
+               std::vector<std::string>& folders) {
+        if (type == DT_UNKNOWN) {
+            struct stat st {};
+            if (::lstat(path.c_str(), &st) == 0) {
+                type = S_ISLNK(st.st_mode)   ? DT_LNK
+                       : S_ISDIR(st.st_mode) ? DT_DIR
+                       : S_ISREG(st.st_mode) ? DT_REG
+                                             : DT_UNKNOWN;
+            }
+        }
+        if (type == DT_DIR) {
+            if (skip_folder(path, name)) {
+                ++out_.skipped_folders;
+            } else {
+                folders.push_back(std::move(path));
+            }
+        } else {
+            visit_file(path, type == DT_LNK, type == DT_REG);
+        }
+    }
+
+    bool skip_folder(const std::string& path, std::string_view folder_name) {
+        const std::string name(folder_name);
         const std::string rest = below(path);
         if (options_.use_ignores) {
             if (is_hidden(name)) return true;
@@ -307,11 +341,10 @@ class DirectoryWalk {
                matches_any(options_.exclude, relative_to(real_of(rest), options_.base_dir) + "/");
     }
 
-    void visit_file(const fs::directory_entry& entry, bool link) {
-        const std::string& native = entry.path().native();
+    void visit_file(const std::string& native, bool link, bool regular) {
         const bool archive = is_archive_path(native);
         if (!archive && !native.ends_with(".json")) return;
-        const std::string rest = below(entry.path());
+        const std::string rest = below(native);
         const std::string real = real_of(rest);
         // The root's own folders count: `armlint check assets/mod/armatures` reads armatures.
         FileKind kind = FileKind::armature;
@@ -327,11 +360,10 @@ class DirectoryWalk {
         std::error_code ec;
         // The listing's own file type for a plain entry (no stat); a link's target is stat'ed.
         const fs::file_status status =
-            link ? entry.status(ec)
-                 : fs::file_status(entry.is_regular_file(ec) ? fs::file_type::regular
-                                                             : fs::file_type::unknown);
+            link ? fs::status(native, ec)
+                 : fs::file_status(regular ? fs::file_type::regular : fs::file_type::unknown);
         if (link && (ec || !fs::exists(status))) {
-            out_.unreadable.push_back({display, status_problem(entry.path(), ec), false});
+            out_.unreadable.push_back({display, status_problem(native, ec), false});
         } else if (fs::is_regular_file(status)) {
             if (archive) {
                 collect_.archive(link ? real_path(real) : real, display);

@@ -19,10 +19,14 @@ FileKind kind_of_folder(std::string_view folder) {
     return kind != nullptr ? kind->id : FileKind::armature;
 }
 
+// The parts that tell files apart come first, the tree (shared by thousands of files) last:
+// a lookup in the map compares a few bytes of each key instead of the pack's whole path.
 std::string key(std::string_view tree, std::string_view folder, std::string_view domain,
                 std::string_view path) {
-    std::string k(tree);
-    k.append("\n").append(folder).append("\n").append(domain).append("\n").append(path);
+    std::string k;
+    k.reserve(folder.size() + domain.size() + path.size() + tree.size() + 3);
+    k.append(folder).append("\n").append(domain).append("\n").append(path).append("\n").append(
+        tree);
     return k;
 }
 
@@ -89,6 +93,7 @@ PackEntry* PackIndex::add(FileId id, FileKind kind, const std::string& path) {
     by_location_.emplace(
         key(raw->tree, raw->asset.folder, raw->asset.location.domain, raw->asset.location.path),
         raw);
+    if (by_id_.size() <= id) by_id_.resize(id + 1, nullptr);
     by_id_[id] = raw;
     entries_.push_back(std::move(e));
     return raw;
@@ -133,10 +138,10 @@ std::vector<const PackEntry*> PackIndex::in_folder(const std::string& tree, std:
                                                    std::string_view domain) {
     if (tree.find("!/") == std::string::npos) list_disk_folder(tree, folder, domain);
     std::vector<const PackEntry*> out;
-    const std::string prefix = key(tree, folder, domain, "");
+    const std::string prefix = std::string(folder) + "\n" + std::string(domain) + "\n";
     for (auto it = by_location_.lower_bound(prefix);
          it != by_location_.end() && it->first.starts_with(prefix); ++it) {
-        out.push_back(it->second);
+        if (it->second->tree == tree) out.push_back(it->second);
     }
     return out;
 }
@@ -203,8 +208,7 @@ std::vector<PackEntry*> PackIndex::entries_of(FileKind kind) {
 }
 
 PackEntry* PackIndex::entry(FileId id) {
-    auto it = by_id_.find(id);
-    return it == by_id_.end() ? nullptr : it->second;
+    return id < by_id_.size() ? by_id_[id] : nullptr;
 }
 
 }  // namespace armlint::pack

@@ -72,7 +72,7 @@ class PackIndex {
     std::size_t disk_reads() const { return disk_reads_; }
 
   private:
-    using Key = std::string;  // tree + '\n' + folder + '\n' + domain + '\n' + path
+    using Key = std::string;  // folder + '\n' + domain + '\n' + path + '\n' + tree
     // Whether a folder is on disk, asked once per folder (folder_on_disk_).
     bool folder_exists(const std::string& folder);
     void list_disk_folder(const std::string& tree, std::string_view folder,
@@ -81,7 +81,7 @@ class PackIndex {
     SourceManager& sources_;
     std::vector<std::unique_ptr<PackEntry>> entries_;
     std::map<Key, PackEntry*> by_location_;
-    std::map<FileId, PackEntry*> by_id_;
+    std::vector<PackEntry*> by_id_;       // by FileId (dense); nullptr: not indexed
     std::map<std::string, bool> listed_;  // disk folders already listed
     std::set<std::string> not_on_disk_;   // paths looked up and not found
     // Folders of paths looked up: whether each is on disk (one stat for all the files that a
