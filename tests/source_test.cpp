@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,12 +23,22 @@ std::string read_all(Source& source) {
     return out;
 }
 
-TEST(FileSource, ASmallFileIsOneSnapshot) {
-    testing::TempDir dir("source-small");
-    const std::string path = dir.write("a.json", R"({"joints": {}, "clips": {}})");
+constexpr const char* kSmall = R"({"joints": {}, "clips": {}})";
+
+// `dir`/a.json holding kSmall, opened.
+std::unique_ptr<FileSource> open_small(const testing::TempDir& dir, std::string& path) {
+    path = dir.write("a.json", kSmall);
     std::string error;
     auto source = FileSource::open(path, error);
-    ASSERT_TRUE(source) << error;
+    EXPECT_TRUE(source) << error;
+    return source;
+}
+
+TEST(FileSource, ASmallFileIsOneSnapshot) {
+    testing::TempDir dir("source-small");
+    std::string path;
+    auto source = open_small(dir, path);
+    ASSERT_TRUE(source);
     EXPECT_EQ(read_all(*source), R"({"joints": {}, "clips": {}})");
     EXPECT_EQ(source->read_problem(), "");
     std::ofstream(path, std::ios::binary | std::ios::trunc) << R"({"other": 1})";
@@ -39,10 +50,9 @@ TEST(FileSource, ASmallFileIsOneSnapshot) {
 
 TEST(FileSource, ASmallFileChangedBeforeItsReadIsSaid) {
     testing::TempDir dir("source-small-changed");
-    const std::string path = dir.write("a.json", R"({"joints": {}, "clips": {}})");
-    std::string error;
-    auto source = FileSource::open(path, error);
-    ASSERT_TRUE(source) << error;
+    std::string path;
+    auto source = open_small(dir, path);
+    ASSERT_TRUE(source);
     std::ofstream(path, std::ios::binary | std::ios::trunc) << R"({"other": 1})";
     EXPECT_EQ(read_all(*source), R"({"other": 1})");
     EXPECT_EQ(source->read_problem(), "the file changed while it was read");

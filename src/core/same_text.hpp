@@ -9,29 +9,24 @@
 
 namespace armlint {
 
+// Whether the first and the last sizeof(Word) bytes of x and y agree (n >= sizeof(Word)).
+template <typename Word>
+bool same_ends(const char* x, const char* y, std::size_t n) {
+    Word x0, y0, x1, y1;
+    std::memcpy(&x0, x, sizeof(Word));
+    std::memcpy(&y0, y, sizeof(Word));
+    std::memcpy(&x1, x + n - sizeof(Word), sizeof(Word));
+    std::memcpy(&y1, y + n - sizeof(Word), sizeof(Word));
+    return ((x0 ^ y0) | (x1 ^ y1)) == 0;
+}
+
 inline bool same_text(std::string_view a, std::string_view b) {
     const std::size_t n = a.size();
     if (n != b.size()) return false;
-    const char* x = a.data();
-    const char* y = b.data();
-    // Two overlapping words cover the text: its first and its last 8 (or 4) bytes.
-    if (n >= 8 && n <= 16) {
-        std::uint64_t x0, y0, x1, y1;
-        std::memcpy(&x0, x, 8);
-        std::memcpy(&y0, y, 8);
-        std::memcpy(&x1, x + n - 8, 8);
-        std::memcpy(&y1, y + n - 8, 8);
-        return ((x0 ^ y0) | (x1 ^ y1)) == 0;
-    }
-    if (n >= 4 && n < 8) {
-        std::uint32_t x0, y0, x1, y1;
-        std::memcpy(&x0, x, 4);
-        std::memcpy(&y0, y, 4);
-        std::memcpy(&x1, x + n - 4, 4);
-        std::memcpy(&y1, y + n - 4, 4);
-        return ((x0 ^ y0) | (x1 ^ y1)) == 0;
-    }
-    return std::memcmp(x, y, n) == 0;
+    // Two overlapping words cover a text of 4 to 16 bytes: its first and its last 8 (or 4).
+    if (n >= 8 && n <= 16) return same_ends<std::uint64_t>(a.data(), b.data(), n);
+    if (n >= 4 && n < 8) return same_ends<std::uint32_t>(a.data(), b.data(), n);
+    return std::memcmp(a.data(), b.data(), n) == 0;
 }
 
 }  // namespace armlint
