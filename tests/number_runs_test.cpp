@@ -14,6 +14,9 @@
 
 #include <fmt/format.h>
 
+#include "armlint/check.hpp"
+#include "armlint/rules.hpp"
+#include "armlint/source.hpp"
 #include "json/plain_decimal.hpp"
 #include "support/checking.hpp"
 
@@ -118,6 +121,43 @@ TEST(NumberRuns, SayAndKeepWhatRapidJsonsEventsDo) {
                 ASSERT_EQ(kept_bits(actual), kept_bits(expected)) << text;
             }
         }
+    }
+}
+
+// A model's coordinate lists take the fast path when only checked: what the check says and
+// the facts the pack rules read must be what the slow path gives.
+TEST(NumberRuns, AModelsCoordinatesSayWhatTheSlowPathSays) {
+    std::mt19937_64 random(20261225);
+    for (int round = 0; round < 300; ++round) {
+        std::string elements;
+        const int count = static_cast<int>(random() % 4);
+        for (int i = 0; i < count; ++i) {
+            elements += std::string(i ? ", " : "") + R"({"from": )" +
+                        random_list(random, static_cast<int>(random() % 5)) + R"(, "to": )" +
+                        random_list(random, 3) + R"(, "faces": {"north": {"uv": )" +
+                        random_list(random, 4) + R"(, "texture": "#all"}}})";
+        }
+        const std::string text = R"({"parent": "block/cube", "elements": [)" + elements + "]}";
+        auto said = [&](bool runs, std::size_t chunk) {
+            CheckOptions options;
+            options.number_runs = runs;
+            options.chunk_size = chunk;
+            MemorySource source("m.json", text);
+            FileCheck check = check_file(source, FileKind::block_model, options);
+            Tally tally;
+            std::string out;
+            for (const Diagnostic& d : check.sink.take_diagnostics(tally)) {
+                out += fmt::format("{} {} {} {} {}\n", rule_info(d.rule).code, d.span.begin,
+                                   d.span.end, d.pointer, d.message);
+            }
+            const ModelFacts& facts = check.facts.model();
+            out += fmt::format("elements {} {} problem '{}' at {}\n", facts.has_elements,
+                               facts.element_count, facts.problem, facts.problem_span.begin);
+            return out;
+        };
+        const std::string expected = said(false, 1 << 16);
+        for (std::size_t chunk : {16, 61, 1 << 16})
+            ASSERT_EQ(said(true, chunk), expected) << text << "\nwith chunks of " << chunk;
     }
 }
 

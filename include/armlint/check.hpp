@@ -32,8 +32,9 @@ struct CheckOptions {
     std::size_t max_diagnostics = kDefaultDiagnosticCap;  // warnings and infos kept per file
     std::size_t chunk_size = 64 * 1024;                   // bytes read at a time
     std::size_t max_depth = kDefaultMaxDepth;             // --max-depth: rule S008's limit
-    // Read runs of plain decimals in number lists in place (json/plain_decimal.hpp). False: every
-    // number goes through RapidJSON, the reference the tests compare the runs with.
+    // Read runs of plain decimals in number lists in place (json/plain_decimal.hpp), and let a
+    // model's bounded number lists take the fast path. False: every number goes through
+    // RapidJSON and the walker's slow path, the reference the tests compare them with.
     bool number_runs = true;
     // The file's content is of another kind than its folder says (an ASM under armatures/,
     // S011; an armature elsewhere, S012): said once, as an info, at the first byte.

@@ -47,9 +47,14 @@ struct Frame {
     std::uint32_t key_set = kNoEntry;
     std::uint32_t entry = kNoEntry;
     bool entry_is_duplicate = false;
-    // A list of plain numbers without a length limit: numbers inside the element's range take
-    // the walker's fast path. The range as two inclusive bounds (NaN is inside neither).
+    // A list of plain numbers: numbers inside the element's range take the walker's fast path,
+    // up to fast_limit of them (the list's max_items; past it, the slow path says so). The
+    // range as two inclusive bounds (NaN is inside neither). A list without a length limit is
+    // also read a run at a time (fast_runs). A list without a range is fast only for a
+    // handler that reads none of its numbers (KindHandler::reads_number_lists).
     bool fast_numbers = false;
+    bool fast_runs = false;
+    std::uint32_t fast_limit = 0;
     double fast_lowest = 0;
     double fast_highest = 0;
 

@@ -42,6 +42,9 @@ class KindHandler {
     // Whether list_number needs each number's value. False: a run of plain decimals in a list
     // whose range holds any of them is only counted (list_numbers_counted).
     bool keeps_list_numbers() const { return true; }
+    // Whether scalar() must see the numbers of every list of numbers. False lets them all take
+    // the fast path: they are then only counted, and checked for their kind and range.
+    bool reads_number_lists() const { return true; }
     void list_numbers_counted(Frame&, std::uint32_t /*count*/) {}
     bool null_value(NodeId, Span) { return false; }  // true: reported; false: the generic K104
     void end_document() {}                           // the whole file was read as JSON
@@ -57,7 +60,9 @@ class Walker : public WalkerCore {
   public:
     template <typename... Args>
     Walker(ChunkedStream& stream, const Grammar& grammar, DiagnosticSink& sink, Args&&... args)
-        : WalkerCore(stream, grammar, sink), handler_(*this, std::forward<Args>(args)...) {}
+        : WalkerCore(stream, grammar, sink), handler_(*this, std::forward<Args>(args)...) {
+        set_number_lists_unread(!handler_.reads_number_lists());
+    }
 
     Handler& handler() { return handler_; }
 
@@ -186,13 +191,14 @@ class Walker : public WalkerCore {
             return false;
         }
         Frame& frame = top();
-        if (!frame.fast_numbers || !(value >= frame.fast_lowest && value <= frame.fast_highest)) {
+        if (!frame.fast_numbers || frame.count >= frame.fast_limit ||
+            !(value >= frame.fast_lowest && value <= frame.fast_highest)) {
             return false;
         }
         ++frame.count;
         handler_.list_number(frame, KnownNumber{value});
         end_token();
-        if (runs_allowed()) number_run(frame);
+        if (frame.fast_runs && runs_allowed()) number_run(frame);
         return true;
     }
 
@@ -358,7 +364,7 @@ class Walker : public WalkerCore {
             open_container(kind, grammar().ignored, begin);
         }
         after_bracket();
-        if (opened && top().fast_numbers && runs_allowed()) first_numbers(top());
+        if (opened && top().fast_runs && runs_allowed()) first_numbers(top());
         return true;
     }
 

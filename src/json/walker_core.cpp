@@ -162,13 +162,22 @@ void WalkerCore::push(NodeId node, FrameMode mode, std::size_t begin) {
         if (open_maps_ == key_sets_.size()) key_sets_.emplace_back();
         key_sets_[open_maps_].clear();
         frame.key_set = open_maps_++;
-    } else if (mode == FrameMode::list && s.max_items == kUnbounded) {
+    } else if (mode == FrameMode::list) {
+        // A list of numbers with a range and no length limit (samples), or any list of numbers
+        // for a handler that reads none of them (a model's coordinates, when only checked).
         const NodeSpec& element = spec(s.element);
-        if (element.shape == Shape::number && element.range) {
-            const NumberRange& r = *element.range;
+        const bool ranged = element.range && s.max_items == kUnbounded;
+        if (element.shape == Shape::number && (ranged || (number_lists_unread_ && number_runs_))) {
             frame.fast_numbers = true;
-            frame.fast_lowest = r.minimum_exclusive ? next_double_up(r.minimum) : r.minimum;
-            frame.fast_highest = r.maximum_exclusive ? -next_double_up(-r.maximum) : r.maximum;
+            frame.fast_runs = s.max_items == kUnbounded;
+            frame.fast_limit = s.max_items;
+            frame.fast_lowest = -std::numeric_limits<double>::max();
+            frame.fast_highest = std::numeric_limits<double>::max();
+            if (element.range) {
+                const NumberRange& r = *element.range;
+                frame.fast_lowest = r.minimum_exclusive ? next_double_up(r.minimum) : r.minimum;
+                frame.fast_highest = r.maximum_exclusive ? -next_double_up(-r.maximum) : r.maximum;
+            }
         }
     }
     frames_.push_back(frame);

@@ -82,6 +82,9 @@ class WalkerCore {
     void set_max_depth(std::size_t depth) { max_depth_ = depth; }
     // Whether number lists are read in place (CheckOptions::number_runs).
     void set_number_runs(bool on) { number_runs_ = on; }
+    // Every list of numbers (a model's `from`, `to`, `uv`) takes the fast path: for a handler
+    // that reads none of their numbers (not in the tests' reference reading, number_runs off).
+    void set_number_lists_unread(bool on) { number_lists_unread_ = on; }
     std::size_t root_begin() const { return root_begin_; }
     // The file is read through the patches of this lenient reading (json/lenient.hpp): the
     // walker reports its forms and takes the texts of its tokens.
@@ -236,6 +239,7 @@ class WalkerCore {
     std::size_t comment_gap_ = SIZE_MAX;  // token end before the last reported comment
     std::size_t max_depth_ = kDefaultMaxDepth;
     bool number_runs_ = true;
+    bool number_lists_unread_ = false;
     bool nesting_reported_ = false;
     bool root_is_object_ = false;
     bool syntax_ok_ = false;

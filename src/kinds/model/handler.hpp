@@ -26,6 +26,9 @@ class Handler : public json::KindHandler {
     void open(json::Frame& frame);
     void scalar(NodeId slot, const json::Scalar& value);
     void close(const json::Frame& frame);
+    // Only the geometry reads a model's coordinates: a check leaves them to the walker.
+    bool reads_number_lists() const { return geometry_.has_value(); }
+    bool keeps_list_numbers() const { return geometry_.has_value(); }
 
     ModelFacts take_facts() { return std::move(facts_); }
     // The geometry, when asked for and the top-level object was read to its end.
