@@ -12,7 +12,8 @@ namespace {
 TEST(SameText, IsEqualityAtEveryLengthAndPosition) {
     for (std::size_t n = 0; n <= 24; ++n) {
         std::string a;
-        for (std::size_t i = 0; i < n; ++i) a += static_cast<char>('a' + i % 26);
+        for (std::size_t i = 0; i < n; ++i)
+            a += static_cast<char>('a' + i % 26);
         EXPECT_TRUE(same_text(a, std::string(a))) << n;
         EXPECT_FALSE(same_text(a, a + "x")) << n;
         for (std::size_t i = 0; i < n; ++i) {

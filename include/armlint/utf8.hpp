@@ -9,6 +9,14 @@
 namespace armlint {
 
 bool is_valid_utf8(std::string_view text);
+// Whether every byte is below 0x80 (so the text is valid UTF-8): inline, for the checker's
+// keys and enumeration values.
+inline bool is_ascii(std::string_view text) {
+    unsigned char any = 0;
+    for (char c : text)
+        any |= static_cast<unsigned char>(c);
+    return any < 0x80;
+}
 
 // Replaces each maximal invalid subsequence with U+FFFD, as Java's UTF-8 decoder does, so
 // every output is valid UTF-8 and names match what Forge sees.

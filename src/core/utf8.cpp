@@ -40,11 +40,6 @@ std::pair<std::size_t, bool> utf8_prefix(std::string_view s, std::size_t i) {
 
 bool is_valid_utf8(std::string_view text) {
     std::size_t i = 0;
-    // ASCII, eight bytes at a time (a key or an enumeration value usually is all ASCII).
-    for (std::uint64_t word = 0; i + sizeof word <= text.size(); i += sizeof word) {
-        std::memcpy(&word, text.data() + i, sizeof word);
-        if (word & 0x8080808080808080ULL) break;
-    }
     while (i < text.size() && static_cast<unsigned char>(text[i]) < 0x80)
         ++i;
     while (i < text.size()) {

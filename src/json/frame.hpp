@@ -53,11 +53,11 @@ struct Frame {
     // also read a run at a time (fast_runs). A list without a range is fast only for a
     // handler that reads none of its numbers (KindHandler::reads_number_lists).
     bool fast_numbers = false;
-    bool fast_runs = false;
     std::uint32_t fast_limit = 0;
     double fast_lowest = 0;
     double fast_highest = 0;
 
+    bool fast_runs() const { return fast_numbers && fast_limit == kUnbounded; }
     bool has_field(int index) const { return index >= 0 && (present >> index) & 1u; }
 };
 

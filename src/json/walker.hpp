@@ -198,7 +198,7 @@ class Walker : public WalkerCore {
         ++frame.count;
         handler_.list_number(frame, KnownNumber{value});
         end_token();
-        if (frame.fast_runs && runs_allowed()) number_run(frame);
+        if (frame.fast_runs() && runs_allowed()) number_run(frame);
         return true;
     }
 
@@ -208,11 +208,7 @@ class Walker : public WalkerCore {
     // the `]`, and reads on from there. No '/' is pending (runs_allowed), so there is no
     // comment in the chunk and none is skipped.
     void number_run(Frame& frame) {
-        // A range as wide as any plain decimal (a float's, for samples) needs no value, and a
-        // handler that keeps none is only told how many there were.
-        const bool any_fits = frame.fast_lowest <= -PlainDecimal::kBound &&
-                              frame.fast_highest >= PlainDecimal::kBound;
-        if (any_fits && !handler_.keeps_list_numbers()) {
+        if (only_counted(frame)) {
             number_run<false>(frame);
         } else {
             number_run<true>(frame);
@@ -224,8 +220,7 @@ class Walker : public WalkerCore {
     // taken, or the `]`), so that its Take() lands there. RapidJSON then sees that element as
     // the list's first, or an empty list; the walker has counted what it took.
     void first_numbers(Frame& frame) {
-        if (!handler_.keeps_list_numbers() && frame.fast_lowest <= -PlainDecimal::kBound &&
-            frame.fast_highest >= PlainDecimal::kBound) {
+        if (only_counted(frame)) {
             first_numbers<false>(frame);
         } else {
             first_numbers<true>(frame);
@@ -261,6 +256,12 @@ class Walker : public WalkerCore {
         frame.count += count;
         set_last_token_end(offset() + static_cast<std::size_t>(taken_end - in.cursor()));
         in.skip_to(next - 1);
+    }
+    // Whether a run in this list needs no number's value: the handler keeps none, and the range
+    // is as wide as any plain decimal (a float's, for samples).
+    bool only_counted(const Frame& frame) const {
+        return !handler_.keeps_list_numbers() && frame.fast_lowest <= -PlainDecimal::kBound &&
+               frame.fast_highest >= PlainDecimal::kBound;
     }
     static bool in_range(const Frame& frame, const PlainDecimal& number) {
         const double value = number.value();
@@ -364,7 +365,7 @@ class Walker : public WalkerCore {
             open_container(kind, grammar().ignored, begin);
         }
         after_bracket();
-        if (opened && top().fast_runs && runs_allowed()) first_numbers(top());
+        if (opened && top().fast_runs() && runs_allowed()) first_numbers(top());
         return true;
     }
 

@@ -169,7 +169,6 @@ void WalkerCore::push(NodeId node, FrameMode mode, std::size_t begin) {
         const bool ranged = element.range && s.max_items == kUnbounded;
         if (element.shape == Shape::number && (ranged || (number_lists_unread_ && number_runs_))) {
             frame.fast_numbers = true;
-            frame.fast_runs = s.max_items == kUnbounded;
             frame.fast_limit = s.max_items;
             frame.fast_lowest = -std::numeric_limits<double>::max();
             frame.fast_highest = std::numeric_limits<double>::max();

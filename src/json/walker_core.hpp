@@ -11,6 +11,7 @@
 
 #include "armlint/grammar.hpp"
 #include "armlint/sink.hpp"
+#include "armlint/utf8.hpp"
 #include "json/chunked_stream.hpp"
 #include "json/frame.hpp"
 #include "json/key_set.hpp"
@@ -168,10 +169,7 @@ class WalkerCore {
     // A string's bytes: reported (K-rule invalid-utf8) unless they are UTF-8. ASCII, which
     // keys and enumeration values nearly always are, is seen here, without a call.
     void check_utf8(std::string_view text, std::size_t end) {
-        unsigned char any = 0;
-        for (char c : text)
-            any |= static_cast<unsigned char>(c);
-        if (any >= 0x80) [[unlikely]]
+        if (!is_ascii(text)) [[unlikely]]
             check_non_ascii(text, end);
     }
     void check_non_ascii(std::string_view text, std::size_t end);

@@ -45,10 +45,7 @@ void write_item(JsonWriter& w, const CompletionItem& item, const LineIndex& inde
 
 Answer Session::completion(const Value* params) {
     const std::optional<TextPosition> at = text_position(params);
-    if (!at) {
-        return Answer::error(ErrorCode::invalid_params,
-                             "completion needs textDocument and position");
-    }
+    if (!at) return Answer::without_position("completion");
     const std::optional<Document> doc = documents_.find(at->uri);
     if (!doc) return Answer::of("[]");
     const FileKind kind = kind_of_document(doc->path, *doc->text);

@@ -39,9 +39,7 @@ std::string hover_json(std::string_view kind, const std::string& text, LspPositi
 
 Answer Session::hover(const Value* params) {
     const std::optional<TextPosition> at = text_position(params);
-    if (!at) {
-        return Answer::error(ErrorCode::invalid_params, "hover needs textDocument and position");
-    }
+    if (!at) return Answer::without_position("hover");
     const std::optional<Document> doc = documents_.find(at->uri);
     if (!doc) return {};
     const LineIndex index(*doc->text);

@@ -50,10 +50,7 @@ void write_location(JsonWriter& w, const Place& place, FileTexts& texts, const D
 
 Answer Session::definition(const Value* params) {
     const std::optional<TextPosition> at = text_position(params);
-    if (!at) {
-        return Answer::error(ErrorCode::invalid_params,
-                             "definition needs textDocument and position");
-    }
+    if (!at) return Answer::without_position("definition");
     const std::optional<Document> doc = documents_.find(at->uri);
     if (!doc) return {};
     FileTexts texts(documents_.overlays());
@@ -69,10 +66,7 @@ Answer Session::definition(const Value* params) {
 
 Answer Session::references(const Value* params) {
     const std::optional<TextPosition> at = text_position(params);
-    if (!at) {
-        return Answer::error(ErrorCode::invalid_params,
-                             "references needs textDocument and position");
-    }
+    if (!at) return Answer::without_position("references");
     const Value* declaration = member(member(params, "context"), "includeDeclaration");
     const bool include = declaration != nullptr && declaration->IsBool() && declaration->GetBool();
     const std::optional<Document> doc = documents_.find(at->uri);

@@ -29,6 +29,11 @@ struct Answer {
     static Answer error(ErrorCode code, std::string message) {
         return {"null", true, code, std::move(message)};
     }
+    // A request about a place (hover, completion, ...) without its textDocument and position.
+    static Answer without_position(std::string_view request) {
+        return error(ErrorCode::invalid_params,
+                     std::string(request) + " needs textDocument and position");
+    }
 };
 
 class Session {
